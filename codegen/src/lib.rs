@@ -17,6 +17,7 @@ pub mod expand;
 pub mod expr;
 pub mod functions;
 pub mod generate;
+pub mod ik;
 pub mod input;
 pub mod kinematics;
 pub mod settings;

@@ -58,7 +58,7 @@ fn precedence(node: Node) -> u8 {
 }
 
 fn is_arithmetic(node: Node) -> bool {
-    matches!(node, Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(_) | Node::Div(..) | Node::Sqrt(_))
+    matches!(node, Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(_) | Node::Div(..) | Node::Sqrt(_) | Node::Max0(_) | Node::Atan2(..))
 }
 
 /// The nodes a statement is emitted for, part by part: each part's live nodes that no
@@ -368,6 +368,14 @@ impl<'a> Body<'a> {
                 let a = self.term(a, 4);
                 quote!(#a.sqrt())
             }
+            Node::Max0(a) => {
+                let a = self.term(a, 4);
+                quote!(#a.max(T::zero()))
+            }
+            Node::Atan2(y, x, tol) => {
+                let (y, x, tol) = (self.term(y, 0), self.term(x, 0), self.term(tol, 0));
+                quote!(::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(#y, #x, #tol))
+            }
             Node::Const(_) | Node::Var(_) | Node::Sin(_) | Node::Cos(_) => quote!(::core::compile_error!("not an operation")),
         }
     }
@@ -397,12 +405,21 @@ fn var_name(v: Var) -> &'static str {
         Var::Qdd(_) => "qdd",
         Var::Tau(_) => "tau",
         Var::Param(_) => "p",
+        Var::Target(_) => "target",
+        Var::Eps => "eps",
     }
 }
 
-/// `q[i]`, `qd[i]`, `qdd[i]`, `tau[i]`.
+/// `q[i]`, `qd[i]`, `qdd[i]`, `tau[i]`; `target[(r, c)]`.
 fn variable(v: Var) -> TokenStream {
-    let (Var::Q(i) | Var::Qd(i) | Var::Qdd(i) | Var::Tau(i) | Var::Param(i)) = v;
+    let i = match v {
+        Var::Target(i) => {
+            let (r, c) = (Literal::u16_unsuffixed(i / 4), Literal::u16_unsuffixed(i % 4));
+            return quote!(target[(#r, #c)]);
+        }
+        Var::Eps => return quote!(eps),
+        Var::Q(i) | Var::Qd(i) | Var::Qdd(i) | Var::Tau(i) | Var::Param(i) => i,
+    };
     let (name, i) = (Ident::new(var_name(v), Span::call_site()), Literal::usize_unsuffixed(usize::from(i)));
     quote!(#name[#i])
 }

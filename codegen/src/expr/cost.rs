@@ -22,10 +22,12 @@ pub struct OpCounts {
     pub sqrt: usize,
     /// `sin_cos` calls, one per distinct angle.
     pub sin_cos: usize,
+    /// `atan2` calls (closed-form inverse kinematics).
+    pub atan2: usize,
 }
 
 /// The cost of a form: its additions and multiplications with each `sin_cos` worth
-/// [`Settings::sin_cos_ops`] of them (divisions and roots as one each), then its
+/// [`Settings::sin_cos_ops`] of them, as each `atan2` (divisions and roots as one each), then its
 /// multiplications; compared lexicographically, lower is cheaper.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub struct Cost {
@@ -49,10 +51,11 @@ impl Dag {
                 Node::Neg(_) => c.neg += 1,
                 Node::Div(..) => c.div += 1,
                 Node::Sqrt(_) => c.sqrt += 1,
+                Node::Atan2(..) => c.atan2 += 1,
                 Node::Sin(a) | Node::Cos(a) => {
                     angles.insert(a);
                 }
-                Node::Const(_) | Node::Var(_) => {}
+                Node::Const(_) | Node::Var(_) | Node::Max0(_) => {}
             }
         }
         c.sin_cos = angles.len();
@@ -63,7 +66,7 @@ impl Dag {
     #[must_use]
     pub fn cost(&self, roots: &[Id]) -> Cost {
         let c = self.count(roots);
-        let ops = c.mul + c.add + c.div + c.sqrt + Settings::DEFAULT.sin_cos_ops * c.sin_cos;
+        let ops = c.mul + c.add + c.div + c.sqrt + Settings::DEFAULT.sin_cos_ops * (c.sin_cos + c.atan2);
         Cost { ops, mul: c.mul }
     }
 }

@@ -5,7 +5,8 @@ use super::{Dag, Id, Node, Var};
 
 impl Dag {
     /// ∂e/∂v for the expression `id`: sums, products and quotients by the usual rules,
-    /// ∂ sin a = cos a ∂a, ∂ cos a = −sin a ∂a, ∂√a = ∂a / (2√a).
+    /// ∂ sin a = cos a ∂a, ∂ cos a = −sin a ∂a, ∂√a = ∂a / (2√a),
+    /// ∂ atan2(y, x) = (x ∂y − y ∂x) / (x² + y²), ∂ max(a, 0) = ∂a (where a > 0).
     pub fn diff(&mut self, id: Id, v: Var) -> Id {
         if let Some(&d) = self.derivatives.get(&(id, v)) {
             return d;
@@ -54,6 +55,16 @@ impl Dag {
                 let ns = self.neg(s);
                 self.mul(ns, da)
             }
+            Node::Atan2(y, x, _) => {
+                // ∂ atan2(y, x) = (x ∂y − y ∂x) / (x² + y²).
+                let (dy, dx) = (self.diff(y, v), self.diff(x, v));
+                let (a, b) = (self.mul(x, dy), self.mul(y, dx));
+                let num = self.sub(a, b);
+                let (xx, yy) = (self.mul(x, x), self.mul(y, y));
+                let den = self.add(xx, yy);
+                self.div(num, den)
+            }
+            Node::Max0(a) => self.diff(a, v),
         };
         self.derivatives.insert((id, v), d);
         d

@@ -59,6 +59,12 @@ pub enum Var {
     Tau(u16),
     /// A named model parameter p_i.
     Param(u16),
+    /// Entry `4 r + c` of the top three rows of an IK target pose (r, c from 0): the
+    /// rotation r_11 … r_33 and the position p_x, p_y, p_z.
+    Target(u16),
+    /// The closed-form solver's tolerance, 1000 ε of the scalar type (ε = 2.2e-16 for
+    /// f64, 1.2e-7 for f32).
+    Eps,
 }
 
 /// One node of the DAG; children are [`Id`]s of earlier nodes, sorted for the
@@ -85,6 +91,11 @@ pub enum Node {
     Sin(Id),
     /// cos of an angle.
     Cos(Id),
+    /// atan2(y, x) of (y, x, tol), taken as 0 when |y| ≤ tol and |x| ≤ tol (a free
+    /// angle).
+    Atan2(Id, Id, Id),
+    /// max(a, 0): a square root's argument that rounding pushed below 0.
+    Max0(Id),
 }
 
 /// Within this distance a constant is snapped to 0 or ±1, an angle to a multiple of π/2
@@ -122,6 +133,13 @@ fn quadrant(x: f64) -> (usize, f64) {
     let rest = x - k * FRAC_PI_2;
     let rest = if rest.abs() <= SNAP * x.abs().max(1.0) { 0.0 } else { rest };
     (k.rem_euclid(4.0) as usize, rest)
+}
+
+/// atan2(y, x), 0 when |y| ≤ tol and |x| ≤ tol: the runtime's
+/// `closed_form::atan2_or_zero`, which the emitted code calls.
+#[must_use]
+pub fn atan2_or_zero(y: f64, x: f64, tol: f64) -> f64 {
+    denavit_runtime::closed_form::atan2_or_zero(y, x, tol)
 }
 
 /// The expression DAG.
@@ -405,6 +423,29 @@ impl Dag {
         }
     }
 
+    /// atan2(y, x), 0 when |y| ≤ tol and |x| ≤ tol (the free angle of a degenerate
+    /// pose).
+    pub fn atan2(&mut self, y: Id, x: Id, tol: Id) -> Id {
+        match (self.as_const(y), self.as_const(x), self.as_const(tol)) {
+            (Some(a), Some(b), Some(t)) => {
+                self.rule("fold-atan2");
+                self.constant(atan2_or_zero(a, b, t))
+            }
+            _ => self.intern(Node::Atan2(y, x, tol)),
+        }
+    }
+
+    /// max(a, 0).
+    pub fn max0(&mut self, a: Id) -> Id {
+        match self.as_const(a) {
+            Some(x) => {
+                self.rule("fold-max0");
+                self.constant(x.max(0.0))
+            }
+            None => self.intern(Node::Max0(a)),
+        }
+    }
+
     /// sin a; exact for constants near multiples of π/2, and sin(x + kπ/2) becomes
     /// ±sin x or ±cos x.
     pub fn sin(&mut self, a: Id) -> Id {
@@ -465,6 +506,8 @@ impl Dag {
                 Node::Sqrt(a) => x(a).sqrt(),
                 Node::Sin(a) => x(a).sin(),
                 Node::Cos(a) => x(a).cos(),
+                Node::Atan2(y, b, t) => atan2_or_zero(x(y), x(b), x(t)),
+                Node::Max0(a) => x(a).max(0.0),
             };
             v.push(value);
         }
@@ -481,7 +524,8 @@ impl Dag {
     pub fn children(&self, id: Id) -> Vec<Id> {
         match self.node(id) {
             Node::Const(_) | Node::Var(_) => vec![],
-            Node::Neg(a) | Node::Sqrt(a) | Node::Sin(a) | Node::Cos(a) => vec![a],
+            Node::Neg(a) | Node::Sqrt(a) | Node::Sin(a) | Node::Cos(a) | Node::Max0(a) => vec![a],
+            Node::Atan2(y, x, t) => vec![y, x, t],
             Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => vec![a, b],
         }
     }

@@ -129,6 +129,8 @@ impl Dag {
             Node::Sqrt(a) => call("sqrt", &[a], out),
             Node::Sin(a) => call("sin", &[a], out),
             Node::Cos(a) => call("cos", &[a], out),
+            Node::Atan2(y, x, t) => call("atan2", &[y, x, t], out),
+            Node::Max0(a) => call("max0", &[a], out),
         }
     }
 
@@ -154,5 +156,14 @@ pub fn var_name(v: Var) -> String {
         Var::Qdd(i) => format!("qdd{}", i + 1),
         Var::Tau(i) => format!("tau{}", i + 1),
         Var::Param(i) => format!("p{}", i + 1),
+        Var::Target(i) => target_name(i).to_owned(),
+        Var::Eps => "eps".to_owned(),
     }
+}
+
+/// The name of target entry `4 r + c`: `r11` … `r33`, `px`, `py`, `pz`.
+#[must_use]
+fn target_name(i: u16) -> &'static str {
+    const NAMES: [&str; 12] = ["r11", "r12", "r13", "px", "r21", "r22", "r23", "py", "r31", "r32", "r33", "pz"];
+    NAMES.get(usize::from(i)).copied().unwrap_or("target")
 }

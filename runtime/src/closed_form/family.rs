@@ -188,7 +188,7 @@ impl std::error::Error for ClosedFormIkError {}
 
 /// How joints 1 to 3 of a spherical-wrist arm place the wrist centre.
 #[derive(Clone, Copy, Debug)]
-pub(crate) enum Shoulder<T> {
+pub enum Shoulder<T> {
     /// Axes 1 and 2 meet in this point.
     Meet(Vector3<T>),
     /// Axes 2 and 3 are parallel (both revolute).
@@ -197,17 +197,36 @@ pub(crate) enum Shoulder<T> {
 
 /// The family with what its solver needs.
 #[derive(Clone, Copy, Debug)]
-pub(crate) enum Plan<T> {
+pub enum Plan<T> {
     /// Parallel axes along `h`: the revolute joints (2 or 3, in order) and the prismatic.
-    Planar { h: Vector3<T>, revolute: [usize; 3], count: usize, prismatic: Option<usize> },
+    Planar {
+        /// The common direction of the axes.
+        h: Vector3<T>,
+        /// The revolute joints (from 0), `count` of them.
+        revolute: [usize; 3],
+        /// How many revolute joints: 2 or 3.
+        count: usize,
+        /// The prismatic joint (the SCARA's), from 0.
+        prismatic: Option<usize>,
+    },
     /// A spherical wrist with centre `w` (at q = 0).
-    Wrist { w: Vector3<T>, shoulder: Shoulder<T> },
+    Wrist {
+        /// The wrist centre at q = 0.
+        w: Vector3<T>,
+        /// How joints 1 to 3 place it.
+        shoulder: Shoulder<T>,
+    },
     /// Axes 2 ∥ 3 ∥ 4, axes 5 and 6 meeting in `p56` (at q = 0).
-    Parallel { p56: Vector3<T> },
+    Parallel {
+        /// The point where axes 5 and 6 meet, at q = 0.
+        p56: Vector3<T>,
+    },
 }
 
 impl<T: RealField + Copy> Plan<T> {
-    pub(crate) fn family(&self) -> IkFamily {
+    /// The family of the plan.
+    #[must_use]
+    pub fn family(&self) -> IkFamily {
         match self {
             Plan::Planar { prismatic: Some(_), .. } => IkFamily::Scara,
             Plan::Planar { count: 2, .. } => IkFamily::Planar2R,
@@ -220,19 +239,20 @@ impl<T: RealField + Copy> Plan<T> {
 
 /// The joint axes at q = 0 in the world frame, K(0), the arm's size and tolerances.
 #[derive(Clone, Debug)]
-pub(crate) struct Geometry<T: RealField + Copy, const N: usize> {
+pub struct Geometry<T: RealField + Copy, const N: usize> {
     /// Unit directions of the axes.
-    pub(crate) h: [Vector3<T>; N],
+    pub h: [Vector3<T>; N],
     /// A point on each axis.
-    pub(crate) c: [Vector3<T>; N],
-    pub(crate) kind: [JointKind; N],
+    pub c: [Vector3<T>; N],
+    /// The joint types.
+    pub kind: [JointKind; N],
     /// K(0).
-    pub(crate) m: Matrix4<T>,
+    pub m: Matrix4<T>,
     /// The arm's size: Σ (|a_i| + |d_i| + a prismatic joint's largest |limit|) + the
     /// lengths of the base's and the tool's translations (1 m if all are 0).
-    pub(crate) scale: T,
+    pub scale: T,
     /// Relative tolerance of the classification: max(1e-10, 100 ε).
-    pub(crate) tol: T,
+    pub tol: T,
 }
 
 fn to_f64<T: RealField + Copy>(x: T) -> f64 {
@@ -260,7 +280,9 @@ fn closest<T: RealField + Copy>(
 }
 
 impl<T: RealField + Copy, const N: usize> Geometry<T, N> {
-    pub(crate) fn new(chain: &DhChain<T, N>) -> Self {
+    /// The axes of `chain` at q = 0.
+    #[must_use]
+    pub fn new(chain: &DhChain<T, N>) -> Self {
         let zero = SVector::<T, N>::zeros();
         let frames = chain.frames(&zero);
         let mut h = [Vector3::z(); N];
@@ -287,7 +309,11 @@ impl<T: RealField + Copy, const N: usize> Geometry<T, N> {
     }
 
     /// The family, or why there is none (§1 of the closed-form notes).
-    pub(crate) fn classify(&self) -> Result<Plan<T>, ClosedFormIkError> {
+    /// The family, or why there is none.
+    ///
+    /// # Errors
+    /// The [`ClosedFormIkError`] naming the condition that fails.
+    pub fn classify(&self) -> Result<Plan<T>, ClosedFormIkError> {
         match N {
             2..=4 => self.planar(),
             6 => self.six(),

@@ -28,6 +28,7 @@
 //! Not (yet) here: 7-DoF arms with a fixed joint, general 6R arms (no wrist point, no
 //! three parallel axes), and the generated solver.
 
+mod accept;
 mod family;
 mod parallel;
 mod planar;
@@ -36,15 +37,14 @@ mod wrist;
 
 use core::ops::Deref;
 
-use nalgebra::{Matrix3, Matrix4, RealField, SMatrix, SVector, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix4, RealField, SVector, Vector3};
 
-pub use family::{ClosedFormIkError, IkFamily};
-use family::{Geometry, Plan};
+pub use accept::{atan2_or_zero, Acceptance};
+pub use family::{ClosedFormIkError, Geometry, IkFamily, Plan, Shoulder};
 
 use crate::chain::DhChain;
 use crate::kinematics::Kinematics;
 use crate::table::JointKind;
-use crate::task::pose_error;
 
 /// The largest number of solutions an [`IkSolutions`] holds.
 pub const MAX_SOLUTIONS: usize = 16;
@@ -103,6 +103,12 @@ impl<T: RealField + Copy, const N: usize> IkSolutions<T, N> {
     #[must_use]
     pub fn new(kinds: [JointKind; N]) -> Self {
         Self { items: [SVector::zeros(); MAX_SOLUTIONS], len: 0, kinds }
+    }
+
+    /// The joint types, revolute or prismatic.
+    #[must_use]
+    pub fn kinds(&self) -> &[JointKind; N] {
+        &self.kinds
     }
 
     /// The joint distance max_i |Δq_i|, Δq_i = wrap(a_i − b_i) into (−π, π] for a
@@ -188,19 +194,14 @@ fn pose_over_home<T: RealField + Copy>(m: &Matrix4<T>, r_t: &Matrix3<T>, p_t: &V
     (r_e, p_t - r_e * p_m)
 }
 
-/// The task selection of a family: S = diag(S_v, S_ω) projects the pose error onto what
-/// the family controls (normal to h for planar arms, plus along h for the SCARA; the
-/// rotation about h for 3R and SCARA; everything for the wrist family).
-fn task_projector<T: RealField + Copy>(plan: &Plan<T>) -> SMatrix<T, 6, 6> {
-    let mut s = SMatrix::<T, 6, 6>::identity();
-    if let Plan::Planar { h, count, prismatic, .. } = plan {
-        let hh = h * h.transpose();
-        let pos = if prismatic.is_some() { Matrix3::identity() } else { Matrix3::identity() - hh };
-        let rot = if *count == 3 { hh } else { Matrix3::zeros() };
-        s.fixed_view_mut::<3, 3>(0, 0).copy_from(&pos);
-        s.fixed_view_mut::<3, 3>(3, 3).copy_from(&rot);
+/// The acceptance test of a family: the full pose, or the task of a planar arm
+/// (position normal to h, plus along h for the SCARA; the rotation about h for 3R and
+/// SCARA).
+fn acceptance<T: RealField + Copy>(plan: &Plan<T>, scale: T) -> Acceptance<T> {
+    match plan {
+        Plan::Planar { h, count, prismatic, .. } => Acceptance::planar(h, *count == 3, prismatic.is_some(), scale),
+        _ => Acceptance::full_pose(scale),
     }
-    s
 }
 
 impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
@@ -272,14 +273,10 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
                 parallel::solve(&g, p56, &r_e, &t_e, eps, &mut raw);
             }
         }
-        let s = task_projector(&plan);
-        let accept = T::default_epsilon() * nalgebra::convert(1e4);
-        let merge = T::default_epsilon().sqrt() * nalgebra::convert(10.0);
+        let accept = acceptance(&plan, g.scale);
         let mut out = IkSolutions::new(g.kind);
         for q in raw {
-            let Some(q) = self.polish(target, q, &s, g.scale, accept) else { continue };
-            let Some(q) = self.within_limits(q) else { continue };
-            out.push(q, merge);
+            accept.push(self, target, q, &mut out);
         }
         Ok(out)
     }
@@ -295,69 +292,6 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
         q_ref: &SVector<T, N>,
     ) -> Result<Option<SVector<T, N>>, ClosedFormIkError> {
         Ok(self.ik_all(target)?.nearest(q_ref))
-    }
-
-    /// The task error S e of q, split into position (in units of `scale`) and rotation.
-    fn task_error(&self, target: &Matrix4<T>, q: &SVector<T, N>, s: &SMatrix<T, 6, 6>) -> Vector6<T> {
-        s * pose_error(target, &self.fk(q))
-    }
-
-    /// `q` polished by up to 3 damped Gauss–Newton steps on the task while it misses by
-    /// more than 100 ε (position relative to `scale`), if it misses by less than
-    /// 100 √ε; kept if it then reproduces the target within `accept`, else `None` (and
-    /// for non-finite q).
-    fn polish(
-        &self,
-        target: &Matrix4<T>,
-        mut q: SVector<T, N>,
-        s: &SMatrix<T, 6, 6>,
-        scale: T,
-        accept: T,
-    ) -> Option<SVector<T, N>> {
-        let misses = |e: &Vector6<T>| {
-            let (v, w) = (e.fixed_rows::<3>(0).norm(), e.fixed_rows::<3>(3).norm());
-            !(v <= accept * scale && w <= accept)
-        };
-        if !q.iter().all(|x| x.is_finite()) {
-            return None;
-        }
-        let mut e = self.task_error(target, &q, s);
-        let loose = T::default_epsilon().sqrt() * nalgebra::convert(100.0);
-        let tight = T::default_epsilon() * nalgebra::convert(100.0);
-        for _ in 0..3 {
-            let (v, w) = (e.fixed_rows::<3>(0).norm(), e.fixed_rows::<3>(3).norm());
-            if v <= tight * scale && w <= tight {
-                return Some(q);
-            }
-            // Only near-solutions (square roots that lost digits) are polished.
-            if e.fixed_rows::<3>(0).norm() > loose * scale || e.fixed_rows::<3>(3).norm() > loose {
-                return None;
-            }
-            let j = s * self.jacobian(&q);
-            let lambda2 = T::default_epsilon().sqrt();
-            let a = j.tr_mul(&j) + SMatrix::<T, N, N>::identity() * lambda2;
-            let dq = a.try_inverse()? * j.tr_mul(&e);
-            q += dq;
-            if !q.iter().all(|x| x.is_finite()) {
-                return None;
-            }
-            e = self.task_error(target, &q, s);
-        }
-        (!misses(&e)).then_some(q)
-    }
-
-    /// Revolute angles wrapped into (−π, π]; with limits the first of q, q + 2π, q − 2π
-    /// within them (slack 100 ε (1 + |limit|)); `None` when a joint fits in none.
-    fn within_limits(&self, mut q: SVector<T, N>) -> Option<SVector<T, N>> {
-        let slack = |x: T| T::default_epsilon() * nalgebra::convert::<f64, T>(100.0) * (T::one() + x.abs());
-        for (i, joint) in self.joints.iter().enumerate() {
-            let x = if joint.kind == JointKind::Revolute { wrap_angle(q[i]) } else { q[i] };
-            let inside = |v: T| joint.limits.map_or(true, |[lo, hi]| v >= lo - slack(lo) && v <= hi + slack(hi));
-            let two_pi = T::two_pi();
-            let tries = if joint.kind == JointKind::Revolute { [x, x + two_pi, x - two_pi] } else { [x, x, x] };
-            q[i] = tries.into_iter().find(|&v| inside(v))?;
-        }
-        Some(q)
     }
 }
 

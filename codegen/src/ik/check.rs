@@ -1,0 +1,79 @@
+//! The expansion-time self-check of the closed-form solver: at pseudo-random
+//! configurations q within the joint limits, the target K(q) of the runtime, the solver's DAG
+//! evaluated in f64 with the runtime's acceptance: the solutions must be the runtime
+//! twin's (`DhChain::ik_all`) one for one within 1e-9, and contain q itself.
+
+use denavit_runtime::closed_form::{Acceptance, IkSolutions};
+use denavit_runtime::nalgebra::{Matrix4, SVector, Vector3};
+use denavit_runtime::sample::{self, Ranges, SplitMix64};
+use denavit_runtime::{with_dof, DhChain, DhTable, JointKind, Kinematics, TableError};
+
+use super::{IkModel, Task};
+use crate::error::GenerateError;
+use crate::expr::Var;
+
+/// The solver's tolerance in f64, as [`Var::Eps`] is in the emitted code.
+pub(crate) const EPS: f64 = 1e3 * f64::EPSILON;
+
+impl IkModel {
+    /// The runtime acceptance of this model's task.
+    #[must_use]
+    pub fn acceptance(&self) -> Acceptance<f64> {
+        match self.task {
+            Task::Full => Acceptance::full_pose(self.scale),
+            Task::Planar { h, rotation, along_h } => Acceptance::planar(&Vector3::from(h), rotation, along_h, self.scale),
+        }
+    }
+
+    /// The solutions of the generated solver for `target`, evaluated in f64 (the
+    /// emitted code's arithmetic, with `robot`'s K(q) for the acceptance).
+    pub fn solve<K: Kinematics<f64, N>, const N: usize>(&self, robot: &K, target: &Matrix4<f64>) -> IkSolutions<f64, N> {
+        let mut kinds = [JointKind::Revolute; N];
+        kinds.iter_mut().zip(&self.kinds).for_each(|(k, &m)| *k = m);
+        let mut out = IkSolutions::new(kinds);
+        let values = self.dag.values(&|v| match v {
+            Var::Target(i) => target[(usize::from(i / 4), usize::from(i % 4))],
+            Var::Eps => EPS,
+            _ => f64::NAN,
+        });
+        let accept = self.acceptance();
+        for c in &self.candidates {
+            if c.valid.iter().all(|v| values[v.index()] >= 0.0) {
+                let q = SVector::<f64, N>::from_iterator(c.q.iter().map(|x| values[x.index()]));
+                accept.push(robot, target, q, &mut out);
+            }
+        }
+        out
+    }
+}
+
+fn check_n<const N: usize>(table: &DhTable, model: &IkModel, configs: usize) -> Result<(), GenerateError> {
+    let chain = DhChain::<f64, N>::from_table(table).map_err(GenerateError::Table)?;
+    let tol = 1e-9;
+    let mut rng = SplitMix64::new(0x1c0f_fee);
+    for _ in 0..configs {
+        let q = SVector::<f64, N>::from_column_slice(&sample::configuration(table, &mut rng, Ranges::Limits));
+        let target = chain.fk(&q);
+        let got = model.solve(&chain, &target);
+        let want = chain.ik_all(&target).map_err(|e| GenerateError::SelfCheck(format!("ik_all: the runtime twin fails: {e}")))?;
+        let differs = |what: &str| GenerateError::SelfCheck(format!("ik_all {what} at q = {:?}: generated {:?}, runtime {:?}", q.as_slice(), &got[..], &want[..]));
+        if got.len() != want.len() {
+            return Err(differs("finds a different number of solutions"));
+        }
+        if !want.iter().all(|w| got.iter().any(|g| got.distance(g, w) <= tol)) {
+            return Err(differs("differs"));
+        }
+        if !got.iter().any(|g| got.distance(g, &q) <= tol) {
+            return Err(differs("misses q"));
+        }
+    }
+    Ok(())
+}
+
+/// Checks `model` of `table` at `configs` configurations.
+///
+/// # Errors
+/// [`GenerateError::SelfCheck`] naming the configuration and both solution sets.
+pub fn check(table: &DhTable, model: &IkModel, configs: usize) -> Result<(), GenerateError> {
+    with_dof!(table.dof(), check_n(table, model, configs), Err(GenerateError::Table(TableError::TooManyJoints)))
+}

@@ -1,0 +1,327 @@
+//! Each family's solver as DAG nodes, the runtime's `closed_form` geometry on symbols:
+//! the target's entries are variables, the axes at q = 0 constants. Every function
+//! returns the candidates, each with the conditions under which it exists.
+
+use denavit_runtime::closed_form::Shoulder;
+use denavit_runtime::JointKind;
+
+use super::subproblems::Root;
+use super::sym::{Angle, Sym, M3, V3};
+use super::{Axes, Candidate};
+use crate::expr::{Id, Var};
+
+/// The target's rotation R_T and position p_T as variables.
+fn target(sym: &mut Sym<'_>) -> (M3, V3) {
+    let r = [0, 1, 2].map(|row| [0, 1, 2].map(|col| sym.dag.var(Var::Target(row * 4 + col))));
+    let p = [0, 1, 2].map(|row| sym.dag.var(Var::Target(row * 4 + 3)));
+    (r, p)
+}
+
+/// E = T K(0)⁻¹ as (R_E, t_E): R_E = R_T R_0ᵀ, t_E = p_T − R_E p_0.
+fn pose_over_home(sym: &mut Sym<'_>, axes: &Axes) -> (M3, V3) {
+    let (r_t, p_t) = target(sym);
+    let r0t = axes.home_r.map(|row| row.map(|x| sym.k(x)));
+    let r0t = super::sym::transpose(&r0t);
+    let r_e = sym.mat_mul(&r_t, &r0t);
+    let p0 = sym.vec(axes.home_p);
+    let moved = sym.mat_vec(&r_e, &p0);
+    (r_e, sym.sub(&p_t, &moved))
+}
+
+fn candidate(q: Vec<Id>, valid: Vec<Id>) -> Candidate {
+    Candidate { q, valid }
+}
+
+/// The sign s_i = h_i · h = ±1 of an axis parallel to h.
+fn sign(h: &[f64; 3], hi: &[f64; 3]) -> f64 {
+    if h.iter().zip(hi).map(|(a, b)| a * b).sum::<f64>() < 0.0 {
+        -1.0
+    } else {
+        1.0
+    }
+}
+
+/// A unit vector normal to the unit vector h (as the runtime's `normal_to`).
+fn normal_to(h: &[f64; 3]) -> [f64; 3] {
+    let x = if h[0].abs() < 0.9 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
+    let d: f64 = h.iter().zip(&x).map(|(a, b)| a * b).sum();
+    let v = [x[0] - d * h[0], x[1] - d * h[1], x[2] - d * h[2]];
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    v.map(|x| x / n)
+}
+
+fn sub3(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+/// Planar 2R/3R and the SCARA: φ about h, then the 2R problem in the plane normal to h
+/// (the lecture's geometric method).
+pub(crate) fn planar(sym: &mut Sym<'_>, axes: &Axes, h: &[f64; 3], revolute: &[usize], prismatic: Option<usize>) -> Vec<Candidate> {
+    let (r_t, p_t) = target(sym);
+    let hv = sym.vec(*h);
+    let (i1, i2) = (revolute[0], revolute[1]);
+    let last = revolute.get(2).copied();
+    let x = normal_to(h);
+    let r0x = {
+        let m = axes.home_r;
+        [0, 1, 2].map(|r| m[r][0] * x[0] + m[r][1] * x[1] + m[r][2] * x[2])
+    };
+    let (r0x, xv) = (sym.vec(r0x), sym.vec(x));
+    let rx = sym.mat_vec(&r_t, &xv);
+    let rot_tol = sym.tol(1.0);
+    let phi = sym.sp1(h, &r0x, &rx, rot_tol);
+    let (mut point0, mut point) = (sym.vec(axes.home_p), p_t);
+    if let Some(l) = last {
+        point0 = sym.vec(axes.c[l]);
+        let arm = sym.vec(sub3(&axes.home_p, &axes.c[l]));
+        let r = sym.rotation(h, &phi);
+        let turned = sym.mat_vec(&r, &arm);
+        point = sym.sub(&p_t, &turned);
+    }
+    let mut q_p = None;
+    if let Some(k) = prismatic {
+        let hk: f64 = h.iter().zip(&axes.h[k]).map(|(a, b)| a * b).sum();
+        let along = sym.sub(&point, &point0);
+        let num = sym.dot(&hv, &along);
+        let inv = sym.k(1.0 / hk);
+        let qp = sym.dag.mul(num, inv);
+        let hkv = sym.vec(axes.h[k]);
+        let shift = sym.scale(&hkv, qp);
+        point0 = sym.add(&point0, &shift);
+        q_p = Some((k, qp));
+    }
+    let (c1, c2) = (sym.vec(axes.c[i1]), sym.vec(axes.c[i2]));
+    let to_point = sym.sub(&point, &c1);
+    let reach = sym.normal_part(&hv, &to_point);
+    let reach2 = sym.dot(&reach, &reach);
+    let rel0 = sym.sub(&point0, &c2);
+    let arm = sym.normal_part(&hv, &rel0);
+    let base = sym.vec(sub3(&axes.c[i1], &axes.c[i2]));
+    let base = sym.normal_part(&hv, &base);
+    let pos_tol = sym.tol(axes.scale * axes.scale);
+    let mut out = Vec::new();
+    for root in sym.sp3(&axes.h[i2], &arm, &base, reach2) {
+        let q2 = root.angle;
+        let moved = sym.turn_point(&axes.h[i2], &q2, &point0, &c2);
+        let from = sym.sub(&moved, &c1);
+        let q1 = sym.sp1(&axes.h[i1], &from, &to_point, pos_tol);
+        let mut q = vec![sym.k(0.0); axes.h.len()];
+        q[i1] = q1.theta;
+        q[i2] = q2.theta;
+        if let Some(l) = last {
+            let (s1, s2, sl) = (sign(h, &axes.h[i1]), sign(h, &axes.h[i2]), sign(h, &axes.h[l]));
+            let (k1, k2, kl) = (sym.k(s1), sym.k(s2), sym.k(sl));
+            let (a, b) = (sym.dag.mul(k1, q1.theta), sym.dag.mul(k2, q2.theta));
+            let rest = sym.dag.sub(phi.theta, a);
+            let rest = sym.dag.sub(rest, b);
+            q[l] = sym.dag.mul(kl, rest);
+        }
+        if let Some((k, qp)) = q_p {
+            q[k] = qp;
+        }
+        out.push(candidate(q, root.valid));
+    }
+    out
+}
+
+/// The wrist R_4 R_5 R_6 = R_r: q5 by subproblem 4 (the flip), q4 and q6 by
+/// subproblem 1; at the wrist singularity q4 = 0.
+fn wrist(sym: &mut Sym<'_>, axes: &Axes, r_r: &M3) -> Vec<(Root, Angle, Id)> {
+    let h = &axes.h;
+    let h6 = sym.vec(h[5]);
+    let h4 = sym.vec(h[3]);
+    let t6 = sym.mat_vec(r_r, &h6);
+    let d = sym.dot(&h4, &t6);
+    let v = normal_to_axis(&h[5], &h[4]);
+    let vv = sym.vec(v);
+    let rv = sym.mat_vec(r_r, &vv);
+    let tol = sym.tol(1.0);
+    let mut out = Vec::new();
+    for root in sym.sp4(&h[4], &h6, &h4, d) {
+        let r5 = sym.rotation(&h[4], &root.angle);
+        let r5h6 = sym.mat_vec(&r5, &h6);
+        let q4 = sym.sp1(&h[3], &r5h6, &t6, tol);
+        let r4 = sym.rotation(&h[3], &q4);
+        let r45 = sym.mat_mul(&r4, &r5);
+        let back = sym.tr_vec(&r45, &rv);
+        let q6 = sym.sp1(&h[5], &vv, &back, tol);
+        out.push((root, q4, q6.theta));
+    }
+    out
+}
+
+/// The unit part of `b` normal to the unit `a`.
+fn normal_to_axis(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    let d: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+    let v = [b[0] - d * a[0], b[1] - d * a[1], b[2] - d * a[2]];
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    if n > 0.0 {
+        v.map(|x| x / n)
+    } else {
+        [0.0; 3]
+    }
+}
+
+/// 6 joints with a spherical wrist: kinematic decoupling.
+pub(crate) fn spherical_wrist(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], shoulder: &Shoulder<f64>) -> Vec<Candidate> {
+    let (h, c) = (&axes.h, &axes.c);
+    let (r_e, t_e) = pose_over_home(sym, axes);
+    let wv = sym.vec(*w);
+    let ew = sym.mat_vec(&r_e, &wv);
+    let p_w = sym.add(&ew, &t_e);
+    let pos_tol = sym.tol(axes.scale * axes.scale);
+    // (q1, q2, q3) with their conditions.
+    let mut arm: Vec<([Angle; 3], Vec<Id>)> = Vec::new();
+    match shoulder {
+        Shoulder::Meet(o) => {
+            let o = [o.x, o.y, o.z];
+            let ov = sym.vec(o);
+            let to_w = sym.sub(&p_w, &ov);
+            let delta2 = sym.dot(&to_w, &to_w);
+            let q3s: Vec<(Angle, Vec<Id>)> = if axes.kind[2] == JointKind::Revolute {
+                let (p, q) = (sym.vec(sub3(w, &c[2])), sym.vec(sub3(&o, &c[2])));
+                sym.sp3(&h[2], &p, &q, delta2).into_iter().map(|r| (r.angle, r.valid)).collect()
+            } else {
+                prismatic_elbow(sym, &h[2], &sub3(w, &o), delta2)
+            };
+            for (q3, valid3) in q3s {
+                let w3 = match axes.kind[2] {
+                    JointKind::Revolute => {
+                        let c3 = sym.vec(c[2]);
+                        sym.turn_point(&h[2], &q3, &wv, &c3)
+                    }
+                    JointKind::Prismatic => {
+                        let h3 = sym.vec(h[2]);
+                        let along = sym.scale(&h3, q3.theta);
+                        sym.add(&wv, &along)
+                    }
+                };
+                let from = sym.sub(&w3, &ov);
+                for (q1, q2) in sym.sp2(&h[0], &h[1], &from, &to_w, pos_tol) {
+                    let valid = [valid3.clone(), q1.valid].concat();
+                    arm.push(([q1.angle, q2, q3], valid));
+                }
+            }
+        }
+        Shoulder::Parallel => {
+            let (c1, c2, c3) = (sym.vec(c[0]), sym.vec(c[1]), sym.vec(c[2]));
+            let from1 = sym.sub(&p_w, &c1);
+            let h2 = sym.vec(h[1]);
+            let d = h[1].iter().zip(&sub3(w, &c[0])).map(|(a, b)| a * b).sum::<f64>();
+            let d = sym.k(d);
+            for r1 in sym.sp4(&h[0], &h2, &from1, d) {
+                let p1 = sym.unturn_point(&h[0], &r1.angle, &p_w, &c1);
+                let to_p1 = sym.sub(&p1, &c2);
+                let delta2 = sym.dot(&to_p1, &to_p1);
+                let (p, q) = (sym.vec(sub3(w, &c[2])), sym.vec(sub3(&c[1], &c[2])));
+                for r3 in sym.sp3(&h[2], &p, &q, delta2) {
+                    let w3 = sym.turn_point(&h[2], &r3.angle, &wv, &c3);
+                    let from2 = sym.sub(&w3, &c2);
+                    let q2 = sym.sp1(&h[1], &from2, &to_p1, pos_tol);
+                    arm.push(([r1.angle, q2, r3.angle], [r1.valid.clone(), r3.valid].concat()));
+                }
+            }
+        }
+    }
+    let mut out = Vec::new();
+    for ([q1, q2, q3], valid) in arm {
+        let (r1, r2) = (sym.rotation(&h[0], &q1), sym.rotation(&h[1], &q2));
+        let mut r123 = sym.mat_mul(&r1, &r2);
+        if axes.kind[2] == JointKind::Revolute {
+            let r3 = sym.rotation(&h[2], &q3);
+            r123 = sym.mat_mul(&r123, &r3);
+        }
+        let r_r = sym.mat_mul(&super::sym::transpose(&r123), &r_e);
+        for (r5, q4, q6) in wrist(sym, axes, &r_r) {
+            let q = vec![q1.theta, q2.theta, q3.theta, q4.theta, r5.angle.theta, q6];
+            out.push(candidate(q, [valid.clone(), r5.valid].concat()));
+        }
+    }
+    out
+}
+
+/// A prismatic joint 3 along the unit h: |v + q3 h|² = δ² with v = w − o, i.e.
+/// q3 = −b ± √(b² − |v|² + δ²), b = h · v.
+fn prismatic_elbow(sym: &mut Sym<'_>, h: &[f64; 3], v: &[f64; 3], delta2: Id) -> Vec<(Angle, Vec<Id>)> {
+    let b: f64 = h.iter().zip(v).map(|(x, y)| x * y).sum();
+    let vv: f64 = v.iter().map(|x| x * x).sum();
+    let k = sym.k(b * b - vv);
+    let x = sym.dag.add(k, delta2);
+    let vk = sym.k(vv);
+    let size = sym.dag.add(vk, delta2);
+    let eps = sym.dag.var(Var::Eps);
+    let slack = sym.dag.mul(eps, size);
+    let valid = sym.dag.add(x, slack);
+    let clamped = sym.dag.max0(x);
+    let root = sym.dag.sqrt(clamped);
+    let mb = sym.k(-b);
+    let zero = sym.k(0.0);
+    [sym.dag.add(mb, root), sym.dag.sub(mb, root)]
+        .into_iter()
+        .map(|q3| (Angle { theta: q3, c: zero, s: zero }, vec![valid]))
+        .collect()
+}
+
+/// 6R with axes 2 ∥ 3 ∥ 4 and axes 5, 6 meeting in p_56 (the UR family).
+pub(crate) fn three_parallel(sym: &mut Sym<'_>, axes: &Axes, p56: &[f64; 3]) -> Vec<Candidate> {
+    let (h, c) = (&axes.h, &axes.c);
+    let axis = h[1];
+    let (r_e, t_e) = pose_over_home(sym, axes);
+    let pv = sym.vec(*p56);
+    let ep = sym.mat_vec(&r_e, &pv);
+    let t = sym.add(&ep, &t_e);
+    let cv = c.iter().map(|ci| sym.vec(*ci)).collect::<Vec<_>>();
+    let av = sym.vec(axis);
+    let from1 = sym.sub(&t, &cv[0]);
+    let d1 = sym.k(axis.iter().zip(&sub3(p56, &c[0])).map(|(a, b)| a * b).sum());
+    let x = normal_to(&axis);
+    let xv = sym.vec(x);
+    let h6 = sym.vec(h[5]);
+    let (rot_tol, pos_tol) = (sym.tol(1.0), sym.tol(axes.scale * axes.scale));
+    let mut out = Vec::new();
+    for r1 in sym.sp4(&h[0], &av, &from1, d1) {
+        let q1 = r1.angle;
+        let rot1 = sym.rotation(&h[0], &q1);
+        let r1e = sym.mat_mul(&super::sym::transpose(&rot1), &r_e);
+        let u = sym.mat_vec(&r1e, &h6);
+        let d5 = sym.dot(&av, &u);
+        for r5 in sym.sp4(&h[4], &h6, &av, d5) {
+            let q5 = r5.angle;
+            let rot5 = sym.rotation(&h[4], &q5);
+            let a1 = sym.tr_vec(&r1e, &av);
+            let a5 = sym.tr_vec(&rot5, &av);
+            let q6 = sym.sp1(&h[5], &a1, &a5, rot_tol);
+            let rot6 = sym.rotation(&h[5], &q6);
+            let r56 = sym.mat_mul(&rot5, &rot6);
+            let m = sym.mat_mul(&r1e, &super::sym::transpose(&r56));
+            let mx = sym.mat_vec(&m, &xv);
+            let theta = sym.sp1(&axis, &xv, &mx, rot_tol);
+            // F c_4 = Δ_1⁻¹ E (Δ_5 Δ_6)⁻¹ c_4.
+            let d5_inv = sym.unturn_point(&h[4], &q5, &cv[3], &cv[4]);
+            let d56_inv = sym.unturn_point(&h[5], &q6, &d5_inv, &cv[5]);
+            let e_c4 = {
+                let m = sym.mat_vec(&r_e, &d56_inv);
+                sym.add(&m, &t_e)
+            };
+            let f_c4 = sym.unturn_point(&h[0], &q1, &e_c4, &cv[0]);
+            let to_f = sym.sub(&f_c4, &cv[1]);
+            let delta2 = sym.dot(&to_f, &to_f);
+            let (p, q) = (sym.vec(sub3(&c[3], &c[2])), sym.vec(sub3(&c[1], &c[2])));
+            for r3 in sym.sp3(&h[2], &p, &q, delta2) {
+                let q3 = r3.angle;
+                let moved = sym.turn_point(&h[2], &q3, &cv[3], &cv[2]);
+                let from2 = sym.sub(&moved, &cv[1]);
+                let q2 = sym.sp1(&h[1], &from2, &to_f, pos_tol);
+                let (s2, s3, s4) = (sign(&axis, &h[1]), sign(&axis, &h[2]), sign(&axis, &h[3]));
+                let (k2, k3, k4) = (sym.k(s2), sym.k(s3), sym.k(s4));
+                let (a, b) = (sym.dag.mul(k2, q2.theta), sym.dag.mul(k3, q3.theta));
+                let rest = sym.dag.sub(theta.theta, a);
+                let rest = sym.dag.sub(rest, b);
+                let q4 = sym.dag.mul(k4, rest);
+                let valid = [r1.valid.clone(), r5.valid.clone(), r3.valid].concat();
+                out.push(candidate(vec![q1.theta, q2.theta, q3.theta, q4, q5.theta, q6.theta], valid));
+            }
+        }
+    }
+    out
+}
