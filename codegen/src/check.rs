@@ -8,19 +8,25 @@ use denavit_runtime::nalgebra::{DMatrix, SVector};
 use denavit_runtime::sample::{self, Ranges, SplitMix64};
 use denavit_runtime::{with_dof, DhChain, DhTable, Dynamics, Kinematics, TableError};
 
+use denavit_runtime::closed_form::ClosedFormIkError;
+
 use crate::dynamics::{self, DynamicsModel};
+use crate::ik::{self, IkModel};
 use crate::error::GenerateError;
 use crate::expr::{Dag, Id, Var};
 use crate::kinematics::{self, KinematicsModel};
 use crate::settings::Settings;
 
-/// A table's models: its kinematics, and its dynamics when every link has inertia.
+/// A table's models: its kinematics, its dynamics when every link has inertia, and its
+/// closed-form inverse kinematics when it is in a family.
 #[derive(Clone, Debug)]
 pub struct Models {
     /// K, the frames and J.
     pub kinematics: KinematicsModel,
     /// D, C, G, τ and forward dynamics.
     pub dynamics: Option<DynamicsModel>,
+    /// The closed-form inverse kinematics, or why the table is in no family.
+    pub ik: Result<IkModel, ClosedFormIkError>,
 }
 
 /// The validated table's models, self-checked with [`Settings::DEFAULT`].
@@ -38,7 +44,11 @@ pub fn checked_models(table: &DhTable) -> Result<Models, GenerateError> {
     if let Some(d) = &dynamics {
         check_dynamics(table, d, tol, configs)?;
     }
-    Ok(Models { kinematics, dynamics })
+    let ik = ik::model(table);
+    if let Ok(m) = &ik {
+        ik::check(table, m, configs)?;
+    }
+    Ok(Models { kinematics, dynamics, ik })
 }
 
 /// The expansion-time self-check of `table` (see [`checked_models`]).

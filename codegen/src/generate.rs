@@ -13,8 +13,8 @@ use crate::functions;
 /// What [`generate`] emits for one robot.
 #[derive(Debug, Clone)]
 pub struct Generated {
-    /// The trait impls (`Kinematics`, and `Dynamics` when the table has inertia) for the
-    /// struct named by the ident.
+    /// The trait impls (`Kinematics`, `Dynamics` when the table has inertia,
+    /// `ClosedFormIk` when it is in a closed-form family) for the struct named by the ident.
     pub items: TokenStream,
     /// Markdown for the struct's rustdoc: the operation counts of each function.
     pub doc: String,
@@ -30,6 +30,9 @@ fn counts(models: &Models) -> Vec<(&'static str, OpCounts)> {
     if let Some(d) = &models.dynamics {
         out.extend(functions::dynamics(d).iter().map(|f| (f.name, f.count(&d.dag))));
     }
+    if let Ok(ik) = &models.ik {
+        out.push(("ik_all", ik.function().count(&ik.dag)));
+    }
     out
 }
 
@@ -44,16 +47,18 @@ pub fn generate(table: &DhTable, ident: &Ident) -> Result<Generated, GenerateErr
     let dynamics = models.dynamics.as_ref().map(|d| emit::dynamics_impl(d, ident));
     let mut items = kinematics.items;
     let mut sections = kinematics.sections;
-    if let Some(d) = dynamics {
-        items.extend(d.items);
-        sections.extend(d.sections);
+    let ik = models.ik.as_ref().ok().map(|m| emit::ik_impl(m, ident));
+    for emitted in dynamics.into_iter().chain(ik) {
+        items.extend(emitted.items);
+        sections.extend(emitted.sections);
     }
     Ok(Generated { items, doc: emit::markdown(&counts(&models)), sections })
 }
 
 /// The operation counts of each generated function (`fk`, `frames`, `jacobian`, and
 /// with dynamics `mass_matrix`, `coriolis`, `gravity`, `inverse_dynamics`,
-/// `forward_dynamics`), of exactly the code [`generate`] emits.
+/// `forward_dynamics`, and `ik_all` for a table in a closed-form family), of exactly the
+/// code [`generate`] emits (for `ik_all`: before the K(q) of each candidate).
 ///
 /// # Errors
 /// As [`generate`].

@@ -36,3 +36,49 @@ fn seven_joints_have_no_closed_form() {
         assert_eq!(e.to_string(), "no closed-form family has 7 joints: planar arms have 2 to 4, a spherical wrist arm 6");
     }
 }
+
+#[path = "../../runtime/tests/support/family_tables.rs"]
+mod family_tables;
+
+use denavit_runtime::Convention;
+use family_tables::{planar_table, three_parallel_table, wrist_table};
+use proptest::prelude::*;
+
+fn convention(modified: bool) -> Convention {
+    if modified {
+        Convention::Modified
+    } else {
+        Convention::Standard
+    }
+}
+
+/// The generated solver of `table` in `family` equals the runtime twin's at 20 poses.
+fn agrees(table: &DhTable, family: IkFamily) -> Result<(), TestCaseError> {
+    let model = ik::model(table).map_err(|e| TestCaseError::fail(format!("{e}: {table:?}")))?;
+    prop_assert_eq!(model.family, family);
+    ik::check(table, &model, 20).map_err(|e| TestCaseError::fail(format!("{e}: {table:?}")))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, rng_seed: proptest::test_runner::RngSeed::Fixed(0x9e4e_1c), ..ProptestConfig::default() })]
+    #[test]
+    fn random_spherical_wrist_tables(v in proptest::collection::vec(-1.0f64..1.0, 32), modified: bool, prismatic: bool, parallel: bool) {
+        // Axes 2 ∥ 3 decouple with a revolute joint 3 only.
+        agrees(&wrist_table(convention(modified), &v, prismatic, parallel && !prismatic), IkFamily::SphericalWrist)?;
+    }
+
+    #[test]
+    fn random_three_parallel_tables(v in proptest::collection::vec(-1.0f64..1.0, 32), modified: bool) {
+        agrees(&three_parallel_table(convention(modified), &v), IkFamily::ThreeParallel)?;
+    }
+
+    #[test]
+    fn random_planar_and_scara_tables(v in proptest::collection::vec(-1.0f64..1.0, 32), modified: bool, n in 2usize..=4, at in 0usize..4) {
+        let family = match n {
+            2 => IkFamily::Planar2R,
+            3 => IkFamily::Planar3R,
+            _ => IkFamily::Scara,
+        };
+        agrees(&planar_table(convention(modified), &v, n, at), family)?;
+    }
+}

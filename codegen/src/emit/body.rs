@@ -47,9 +47,11 @@ pub(crate) struct Body<'a> {
 /// longest, the Panda's Coriolis matrix, has 857).
 const MAX_LETS: usize = 2000;
 
-/// Binding strength of a node's expression: sums 1, products 2, negation 3, atoms 4.
+/// Binding strength of a node's expression: `if … else …` 0, sums 1, products 2,
+/// negation 3, atoms 4.
 fn precedence(node: Node) -> u8 {
     match node {
+        Node::Select(..) => 0,
         Node::Add(..) | Node::Sub(..) => 1,
         Node::Mul(..) | Node::Div(..) => 2,
         Node::Neg(_) => 3,
@@ -58,7 +60,7 @@ fn precedence(node: Node) -> u8 {
 }
 
 fn is_arithmetic(node: Node) -> bool {
-    matches!(node, Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(_) | Node::Div(..) | Node::Sqrt(_) | Node::Max0(_) | Node::Atan2(..))
+    matches!(node, Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(_) | Node::Div(..) | Node::Sqrt(_) | Node::Max0(_) | Node::Atan2(..) | Node::Select(..))
 }
 
 /// The nodes a statement is emitted for, part by part: each part's live nodes that no
@@ -372,9 +374,13 @@ impl<'a> Body<'a> {
                 let a = self.term(a, 4);
                 quote!(#a.max(T::zero()))
             }
-            Node::Atan2(y, x, tol) => {
-                let (y, x, tol) = (self.term(y, 0), self.term(x, 0), self.term(tol, 0));
-                quote!(::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(#y, #x, #tol))
+            Node::Select(c, a, b) => {
+                let [c, a, b] = [c, a, b].map(|i| self.term(i, 0));
+                quote!(if #c > T::zero() { #a } else { #b })
+            }
+            Node::Atan2(y, x, a, b) => {
+                let [y, x, a, b] = [y, x, a, b].map(|i| self.term(i, 0));
+                quote!(::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(#y, #x, #a, #b))
             }
             Node::Const(_) | Node::Var(_) | Node::Sin(_) | Node::Cos(_) => quote!(::core::compile_error!("not an operation")),
         }

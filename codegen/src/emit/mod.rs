@@ -5,12 +5,14 @@
 //! [`crate::write::expand_file`] turns into `// ⁰T_2: rotation` lines.
 
 mod body;
+mod ik;
 
 use denavit_runtime::DhTable;
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::quote;
 
 pub use body::Section;
+pub use ik::ik_impl;
 use body::{convert, Body};
 
 use crate::dynamics::DynamicsModel;

@@ -55,7 +55,7 @@ impl Dag {
                 Node::Sin(a) | Node::Cos(a) => {
                     angles.insert(a);
                 }
-                Node::Const(_) | Node::Var(_) | Node::Max0(_) => {}
+                Node::Const(_) | Node::Var(_) | Node::Max0(_) | Node::Select(..) => {}
             }
         }
         c.sin_cos = angles.len();

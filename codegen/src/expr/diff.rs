@@ -55,7 +55,7 @@ impl Dag {
                 let ns = self.neg(s);
                 self.mul(ns, da)
             }
-            Node::Atan2(y, x, _) => {
+            Node::Atan2(y, x, ..) => {
                 // ∂ atan2(y, x) = (x ∂y − y ∂x) / (x² + y²).
                 let (dy, dx) = (self.diff(y, v), self.diff(x, v));
                 let (a, b) = (self.mul(x, dy), self.mul(y, dx));
@@ -65,6 +65,10 @@ impl Dag {
                 self.div(num, den)
             }
             Node::Max0(a) => self.diff(a, v),
+            Node::Select(c, a, b) => {
+                let (da, db) = (self.diff(a, v), self.diff(b, v));
+                self.select(c, da, db)
+            }
         };
         self.derivatives.insert((id, v), d);
         d

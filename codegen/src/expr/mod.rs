@@ -91,11 +91,13 @@ pub enum Node {
     Sin(Id),
     /// cos of an angle.
     Cos(Id),
-    /// atan2(y, x) of (y, x, tol), taken as 0 when |y| ≤ tol and |x| ≤ tol (a free
-    /// angle).
-    Atan2(Id, Id, Id),
+    /// atan2(y, x) of (y, x, a, b), taken as 0 when a ≤ 0 or b ≤ 0 (a free angle:
+    /// a vector of subproblem 1 on the axis).
+    Atan2(Id, Id, Id, Id),
     /// max(a, 0): a square root's argument that rounding pushed below 0.
     Max0(Id),
+    /// `a` if c > 0, else `b`, of (c, a, b): the degenerate case of a subproblem.
+    Select(Id, Id, Id),
 }
 
 /// Within this distance a constant is snapped to 0 or ±1, an angle to a multiple of π/2
@@ -135,11 +137,11 @@ fn quadrant(x: f64) -> (usize, f64) {
     (k.rem_euclid(4.0) as usize, rest)
 }
 
-/// atan2(y, x), 0 when |y| ≤ tol and |x| ≤ tol: the runtime's
-/// `closed_form::atan2_or_zero`, which the emitted code calls.
+/// atan2(y, x), 0 when a ≤ 0 or b ≤ 0: the runtime's `closed_form::atan2_or_zero`,
+/// which the emitted code calls.
 #[must_use]
-pub fn atan2_or_zero(y: f64, x: f64, tol: f64) -> f64 {
-    denavit_runtime::closed_form::atan2_or_zero(y, x, tol)
+pub fn atan2_or_zero(y: f64, x: f64, a: f64, b: f64) -> f64 {
+    denavit_runtime::closed_form::atan2_or_zero(y, x, a, b)
 }
 
 /// The expression DAG.
@@ -423,15 +425,30 @@ impl Dag {
         }
     }
 
-    /// atan2(y, x), 0 when |y| ≤ tol and |x| ≤ tol (the free angle of a degenerate
-    /// pose).
-    pub fn atan2(&mut self, y: Id, x: Id, tol: Id) -> Id {
-        match (self.as_const(y), self.as_const(x), self.as_const(tol)) {
-            (Some(a), Some(b), Some(t)) => {
+    /// atan2(y, x), 0 when a ≤ 0 or b ≤ 0 (the free angle of a degenerate pose).
+    pub fn atan2(&mut self, y: Id, x: Id, a: Id, b: Id) -> Id {
+        match [y, x, a, b].map(|i| self.as_const(i)) {
+            [Some(y), Some(x), Some(a), Some(b)] => {
                 self.rule("fold-atan2");
-                self.constant(atan2_or_zero(a, b, t))
+                self.constant(atan2_or_zero(y, x, a, b))
             }
-            _ => self.intern(Node::Atan2(y, x, tol)),
+            _ => self.intern(Node::Atan2(y, x, a, b)),
+        }
+    }
+
+    /// `a` if c > 0, else `b`.
+    pub fn select(&mut self, c: Id, a: Id, b: Id) -> Id {
+        match self.as_const(c) {
+            Some(x) => {
+                self.rule("fold-select");
+                if x > 0.0 {
+                    a
+                } else {
+                    b
+                }
+            }
+            None if a == b => a,
+            None => self.intern(Node::Select(c, a, b)),
         }
     }
 
@@ -506,8 +523,15 @@ impl Dag {
                 Node::Sqrt(a) => x(a).sqrt(),
                 Node::Sin(a) => x(a).sin(),
                 Node::Cos(a) => x(a).cos(),
-                Node::Atan2(y, b, t) => atan2_or_zero(x(y), x(b), x(t)),
+                Node::Atan2(y, b, p, q) => atan2_or_zero(x(y), x(b), x(p), x(q)),
                 Node::Max0(a) => x(a).max(0.0),
+                Node::Select(c, a, b) => {
+                    if x(c) > 0.0 {
+                        x(a)
+                    } else {
+                        x(b)
+                    }
+                }
             };
             v.push(value);
         }
@@ -525,7 +549,8 @@ impl Dag {
         match self.node(id) {
             Node::Const(_) | Node::Var(_) => vec![],
             Node::Neg(a) | Node::Sqrt(a) | Node::Sin(a) | Node::Cos(a) | Node::Max0(a) => vec![a],
-            Node::Atan2(y, x, t) => vec![y, x, t],
+            Node::Atan2(y, x, a, b) => vec![y, x, a, b],
+            Node::Select(c, a, b) => vec![c, a, b],
             Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => vec![a, b],
         }
     }

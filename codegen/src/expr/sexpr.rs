@@ -129,8 +129,9 @@ impl Dag {
             Node::Sqrt(a) => call("sqrt", &[a], out),
             Node::Sin(a) => call("sin", &[a], out),
             Node::Cos(a) => call("cos", &[a], out),
-            Node::Atan2(y, x, t) => call("atan2", &[y, x, t], out),
+            Node::Atan2(y, x, a, b) => call("atan2", &[y, x, a, b], out),
             Node::Max0(a) => call("max0", &[a], out),
+            Node::Select(c, a, b) => call("select", &[c, a, b], out),
         }
     }
 

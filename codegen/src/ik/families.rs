@@ -68,8 +68,7 @@ pub(crate) fn planar(sym: &mut Sym<'_>, axes: &Axes, h: &[f64; 3], revolute: &[u
     };
     let (r0x, xv) = (sym.vec(r0x), sym.vec(x));
     let rx = sym.mat_vec(&r_t, &xv);
-    let rot_tol = sym.tol(1.0);
-    let phi = sym.sp1(h, &r0x, &rx, rot_tol);
+    let phi = sym.sp1(h, &r0x, &rx);
     let (mut point0, mut point) = (sym.vec(axes.home_p), p_t);
     if let Some(l) = last {
         point0 = sym.vec(axes.c[l]);
@@ -98,13 +97,12 @@ pub(crate) fn planar(sym: &mut Sym<'_>, axes: &Axes, h: &[f64; 3], revolute: &[u
     let arm = sym.normal_part(&hv, &rel0);
     let base = sym.vec(sub3(&axes.c[i1], &axes.c[i2]));
     let base = sym.normal_part(&hv, &base);
-    let pos_tol = sym.tol(axes.scale * axes.scale);
     let mut out = Vec::new();
     for root in sym.sp3(&axes.h[i2], &arm, &base, reach2) {
         let q2 = root.angle;
         let moved = sym.turn_point(&axes.h[i2], &q2, &point0, &c2);
         let from = sym.sub(&moved, &c1);
-        let q1 = sym.sp1(&axes.h[i1], &from, &to_point, pos_tol);
+        let q1 = sym.sp1(&axes.h[i1], &from, &to_point);
         let mut q = vec![sym.k(0.0); axes.h.len()];
         q[i1] = q1.theta;
         q[i2] = q2.theta;
@@ -129,22 +127,19 @@ pub(crate) fn planar(sym: &mut Sym<'_>, axes: &Axes, h: &[f64; 3], revolute: &[u
 fn wrist(sym: &mut Sym<'_>, axes: &Axes, r_r: &M3) -> Vec<(Root, Angle, Id)> {
     let h = &axes.h;
     let h6 = sym.vec(h[5]);
-    let h4 = sym.vec(h[3]);
     let t6 = sym.mat_vec(r_r, &h6);
-    let d = sym.dot(&h4, &t6);
     let v = normal_to_axis(&h[5], &h[4]);
     let vv = sym.vec(v);
     let rv = sym.mat_vec(r_r, &vv);
-    let tol = sym.tol(1.0);
     let mut out = Vec::new();
-    for root in sym.sp4(&h[4], &h6, &h4, d) {
+    for root in sym.turns_to_angle(&h[3], &h[4], &h[5], &t6) {
         let r5 = sym.rotation(&h[4], &root.angle);
         let r5h6 = sym.mat_vec(&r5, &h6);
-        let q4 = sym.sp1(&h[3], &r5h6, &t6, tol);
+        let q4 = sym.sp1(&h[3], &r5h6, &t6);
         let r4 = sym.rotation(&h[3], &q4);
         let r45 = sym.mat_mul(&r4, &r5);
         let back = sym.tr_vec(&r45, &rv);
-        let q6 = sym.sp1(&h[5], &vv, &back, tol);
+        let q6 = sym.sp1(&h[5], &vv, &back);
         out.push((root, q4, q6.theta));
     }
     out
@@ -217,7 +212,7 @@ pub(crate) fn spherical_wrist(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], shou
                 for r3 in sym.sp3(&h[2], &p, &q, delta2) {
                     let w3 = sym.turn_point(&h[2], &r3.angle, &wv, &c3);
                     let from2 = sym.sub(&w3, &c2);
-                    let q2 = sym.sp1(&h[1], &from2, &to_p1, pos_tol);
+                    let q2 = sym.sp1(&h[1], &from2, &to_p1);
                     arm.push(([r1.angle, q2, r3.angle], [r1.valid.clone(), r3.valid].concat()));
                 }
             }
@@ -277,25 +272,23 @@ pub(crate) fn three_parallel(sym: &mut Sym<'_>, axes: &Axes, p56: &[f64; 3]) -> 
     let x = normal_to(&axis);
     let xv = sym.vec(x);
     let h6 = sym.vec(h[5]);
-    let (rot_tol, pos_tol) = (sym.tol(1.0), sym.tol(axes.scale * axes.scale));
     let mut out = Vec::new();
     for r1 in sym.sp4(&h[0], &av, &from1, d1) {
         let q1 = r1.angle;
         let rot1 = sym.rotation(&h[0], &q1);
         let r1e = sym.mat_mul(&super::sym::transpose(&rot1), &r_e);
         let u = sym.mat_vec(&r1e, &h6);
-        let d5 = sym.dot(&av, &u);
-        for r5 in sym.sp4(&h[4], &h6, &av, d5) {
+        for r5 in sym.turns_to_angle(&axis, &h[4], &h[5], &u) {
             let q5 = r5.angle;
             let rot5 = sym.rotation(&h[4], &q5);
             let a1 = sym.tr_vec(&r1e, &av);
             let a5 = sym.tr_vec(&rot5, &av);
-            let q6 = sym.sp1(&h[5], &a1, &a5, rot_tol);
+            let q6 = sym.sp1(&h[5], &a1, &a5);
             let rot6 = sym.rotation(&h[5], &q6);
             let r56 = sym.mat_mul(&rot5, &rot6);
             let m = sym.mat_mul(&r1e, &super::sym::transpose(&r56));
             let mx = sym.mat_vec(&m, &xv);
-            let theta = sym.sp1(&axis, &xv, &mx, rot_tol);
+            let theta = sym.sp1(&axis, &xv, &mx);
             // F c_4 = Δ_1⁻¹ E (Δ_5 Δ_6)⁻¹ c_4.
             let d5_inv = sym.unturn_point(&h[4], &q5, &cv[3], &cv[4]);
             let d56_inv = sym.unturn_point(&h[5], &q6, &d5_inv, &cv[5]);
@@ -311,7 +304,7 @@ pub(crate) fn three_parallel(sym: &mut Sym<'_>, axes: &Axes, p56: &[f64; 3]) -> 
                 let q3 = r3.angle;
                 let moved = sym.turn_point(&h[2], &q3, &cv[3], &cv[2]);
                 let from2 = sym.sub(&moved, &cv[1]);
-                let q2 = sym.sp1(&h[1], &from2, &to_f, pos_tol);
+                let q2 = sym.sp1(&h[1], &from2, &to_f);
                 let (s2, s3, s4) = (sign(&axis, &h[1]), sign(&axis, &h[2]), sign(&axis, &h[3]));
                 let (k2, k3, k4) = (sym.k(s2), sym.k(s3), sym.k(s4));
                 let (a, b) = (sym.dag.mul(k2, q2.theta), sym.dag.mul(k3, q3.theta));

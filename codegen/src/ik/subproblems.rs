@@ -22,17 +22,34 @@ impl Sym<'_> {
         self.dag.mul(eps, k)
     }
 
-    /// Subproblem 1: θ = atan2(k · (p × q), p · q − (k·p)(k·q)), the angle that turns p
-    /// about the unit axis k onto q; 0 when both are within `tol` of 0 (p or q on the
-    /// axis: every θ fits).
-    pub(crate) fn sp1(&mut self, k: &[f64; 3], p: &V3, q: &V3, tol: Id) -> Angle {
+    /// |n|² − (1000 ε)² |v|² for the part n of v normal to an axis: ≤ 0 when v is on
+    /// the axis within the solver's tolerance.
+    fn off_part(&mut self, n: &V3, v: &V3) -> Id {
+        let (nn, vv) = (self.dot(n, n), self.dot(v, v));
+        let eps = self.dag.var(Var::Eps);
+        let e2 = self.dag.mul(eps, eps);
+        let floor = self.dag.mul(e2, vv);
+        self.dag.sub(nn, floor)
+    }
+
+    /// [`Sym::off_part`] of v about the unit axis k.
+    fn off_axis(&mut self, k: &V3, v: &V3) -> Id {
+        let n = self.normal_part(k, v);
+        self.off_part(&n, v)
+    }
+
+    /// Subproblem 1: θ = atan2(k · (p⊥ × q⊥), p⊥ · q⊥), the angle that turns p about the
+    /// unit axis k onto q; 0 when |p⊥| ≤ 1000 ε |p| or |q⊥| ≤ 1000 ε |q| (a vector on the
+    /// axis: every θ fits). The normal parts first, so that vectors near the axis keep
+    /// their digits.
+    pub(crate) fn sp1(&mut self, k: &[f64; 3], p: &V3, q: &V3) -> Angle {
         let kv = self.vec(*k);
-        let pq = self.cross(p, q);
-        let y = self.dot(&kv, &pq);
-        let (kp, kq, pdq) = (self.dot(&kv, p), self.dot(&kv, q), self.dot(p, q));
-        let along = self.dag.mul(kp, kq);
-        let x = self.dag.sub(pdq, along);
-        let theta = self.dag.atan2(y, x, tol);
+        let (pp, qp) = (self.normal_part(&kv, p), self.normal_part(&kv, q));
+        let cross = self.cross(&pp, &qp);
+        let y = self.dot(&kv, &cross);
+        let x = self.dot(&pp, &qp);
+        let [a, b] = [(&pp, p), (&qp, q)].map(|(n, v)| self.off_part(n, v));
+        let theta = self.dag.atan2(y, x, a, b);
         self.angle(theta)
     }
 
@@ -50,7 +67,7 @@ impl Sym<'_> {
         let clamped = self.dag.max0(x);
         let sq = self.dag.sqrt(clamped);
         let (ad, bd, asq, bsq) = (self.dag.mul(a, d), self.dag.mul(b, d), self.dag.mul(a, sq), self.dag.mul(b, sq));
-        let zero = self.k(0.0);
+        let one = self.k(1.0);
         let constant = self.dag.as_const(rho2).filter(|&r| r > 0.0);
         [1.0, -1.0].map(|sign| {
             let (cn, sn) = if sign > 0.0 {
@@ -58,7 +75,7 @@ impl Sym<'_> {
             } else {
                 (self.dag.add(ad, bsq), self.dag.sub(bd, asq))
             };
-            let theta = self.dag.atan2(sn, cn, zero);
+            let theta = self.dag.atan2(sn, cn, one, one);
             let angle = match constant {
                 Some(r) => {
                     let inv = self.k(1.0 / r);
@@ -132,13 +149,59 @@ impl Sym<'_> {
         };
         let n = [k1[1] * k2[2] - k1[2] * k2[1], k1[2] * k2[0] - k1[0] * k2[2], k1[0] * k2[1] - k1[1] * k2[0]];
         let nn = self.vec(n.map(|x| x / n2.sqrt()));
+        let q_off = self.off_axis(&v1, q);
+        let p_off = self.off_axis(&v2, p);
         [1.0, -1.0].map(|sign| {
             let g = if sign > 0.0 { gamma } else { self.dag.neg(gamma) };
             let off = self.scale(&nn, g);
-            let c = self.add(&base, &off);
-            let t2 = self.sp1(k2, p, &c, tol);
-            let t1 = self.sp1(k1, &c, q, tol);
+            let general = self.add(&base, &off);
+            // q on axis 1 (p on axis 2): that circle is a point, c = q (c = p) exactly,
+            // without the square root's loss of digits at this double root.
+            let c = [0, 1, 2].map(|i| {
+                let on2 = self.dag.select(p_off, general[i], p[i]);
+                self.dag.select(q_off, on2, q[i])
+            });
+            let t2 = self.sp1(k2, p, &c);
+            let t1 = self.sp1(k1, &c, q);
             (Root { angle: t1, valid: vec![valid] }, t2)
+        })
+    }
+}
+
+/// ∠(a, b) of two unit vectors by the chords: 2 atan2(|a − b|, |a + b|), exact where
+/// a ≈ ±b (where the cosine a · b loses half the digits).
+fn chord_angle(sym: &mut Sym<'_>, a: &V3, b: &V3) -> Id {
+    let (d, s) = (sym.sub(a, b), sym.add(a, b));
+    let (dd, ss) = (sym.dot(&d, &d), sym.dot(&s, &s));
+    let (dl, sl) = (sym.dag.sqrt(dd), sym.dag.sqrt(ss));
+    let one = sym.k(1.0);
+    let half = sym.dag.atan2(dl, sl, one, one);
+    let two = sym.k(2.0);
+    sym.dag.mul(two, half)
+}
+
+impl Sym<'_> {
+    /// The θ with ∠(a, R(k, θ) p) = ∠(a, u) (constant unit a, k, p; unit u): the angles
+    /// for which a rotation about a can take R(k, θ) p onto u (the wrist's middle joint),
+    /// as the runtime's `turns_to_angle`. Where the circle of p about k passes through
+    /// both a and −a (every common wrist: k ⊥ a, k ⊥ p), θ = θ_a ± ∠(a, u) with θ_a the
+    /// turn of p onto a, exact at the wrist singularity u = ±a ([`chord_angle`]); else
+    /// the cosine form ([`Sym::sp4`]).
+    pub(crate) fn turns_to_angle(&mut self, a: &[f64; 3], k: &[f64; 3], p: &[f64; 3], u: &V3) -> [Root; 2] {
+        let dot = |x: &[f64; 3], y: &[f64; 3]| x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+        let on_circle = dot(k, p).abs() <= 1e-12 && dot(k, a).abs() <= 1e-12;
+        let (av, pv) = (self.vec(*a), self.vec(*p));
+        if !on_circle {
+            let d = self.dot(&av, u);
+            return self.sp4(k, &pv, &av, d);
+        }
+        // θ_a = atan2(k · (p × a), p · a) (a and p normal to k).
+        let cross = [p[1] * a[2] - p[2] * a[1], p[2] * a[0] - p[0] * a[2], p[0] * a[1] - p[1] * a[0]];
+        let theta_a = self.k(dot(k, &cross).atan2(dot(p, a)));
+        let delta = chord_angle(self, &av, u);
+        [1.0, -1.0].map(|sign| {
+            let theta = if sign > 0.0 { self.dag.add(theta_a, delta) } else { self.dag.sub(theta_a, delta) };
+            Root { angle: self.angle(theta), valid: Vec::new() }
         })
     }
 }

@@ -1,6 +1,6 @@
 //! What every candidate of a closed-form solver passes before it is a solution, the
 //! same for the runtime twin ([`DhChain::ik_all`](crate::DhChain::ik_all)) and the
-//! generated solver: K(q) reproduces the target's task (after at most 3 damped
+//! generated solver: K(q) reproduces the target's task (after at most 4 damped
 //! Gauss–Newton steps for a candidate whose square root lost digits), the joints fit
 //! their limits (after trying q ± 2π), and it is not a duplicate.
 
@@ -11,12 +11,12 @@ use crate::kinematics::Kinematics;
 use crate::table::JointKind;
 use crate::task::pose_error;
 
-/// atan2(y, x), or 0 when |y| ≤ `tol` and |x| ≤ `tol`: the angle of a point that is
-/// (within rounding) on the axis, where every angle fits and 0 is taken.
+/// atan2(y, x), or 0 when `a` ≤ 0 or `b` ≤ 0: the angle of subproblem 1 when one of
+/// its vectors is (within rounding) on the axis, where every angle fits and 0 is taken.
 #[inline]
 #[must_use]
-pub fn atan2_or_zero<T: RealField + Copy>(y: T, x: T, tol: T) -> T {
-    if y.abs() <= tol && x.abs() <= tol {
+pub fn atan2_or_zero<T: RealField + Copy>(y: T, x: T, a: T, b: T) -> T {
+    if a <= T::zero() || b <= T::zero() {
         T::zero()
     } else {
         y.atan2(x)
@@ -53,7 +53,8 @@ impl<T: RealField + Copy> Acceptance<T> {
     }
 
     /// Adds candidate `q` of `robot` to `out` if it reproduces `target`'s task within
-    /// 1e4 ε (position relative to the arm's size), polished if needed, and fits the
+    /// min(1e4 ε, 1e-5) (position relative to the arm's size: 2.2e-12 in f64, 1e-5 in
+    /// f32), polished if needed, and fits the
     /// limits; whether it was added.
     pub fn push<K: Kinematics<T, N>, const N: usize>(
         &self,
@@ -80,9 +81,9 @@ impl<T: RealField + Copy> Acceptance<T> {
         self.s * pose_error(target, k)
     }
 
-    /// `q` polished by up to 3 damped Gauss–Newton steps on the task while it misses by
+    /// `q` polished by up to 4 damped Gauss–Newton steps on the task while it misses by
     /// more than 100 ε, if it misses by less than 100 √ε; kept if it then reproduces the
-    /// target within 1e4 ε, else `None` (and for non-finite q).
+    /// target within min(1e4 ε, 1e-5), else `None` (and for non-finite q).
     fn polish<K: Kinematics<T, N>, const N: usize>(&self, robot: &K, target: &Matrix4<T>, mut q: SVector<T, N>) -> Option<SVector<T, N>> {
         if !q.iter().all(|x| x.is_finite()) {
             return None;
@@ -98,9 +99,9 @@ impl<T: RealField + Copy> Acceptance<T> {
             v <= tol && w <= tol
         };
         let (tight, loose, accept) =
-            (eps * nalgebra::convert(100.0), eps.sqrt() * nalgebra::convert(100.0), eps * nalgebra::convert(1e4));
+            (eps * nalgebra::convert(100.0), eps.sqrt() * nalgebra::convert(100.0), (eps * nalgebra::convert(1e4)).min(nalgebra::convert(1e-5)));
         let mut e = self.task_error(target, &k);
-        for _ in 0..3 {
+        for _ in 0..4 {
             if within(&e, tight) {
                 return Some(q);
             }
@@ -108,8 +109,12 @@ impl<T: RealField + Copy> Acceptance<T> {
             if !within(&e, loose) {
                 return None;
             }
+            // Levenberg–Marquardt damping λ² = 100 ε (1 + tr JᵀJ): small beside the
+            // weak singular value of an elbow near its double root, even in f32.
             let j = self.s * robot.jacobian(&q);
-            let a = j.tr_mul(&j) + SMatrix::<T, N, N>::identity() * eps.sqrt();
+            let jtj = j.tr_mul(&j);
+            let lambda2 = eps * nalgebra::convert(100.0) * (T::one() + jtj.trace());
+            let a = jtj + SMatrix::<T, N, N>::identity() * lambda2;
             q += a.try_inverse()? * j.tr_mul(&e);
             if !q.iter().all(|x| x.is_finite()) {
                 return None;

@@ -18,15 +18,16 @@
 //! subproblems ([`subproblems`]): the geometric method for parallel axes, kinematic
 //! decoupling for the spherical wrist, IK-Geo's decomposition for three parallel axes.
 //! Every candidate is then checked with K(q): one that misses the target by more than
-//! 1e4 ε (relative to the arm's size) is polished by up to 3 damped Gauss–Newton steps
+//! 100 ε (relative to the arm's size) is polished by up to 4 damped Gauss–Newton steps
 //! (near double roots and near the wrist singularity, where the square root loses half
 //! the digits) and dropped if it still misses; so every returned solution reproduces the
-//! target's task to 1e4 ε. Revolute angles are wrapped into (−π, π]; with limits, q, then
+//! target's task to min(1e4 ε, 1e-5) (2.2e-12 in f64, 1e-5 in f32). Revolute angles are wrapped into (−π, π]; with limits, q, then
 //! q + 2π, then q − 2π is taken, the first within the limits, else the solution is
 //! dropped. Solutions closer than 10 √ε (2π-aware, per joint) are merged.
 //!
-//! Not (yet) here: 7-DoF arms with a fixed joint, general 6R arms (no wrist point, no
-//! three parallel axes), and the generated solver.
+//! The `#[robot]` macro generates the same solver as straight-line code for a table in
+//! a family (`ClosedFormIk`), and is checked against this one. Not (yet) here: 7-DoF
+//! arms with a fixed joint, general 6R arms (no wrist point, no three parallel axes).
 
 mod accept;
 mod family;
@@ -173,8 +174,10 @@ pub trait ClosedFormIk<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
     }
 }
 
-/// Whether `t` is a finite rigid transform within √ε.
-fn is_rigid<T: RealField + Copy>(t: &Matrix4<T>) -> bool {
+/// Whether `t` is a finite rigid transform within √ε: rotation block orthonormal with
+/// determinant 1, last row 0 0 0 1.
+#[must_use]
+pub fn is_rigid<T: RealField + Copy>(t: &Matrix4<T>) -> bool {
     if !t.iter().all(|x| x.is_finite()) {
         return false;
     }
@@ -228,7 +231,7 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
 
     /// Every solution q of K(q) = `target` in closed form (see [`closed_form`](self)):
     /// within the joint limits, duplicates merged, each reproducing the target's task to
-    /// 1e4 ε relative to the arm's size; empty when unreachable. Degenerate poses give
+    /// min(1e4 ε, 1e-5) relative to the arm's size; empty when unreachable. Degenerate poses give
     /// finite solutions: at the wrist singularity q_4 = 0, with the wrist centre on
     /// axis 1 q_1 = 0, a stretched elbow once.
     ///

@@ -1,0 +1,184 @@
+//! The `#[robot]`-generated closed-form IK (`ClosedFormIk::ik_all`) of every robot in
+//! `robots/` that is in a family, against its runtime twin `DhChain::ik_all`: at
+//! `DENAVIT_IK_SAMPLES` (default 10 000) random q within the limits per robot, q (mod 2π)
+//! is among the generated solutions to 1e-9, the generated set is the runtime's one for
+//! one (1e-9), and every solution reproduces K(q) on the robot's task to 1e-10; in f32
+//! every solution reproduces it to 1e-4. Degenerate poses: the wrist singularity
+//! (q5 = 0 and 1e-9), the stretched elbow, the wrist centre on axis 1, just out of reach.
+
+mod common;
+
+use common::{chain, config};
+use denavit::closed_form::{wrap_angle, ClosedFormIk, IkSolutions};
+use denavit::nalgebra::{Matrix4, SVector, Vector3};
+use denavit::task::pose_error;
+use denavit::{DhChain, JointKind, Kinematics, SplitMix64, Task};
+
+generated_robots!();
+
+fn samples() -> usize {
+    std::env::var("DENAVIT_IK_SAMPLES").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000)
+}
+
+/// The task a robot solves: the SCARA x, y, z and yaw; planar arms their plane.
+fn task(name: &str) -> Task {
+    match name {
+        "scara" => Task::position() | Task::RZ,
+        "planar2r" => Task::X | Task::Y,
+        "planar3r" => Task::X | Task::Y | Task::RZ,
+        _ => Task::full(),
+    }
+}
+
+/// The largest of the position (m) and rotation (rad) error of `q` on `task`.
+fn residual<const N: usize>(arm: &DhChain<f64, N>, target: &Matrix4<f64>, q: &SVector<f64, N>, task: Task) -> f64 {
+    let e = task.select(&pose_error(target, &arm.fk(q)));
+    e.fixed_rows::<3>(0).norm().max(e.fixed_rows::<3>(3).norm())
+}
+
+/// The generated and the runtime set are the same within `tol`, and finite.
+fn assert_same<const N: usize>(what: &str, got: &IkSolutions<f64, N>, want: &IkSolutions<f64, N>, tol: f64) {
+    assert_eq!(got.len(), want.len(), "{what}: generated {:?}, runtime {:?}", &got[..], &want[..]);
+    for w in want {
+        assert!(got.iter().any(|g| got.distance(g, w) <= tol), "{what}: runtime's {w:?} not in {:?}", &got[..]);
+    }
+    assert!(got.iter().flatten().all(|x| x.is_finite()));
+}
+
+fn completeness<const N: usize, R>(name: &str, robot: &R)
+where
+    R: ClosedFormIk<f64, N> + ClosedFormIk<f32, N>,
+{
+    let arm = chain::<N>(name);
+    let task = task(name);
+    let mut rng = SplitMix64::new(0x1c_2026);
+    let (mut solutions, mut worst) = (0, 0.0_f64);
+    for _ in 0..samples() {
+        let q = config(&mut rng, &arm);
+        let target = arm.fk(&q);
+        let got = ClosedFormIk::<f64, N>::ik_all(robot, &target);
+        assert!(got.iter().any(|s| got.distance(s, &q) <= 1e-9), "{name}: q = {q:?} not in {:?}", &got[..]);
+        assert_same(name, &got, &arm.ik_all(&target).unwrap(), 1e-9);
+        for s in &got {
+            let e = residual(&arm, &target, s, task);
+            worst = worst.max(e);
+            assert!(e <= 1e-10, "{name}: {s:?} misses K(q) by {e:e}");
+        }
+        solutions += got.len();
+        let target32: Matrix4<f32> = target.cast();
+        for s in &ClosedFormIk::<f32, N>::ik_all(robot, &target32) {
+            let e = residual(&arm, &target, &s.cast::<f64>(), task);
+            assert!(e <= 1e-4, "{name} f32: {s:?} misses K(q) by {e:e}");
+        }
+    }
+    println!("{name}: {:.2} solutions per pose, worst residual {worst:.1e}", solutions as f64 / samples() as f64);
+}
+
+#[test]
+fn every_family_finds_q_and_equals_the_runtime() {
+    completeness::<2, _>("planar2r", &Planar2r);
+    completeness::<3, _>("planar3r", &Planar3r);
+    completeness::<4, _>("scara", &Scara);
+    completeness::<6, _>("puma560", &Puma560);
+    completeness::<6, _>("stanford", &Stanford);
+    completeness::<6, _>("ur5", &Ur5);
+}
+
+/// The generated set at `q`, equal to the runtime's within `tol`, every solution
+/// reproducing K(q) to 1e-10.
+fn both<const N: usize, R: ClosedFormIk<f64, N>>(robot: &R, arm: &DhChain<f64, N>, q: [f64; N], tol: f64) -> IkSolutions<f64, N> {
+    let target = arm.fk(&SVector::from(q));
+    let got = robot.ik_all(&target);
+    assert_same("degenerate pose", &got, &arm.ik_all(&target).unwrap(), tol);
+    for s in &got {
+        assert!(residual(arm, &target, s, Task::full()) <= 1e-10, "{s:?}");
+    }
+    got
+}
+
+#[test]
+fn wrist_singularity_takes_q4_zero() {
+    let arm = chain::<6>("puma560");
+    let q = [0.3, 0.5, -0.8, 0.7, 0.0, 0.4];
+    let got = both(&Puma560, &arm, q, 1e-9);
+    let s = got.iter().find(|s| (s[0] - 0.3).abs() < 1e-9 && (s[2] + 0.8).abs() < 1e-9).unwrap();
+    assert!(s[3] == 0.0 && s[4].abs() < 1e-9 && wrap_angle(s[5] - 1.1).abs() < 1e-9, "{s:?}");
+    // q4 and q6 alone are determined to ε / sin q5 ≈ 2e-7 there: compared to 1e-6.
+    let near = both(&Puma560, &arm, [0.3, 0.5, -0.8, 0.7, 1e-9, 0.4], 1e-6);
+    let s = near.iter().find(|s| (s[0] - 0.3).abs() < 1e-9 && (s[2] + 0.8).abs() < 1e-9).unwrap();
+    assert!(wrap_angle(s[3] + s[5] - 1.1).abs() < 1e-6, "{s:?}");
+    let ur5 = chain::<6>("ur5");
+    both(&Ur5, &ur5, [0.3, -0.9, 1.2, 0.4, 0.0, 0.5], 1e-9);
+    both(&Ur5, &ur5, [0.3, -0.9, 1.2, 0.4, 1e-9, 0.5], 1e-6);
+}
+
+#[test]
+fn stretched_elbow_once_and_just_out_of_reach() {
+    let arm = chain::<2>("planar2r");
+    let got = both(&Planar2r, &arm, [0.4, 0.0], 1e-7);
+    assert_eq!(got.len(), 1);
+    let far = Matrix4::new_translation(&Vector3::new(1.8 + 1e-6, 0.0, 0.0));
+    assert!(Planar2r.ik_all(&far).is_empty());
+    // The PUMA with its elbow stretched: the shoulder–wrist distance is largest there.
+    let puma = chain::<6>("puma560");
+    let reach = |q3: f64| {
+        let f = puma.frames(&SVector::from([0.0, 0.4, q3, 0.0, 0.0, 0.0]));
+        (f[3].fixed_view::<3, 1>(0, 3) - f[0].fixed_view::<3, 1>(0, 3)).norm()
+    };
+    let q3 = (0..=36_000).map(|k| -3.0 + 6.0 * f64::from(k) / 36_000.0).fold(0.0, |b: f64, x| if reach(x) > reach(b) { x } else { b });
+    // At the double root q3 is determined to √ε ≈ 1e-8.
+    let got = both(&Puma560, &puma, [0.2, 0.4, q3, 0.5, 0.6, 0.7], 1e-7);
+    assert!(!got.is_empty() && got.len() <= 8);
+    let q = SVector::from([0.2, 0.4, q3, 0.5, 0.6, 0.7]);
+    let target = puma.fk(&q);
+    let frames = puma.frames(&q);
+    let out = (frames[3].fixed_view::<3, 1>(0, 3) - frames[0].fixed_view::<3, 1>(0, 3)).normalize() * 1e-5;
+    let mut far = target;
+    far.fixed_view_mut::<3, 1>(0, 3).copy_from(&(target.fixed_view::<3, 1>(0, 3) + out));
+    assert!(Puma560.ik_all(&far).is_empty() && puma.ik_all(&far).unwrap().is_empty());
+}
+
+/// An elbow arm without shoulder offset, so the wrist centre can be on axis 1.
+#[denavit::robot(
+    revolute(q1, 0.5m, 0, 90deg),
+    revolute(q2, 0, 0.4m, 0),
+    revolute(q3, 0, 0, 90deg),
+    revolute(q4, 0.4m, 0, -90deg),
+    revolute(q5, 0, 0, 90deg),
+    revolute(q6, 0.1m, 0, 0),
+)]
+struct Elbow;
+
+#[test]
+fn wrist_centre_on_axis_1_takes_q1_zero() {
+    let arm = Elbow::chain();
+    // At q1 = 0 the arm moves in the x–z plane: bisect q3 for x(o_4) = 0.
+    let x = |q3: f64| arm.frames(&SVector::from([0.0, 0.3, q3, 0.0, 0.0, 0.0]))[3][(0, 3)];
+    let (mut lo, mut hi) = (-2.5, -2.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if x(mid).signum() == x(lo).signum() {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let got = both(&Elbow, &arm, [0.7, 0.3, lo, 0.5, 0.6, 0.7], 1e-9);
+    assert!(!got.is_empty());
+    assert!(got.iter().all(|s| s[0].abs() < 1e-12), "{:?}", &got[..]);
+}
+
+#[test]
+fn invalid_targets_give_nothing_and_nearest_keeps_the_branch() {
+    let mut bad = Matrix4::<f64>::identity();
+    bad[(0, 0)] = 2.0;
+    assert!(Puma560.ik_all(&bad).is_empty());
+    assert!(Puma560.ik_all(&Matrix4::from_element(f64::NAN)).is_empty());
+    let arm = chain::<6>("puma560");
+    let q = SVector::from([0.3, 0.5, -0.8, 0.7, 0.6, 0.4]);
+    let near = Puma560.ik_nearest(&arm.fk(&q), &(q + SVector::repeat(0.05))).unwrap();
+    assert!((near - q).amax() < 1e-9);
+    let kinds = Puma560.ik_all(&arm.fk(&q));
+    assert!(kinds.iter().all(|s| s.iter().all(|x| x.abs() <= std::f64::consts::PI)));
+    let _ = JointKind::Revolute;
+}
