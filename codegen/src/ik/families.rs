@@ -17,15 +17,36 @@ fn target(sym: &mut Sym<'_>) -> (M3, V3) {
     (r, p)
 }
 
-/// E = T K(0)⁻¹ as (R_E, t_E): R_E = R_T R_0ᵀ, t_E = p_T − R_E p_0.
-fn pose_over_home(sym: &mut Sym<'_>, axes: &Axes) -> (M3, V3) {
-    let (r_t, p_t) = target(sym);
-    let r0t = axes.home_r.map(|row| row.map(|x| sym.k(x)));
-    let r0t = super::sym::transpose(&r0t);
-    let r_e = sym.mat_mul(&r_t, &r0t);
-    let p0 = sym.vec(axes.home_p);
-    let moved = sym.mat_vec(&r_e, &p0);
-    (r_e, sym.sub(&p_t, &moved))
+/// E = T K(0)⁻¹ = (R_E, t_E) with R_E = R_T R_0ᵀ, t_E = p_T − R_E p_0: R_E and the map
+/// x ↦ E x = p_T + R_E (x − p_0), so that a point at the tool (x = p_0) costs nothing.
+struct Pose {
+    r_e: M3,
+    p_t: V3,
+    p0: [f64; 3],
+}
+
+impl Pose {
+    fn new(sym: &mut Sym<'_>, axes: &Axes) -> Self {
+        let (r_t, p_t) = target(sym);
+        let r0t = axes.home_r.map(|row| row.map(|x| sym.k(x)));
+        let r0t = super::sym::transpose(&r0t);
+        Self { r_e: sym.mat_mul(&r_t, &r0t), p_t, p0: axes.home_p }
+    }
+
+    /// E x for a constant point x.
+    fn point(&self, sym: &mut Sym<'_>, x: &[f64; 3]) -> V3 {
+        let rel = sym.vec(sub3(x, &self.p0));
+        let turned = sym.mat_vec(&self.r_e, &rel);
+        sym.add(&self.p_t, &turned)
+    }
+
+    /// E x for a point x of nodes.
+    fn point_of(&self, sym: &mut Sym<'_>, x: &V3) -> V3 {
+        let p0 = sym.vec(self.p0);
+        let rel = sym.sub(x, &p0);
+        let turned = sym.mat_vec(&self.r_e, &rel);
+        sym.add(&self.p_t, &turned)
+    }
 }
 
 fn candidate(q: Vec<Id>, valid: Vec<Id>) -> Candidate {
@@ -160,10 +181,10 @@ fn normal_to_axis(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
 /// 6 joints with a spherical wrist: kinematic decoupling.
 pub(crate) fn spherical_wrist(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], shoulder: &Shoulder<f64>) -> Vec<Candidate> {
     let (h, c) = (&axes.h, &axes.c);
-    let (r_e, t_e) = pose_over_home(sym, axes);
+    let pose = Pose::new(sym, axes);
+    let r_e = pose.r_e;
     let wv = sym.vec(*w);
-    let ew = sym.mat_vec(&r_e, &wv);
-    let p_w = sym.add(&ew, &t_e);
+    let p_w = pose.point(sym, w);
     let pos_tol = sym.tol(axes.scale * axes.scale);
     // (q1, q2, q3) with their conditions.
     let mut arm: Vec<([Angle; 3], Vec<Id>)> = Vec::new();
@@ -261,10 +282,9 @@ fn prismatic_elbow(sym: &mut Sym<'_>, h: &[f64; 3], v: &[f64; 3], delta2: Id) ->
 pub(crate) fn three_parallel(sym: &mut Sym<'_>, axes: &Axes, p56: &[f64; 3]) -> Vec<Candidate> {
     let (h, c) = (&axes.h, &axes.c);
     let axis = h[1];
-    let (r_e, t_e) = pose_over_home(sym, axes);
-    let pv = sym.vec(*p56);
-    let ep = sym.mat_vec(&r_e, &pv);
-    let t = sym.add(&ep, &t_e);
+    let pose = Pose::new(sym, axes);
+    let r_e = pose.r_e;
+    let t = pose.point(sym, p56);
     let cv = c.iter().map(|ci| sym.vec(*ci)).collect::<Vec<_>>();
     let av = sym.vec(axis);
     let from1 = sym.sub(&t, &cv[0]);
@@ -292,10 +312,7 @@ pub(crate) fn three_parallel(sym: &mut Sym<'_>, axes: &Axes, p56: &[f64; 3]) -> 
             // F c_4 = Δ_1⁻¹ E (Δ_5 Δ_6)⁻¹ c_4.
             let d5_inv = sym.unturn_point(&h[4], &q5, &cv[3], &cv[4]);
             let d56_inv = sym.unturn_point(&h[5], &q6, &d5_inv, &cv[5]);
-            let e_c4 = {
-                let m = sym.mat_vec(&r_e, &d56_inv);
-                sym.add(&m, &t_e)
-            };
+            let e_c4 = pose.point_of(sym, &d56_inv);
             let f_c4 = sym.unturn_point(&h[0], &q1, &e_c4, &cv[0]);
             let to_f = sym.sub(&f_c4, &cv[1]);
             let delta2 = sym.dot(&to_f, &to_f);

@@ -49,8 +49,7 @@ impl Sym<'_> {
         let y = self.dot(&kv, &cross);
         let x = self.dot(&pp, &qp);
         let [a, b] = [(&pp, p), (&qp, q)].map(|(n, v)| self.off_part(n, v));
-        let theta = self.dag.atan2(y, x, a, b);
-        self.angle(theta)
+        self.angle_of(y, x, a, b)
     }
 
     /// The two roots θ = atan2(B, A) ± atan2(√(ρ² − d²), d) of A cos θ + B sin θ = d,

@@ -87,20 +87,18 @@ impl Sym<'_> {
         [0, 1, 2].map(|r| [0, 1, 2].map(|c| self.dot(&a[r], &bt[c])))
     }
 
-    /// R(k, θ) = c I + s [k]× + (1 − c) k kᵀ for a constant unit axis k (Rodrigues).
+    /// R(k, θ) = k kᵀ + c (I − k kᵀ) + s [k]× for a constant unit axis k (Rodrigues),
+    /// so an axis along z gives the entries 1, ±c, ±s and 0.
     pub(crate) fn rotation(&mut self, k: &[f64; 3], a: &Angle) -> M3 {
-        let one = self.k(1.0);
-        let vers = self.dag.sub(one, a.c);
         let skew = [[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]];
         [0, 1, 2].map(|r| {
             [0, 1, 2].map(|c| {
-                let diag = if r == c { a.c } else { self.k(0.0) };
-                let ks = self.k(skew[r][c]);
-                let sk = self.dag.mul(ks, a.s);
-                let kk = self.k(k[r] * k[c]);
-                let v = self.dag.mul(kk, vers);
-                let x = self.dag.add(diag, sk);
-                self.dag.add(x, v)
+                let kk = k[r] * k[c];
+                let delta = if r == c { 1.0 } else { 0.0 };
+                let (fixed, cos, sin) = (self.k(kk), self.k(delta - kk), self.k(skew[r][c]));
+                let (x, y) = (self.dag.mul(cos, a.c), self.dag.mul(sin, a.s));
+                let turn = self.dag.add(x, y);
+                self.dag.add(fixed, turn)
             })
         })
     }
@@ -124,6 +122,22 @@ impl Sym<'_> {
     /// The angle of `theta` with its cosine and sine as `sin_cos` nodes.
     pub(crate) fn angle(&mut self, theta: Id) -> Angle {
         Angle { theta, c: self.dag.cos(theta), s: self.dag.sin(theta) }
+    }
+
+    /// The angle θ = atan2(y, x) (0 when `a` ≤ 0 or `b` ≤ 0) with cos θ = x / r and
+    /// sin θ = y / r, r = √(x² + y²) (1 and 0 for the free angle): a square root and a
+    /// division instead of a `sin_cos`.
+    pub(crate) fn angle_of(&mut self, y: Id, x: Id, a: Id, b: Id) -> Angle {
+        let theta = self.dag.atan2(y, x, a, b);
+        let (xx, yy) = (self.dag.mul(x, x), self.dag.mul(y, y));
+        let r2 = self.dag.add(xx, yy);
+        let r = self.dag.sqrt(r2);
+        let one = self.k(1.0);
+        let inv = self.dag.div(one, r);
+        let (c, s) = (self.dag.mul(x, inv), self.dag.mul(y, inv));
+        let zero = self.k(0.0);
+        let (c, s) = (self.dag.select(b, c, one), self.dag.select(b, s, zero));
+        Angle { theta, c: self.dag.select(a, c, one), s: self.dag.select(a, s, zero) }
     }
 }
 
