@@ -172,8 +172,13 @@ impl<T: RealField + Copy, const N: usize> Kinematics<T, N> for DhChain<T, N> {
     }
 
     fn jacobian(&self, q: &SVector<T, N>) -> SMatrix<T, 6, N> {
+        self.fk_jacobian(q).1
+    }
+
+    /// K = ⁰T_N · tool and the columns of J from one pass of [`Kinematics::frames`].
+    fn fk_jacobian(&self, q: &SVector<T, N>) -> (Matrix4<T>, SMatrix<T, 6, N>) {
         let frames = self.frames(q);
-        let tool = frames.last().map_or(self.base, |f| f * self.tool);
+        let tool = frames.last().map_or(self.base, |f| *f) * self.tool;
         let p: Vector3<T> = tool.fixed_view::<3, 1>(0, 3).into_owned();
         let mut j = SMatrix::<T, 6, N>::zeros();
         for (i, joint) in self.joints.iter().enumerate() {
@@ -185,7 +190,7 @@ impl<T: RealField + Copy, const N: usize> Kinematics<T, N> for DhChain<T, N> {
             j.fixed_view_mut::<3, 1>(0, i).copy_from(&v);
             j.fixed_view_mut::<3, 1>(3, i).copy_from(&w);
         }
-        j
+        (tool, j)
     }
 
     fn joint_limits(&self) -> [Option<[T; 2]>; N] {

@@ -50,6 +50,6 @@ impl<T: RealField + Copy, const N: usize> Dynamics<T, N> for DhChain<T, N> {
     ) -> Result<SVector<T, N>, DynamicsError> {
         let (d, scales) = crba::mass_matrix_and_scales(self, q);
         let significant = |j: usize| dynamics::pivot_is_positive(N, d[(j, j)], scales[j]);
-        dynamics::solve_checked(&d, significant, || tau - self.inverse_dynamics(q, qd, &SVector::zeros()))
+        dynamics::solve_checked(&d, significant, || tau - self.bias(q, qd))
     }
 }

@@ -91,8 +91,17 @@ pub trait Dynamics<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
     /// Inverse dynamics τ = D(q) q̈ + C(q, q̇) q̇ + G(q).
     fn inverse_dynamics(&self, q: &SVector<T, N>, qd: &SVector<T, N>, qdd: &SVector<T, N>) -> SVector<T, N>;
 
+    /// The bias b(q, q̇) = C(q, q̇) q̇ + G(q) = τ(q, q̇, 0), the torques at q̈ = 0 (what a
+    /// computed-torque controller adds to D(q) q̈_ref). The generated code has it as its
+    /// own body, the one its forward dynamics reads.
+    #[inline]
+    #[must_use]
+    fn bias(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SVector<T, N> {
+        self.inverse_dynamics(q, qd, &SVector::zeros())
+    }
+
     /// Forward dynamics q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by Cholesky factorisation
-    /// D = L Lᵀ, with C q̇ + G = τ(q, q̇, 0). D counts as singular unless every pivot
+    /// D = L Lᵀ, with C q̇ + G = [`Dynamics::bias`]. D counts as singular unless every pivot
     /// p_j = L_jj² passes [`pivot_is_positive`], p_j > (N + 1) ε |D_jj|: each pivot
     /// against its own diagonal entry, so a light wrist next to a heavy shoulder is not
     /// mistaken for a singular D, and a D that is singular up to rounding is reported
@@ -106,7 +115,7 @@ pub trait Dynamics<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
         qd: &SVector<T, N>,
         tau: &SVector<T, N>,
     ) -> Result<SVector<T, N>, DynamicsError> {
-        solve_checked(&self.mass_matrix(q), |_| true, || tau - self.inverse_dynamics(q, qd, &SVector::zeros()))
+        solve_checked(&self.mass_matrix(q), |_| true, || tau - self.bias(q, qd))
     }
 
     /// Forward dynamics as [`Dynamics::try_forward_dynamics`]; where D(q) is not

@@ -7,6 +7,7 @@ use nalgebra::{
 };
 
 use crate::ik::{self, IkError, IkOptions, IkSolution};
+use crate::jacobian_dot;
 use crate::pose::{self, PoseError};
 use crate::singularity;
 use crate::task::Task;
@@ -34,6 +35,28 @@ pub trait Kinematics<T: RealField + Copy, const N: usize> {
     /// Column i is [z_i × (p − o_i); z_i] for a revolute joint and [z_i; 0] for a
     /// prismatic one, z_i and o_i the axis and origin of joint i.
     fn jacobian(&self, q: &SVector<T, N>) -> SMatrix<T, 6, N>;
+
+    /// K(q) and J(q) at once, `(fk(q), jacobian(q))`. The runtime computes both from
+    /// one set of frames, the generated code in one body, each `sin_cos` once.
+    #[inline]
+    #[must_use]
+    fn fk_jacobian(&self, q: &SVector<T, N>) -> (Matrix4<T>, SMatrix<T, 6, N>) {
+        (self.fk(q), self.jacobian(q))
+    }
+
+    /// J̇ q̇, the derivative of J along q̇ times q̇: the tool's bias acceleration in
+    /// [ẍ_p; ω̇] = J q̈ + J̇ q̇ (operational-space control, acceleration-level IK),
+    ///
+    ///   J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i],
+    ///
+    /// ω_i = Σ_{k≤i} J_ω,k q̇_k the angular velocity of link i, from J(q) alone (see
+    /// [`jacobian_dot::jacobian_dot_qd`]; it holds for any serial chain whose
+    /// joint axis i is fixed in link i − 1, as in either DH convention).
+    #[inline]
+    #[must_use]
+    fn jacobian_dot_qd(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> Vector6<T> {
+        jacobian_dot::jacobian_dot_qd(&self.jacobian(q), qd)
+    }
 
     /// The joint limits `[lower, upper]` of each q_i, where the table gives them.
     ///

@@ -18,6 +18,7 @@ mod dispatch;
 pub mod dynamics;
 pub mod ik;
 pub mod inertial;
+pub mod jacobian_dot;
 pub mod kinematics;
 pub mod lagrange;
 #[cfg(feature = "std")]
