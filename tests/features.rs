@@ -17,5 +17,5 @@ fn every_function_the_names_table_gives_exists_in_its_file() {
         assert!(defined.iter().any(|d| text.contains(d.as_str())), "docs/features.md names `{name}` in {file}, which does not define it");
         checked += 1;
     }
-    assert_eq!(checked, 22, "two per quantity");
+    assert_eq!(checked, 28, "two per quantity");
 }

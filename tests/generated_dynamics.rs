@@ -1,8 +1,8 @@
 //! The `#[robot]`-generated dynamics of every robot in `robots/` and of inline tables
-//! with odd cases, against the runtime twin `X::chain()`: D, C, G, τ and q̈ at random
-//! states, in f64 (1e-10 relative) and in f32 (1e-3 relative to the f64 runtime at the
-//! same, f32-rounded, state); the lecture's properties on the generated code; and
-//! forward dynamics of a singular D as an Err. Run with `--nocapture` for the table of
+//! with odd cases, against the runtime twin `X::chain()`: D, C, G, τ, the bias C q̇ + G
+//! and q̈ at random states, in f64 (1e-10 relative) and in f32 (1e-3 relative to the f64
+//! runtime at the same, f32-rounded, state); the lecture's properties on the generated
+//! code; and forward dynamics of a singular D as an Err. Run with `--nocapture` for the table of
 //! worst errors.
 
 mod common;
@@ -49,6 +49,7 @@ where
         worst.check("coriolis", &Dynamics::<f64, N>::coriolis(robot, &q, &qd), &runtime.coriolis(&q, &qd), 1e-10, &at);
         worst.check("gravity", &Dynamics::<f64, N>::gravity(robot, &q), &runtime.gravity(&q), 1e-10, &at);
         worst.check("inverse_dynamics", &Dynamics::<f64, N>::inverse_dynamics(robot, &q, &qd, &qdd), &tau, 1e-10, &at);
+        worst.check("bias", &Dynamics::<f64, N>::bias(robot, &q, &qd), &runtime.bias(&q, &qd), 1e-10, &at);
         let fd64 = Dynamics::<f64, N>::try_forward_dynamics(robot, &q, &qd, &tau).expect("D is positive definite");
         worst.check("forward_dynamics", &fd64, &fd, 1e-10, &at);
 
@@ -63,6 +64,8 @@ where
         worst.check("gravity f32", &g32, &runtime.gravity(&q), 1e-3, &at);
         let tau32 = Dynamics::<f32, N>::inverse_dynamics(robot, &q32, &qd32, &qdd32).cast::<f64>();
         worst.check("inverse_dynamics f32", &tau32, &tau, 1e-3, &at);
+        let bias32 = Dynamics::<f32, N>::bias(robot, &q32, &qd32).cast::<f64>();
+        worst.check("bias f32", &bias32, &runtime.bias(&q, &qd), 1e-3, &at);
         let tau32 = tau.cast::<f32>();
         let fd = runtime.try_forward_dynamics(&q, &qd, &tau32.cast()).expect("D is positive definite");
         let fd32 = Dynamics::<f32, N>::try_forward_dynamics(robot, &q32, &qd32, &tau32)

@@ -1,7 +1,7 @@
 //! The `#[robot]`-generated kinematics of every robot in `robots/` and of inline tables
-//! with odd cases, against the runtime twin `X::chain()`: K(q), the frames and J(q) at
-//! random configurations, in f64 (1e-12 relative) and in f32 (1e-4 relative to the f64
-//! runtime at the same, f32-rounded, q); the provided methods (IK, statics) running on
+//! with odd cases, against the runtime twin `X::chain()`: K(q), the frames, J(q),
+//! `fk_jacobian` and J̇ q̇ at random states, in f64 (1e-12 relative) and in f32 (1e-4
+//! relative to the f64 runtime at the same, f32-rounded, q and q̇); the provided methods (IK, statics) running on
 //! the generated code. Run with `--nocapture` for the table of worst errors.
 
 mod common;
@@ -35,6 +35,7 @@ where
 {
     let mut worst = Worst::new(name);
     let mut rng = SplitMix64::new(17);
+    let mut velocities = SplitMix64::new(19);
     assert_eq!(Kinematics::<f64, N>::joint_limits(robot), runtime.joint_limits(), "{name}: limits");
     assert_eq!(Kinematics::<f64, N>::reach(robot), runtime.reach(), "{name}: reach");
     for _ in 0..SAMPLES {
@@ -48,6 +49,12 @@ where
         let wrench = SVector::<f64, 6>::from_fn(|_, _| rng.uniform(-10.0, 10.0));
         let tau = Kinematics::<f64, N>::static_torques(robot, &q, &wrench);
         worst.check("static_torques", &tau, &(j.transpose() * wrench), 1e-12, &at);
+        let (k, jk) = Kinematics::<f64, N>::fk_jacobian(robot, &q);
+        worst.check("fk_jacobian: K", &k, &runtime.fk(&q), 1e-12, &at);
+        worst.check("fk_jacobian: J", &jk, &j, 1e-12, &at);
+        let qd = SVector::<f64, N>::from_fn(|_, _| velocities.uniform(-2.0, 2.0));
+        let jdq = Kinematics::<f64, N>::jacobian_dot_qd(robot, &q, &qd);
+        worst.check("jacobian_dot_qd", &jdq, &runtime.jacobian_dot_qd(&q, &qd), 1e-12, &at);
 
         // f32: the generated code at the f32-rounded q against the f64 runtime there.
         let q32 = q.cast::<f32>();
@@ -59,6 +66,12 @@ where
         check_frames(&mut worst, "frames f32", &frames32, &runtime.frames(&q), 1e-4, &at);
         let j32 = Kinematics::<f32, N>::jacobian(robot, &q32).cast::<f64>();
         worst.check("jacobian f32", &j32, &runtime.jacobian(&q), 1e-4, &at);
+        let (k32, jk32) = Kinematics::<f32, N>::fk_jacobian(robot, &q32);
+        worst.check("fk_jacobian: K f32", &k32.cast::<f64>(), &runtime.fk(&q), 1e-4, &at);
+        worst.check("fk_jacobian: J f32", &jk32.cast::<f64>(), &runtime.jacobian(&q), 1e-4, &at);
+        let qd32 = qd.cast::<f32>();
+        let jdq32 = Kinematics::<f32, N>::jacobian_dot_qd(robot, &q32, &qd32).cast::<f64>();
+        worst.check("jacobian_dot_qd f32", &jdq32, &runtime.jacobian_dot_qd(&q, &qd32.cast()), 1e-4, &at);
     }
     worst.report();
 }

@@ -53,9 +53,9 @@ fn puma560_expansion_matches_golden() {
     expansion_matches_golden("robots/puma560.toml", "tests/golden/puma560.rs");
 }
 
-/// fk, jacobian, D, C, G, τ and forward dynamics of a compiled golden file equal the
-/// runtime's at 100 random states (within 1e-12 of the size of the runtime's value, and
-/// q̈ of the forward dynamics within 1e-8).
+/// fk, jacobian, fk_jacobian, J̇ q̇, D, C, G, τ, the bias and forward dynamics of a
+/// compiled golden file equal the runtime's at 100 random states (within 1e-12 of the
+/// size of the runtime's value, and q̈ of the forward dynamics within 1e-8).
 fn golden_code_agrees_with_the_runtime<const N: usize, R: Dynamics<f64, N>>(robot: &R, chain: &denavit::DhChain<f64, N>) {
     let mut rng = SplitMix64::new(7);
     for _ in 0..100 {
@@ -69,6 +69,10 @@ fn golden_code_agrees_with_the_runtime<const N: usize, R: Dynamics<f64, N>>(robo
             ("coriolis", common::rel_error(&robot.coriolis(&q, &qd), &chain.coriolis(&q, &qd)), 1e-12),
             ("gravity", common::rel_error(&robot.gravity(&q), &chain.gravity(&q)), 1e-12),
             ("inverse_dynamics", common::rel_error(&robot.inverse_dynamics(&q, &qd, &qdd), &tau), 1e-12),
+            ("bias", common::rel_error(&robot.bias(&q, &qd), &chain.bias(&q, &qd)), 1e-12),
+            ("fk_jacobian: K", common::rel_error(&robot.fk_jacobian(&q).0, &chain.fk(&q)), 1e-12),
+            ("fk_jacobian: J", common::rel_error(&robot.fk_jacobian(&q).1, &chain.jacobian(&q)), 1e-12),
+            ("jacobian_dot_qd", common::rel_error(&robot.jacobian_dot_qd(&q, &qd), &chain.jacobian_dot_qd(&q, &qd)), 1e-12),
             ("forward_dynamics", common::rel_error(&fd, &qdd), 1e-8),
         ];
         for (what, error, bound) in errors {

@@ -49,8 +49,9 @@ pub fn self_check(table: &DhTable) -> Result<(), GenerateError> {
     checked_models(table).map(|_| ())
 }
 
-/// Compares `fk`, `frames` and `jacobian` of the model with those of
-/// `DhChain::<f64, N>::from_table(table)` at `configs` configurations.
+/// Compares `fk`, `frames`, `jacobian`, `fk_jacobian` and `jacobian_dot_qd` of the
+/// model with those of `DhChain::<f64, N>::from_table(table)` at `configs` states
+/// (q and q̇ each from [`configuration`]).
 ///
 /// # Errors
 /// [`GenerateError::SelfCheck`] naming the function, entry and values that differ;
@@ -59,8 +60,8 @@ pub fn check_model(table: &DhTable, model: &KinematicsModel, tol: f64, configs: 
     with_dof!(table.dof(), check_kinematics_n(table, model, tol, configs), Err(GenerateError::Table(TableError::TooManyJoints)))
 }
 
-/// Compares `mass_matrix`, `coriolis`, `gravity`, `inverse_dynamics`, the bias
-/// τ(q, q̇, 0) and `forward_dynamics` of the model with those of `DhChain::<f64, N>` at
+/// Compares `mass_matrix`, `coriolis`, `gravity`, `inverse_dynamics`, `bias`
+/// (τ(q, q̇, 0)) and `forward_dynamics` of the model with those of `DhChain::<f64, N>` at
 /// `configs` configurations (q, q̇, q̈ and τ each from [`configuration`]).
 ///
 /// # Errors
@@ -121,16 +122,22 @@ fn dynamic<const R: usize, const C: usize>(m: &denavit_runtime::nalgebra::SMatri
 fn check_kinematics_n<const N: usize>(table: &DhTable, model: &KinematicsModel, tol: f64, configs: usize) -> Result<(), GenerateError> {
     let chain = DhChain::<f64, N>::from_table(table).map_err(GenerateError::Table)?;
     for seed in 0..configs as u64 {
-        let q = configuration(table, seed);
-        let probe = Probe::new(&model.dag, &[&q, &[], &[], &[]], tol, &q);
-        let qv = SVector::<f64, N>::from_column_slice(&q);
+        let [q, qd] = [0, 1].map(|k| configuration(table, seed + (k << 32)));
+        let at = (&q, &qd);
+        let probe = Probe::new(&model.dag, &[&q, &qd, &[], &[]], tol, &at);
+        let [qv, qdv] = [&q, &qd].map(|x| SVector::<f64, N>::from_column_slice(x));
         let top = |m: &denavit_runtime::nalgebra::Matrix4<f64>| dynamic(&m.fixed_rows::<3>(0).into_owned());
-        probe.compare("fk", &model.fk, &top(&chain.fk(&qv)))?;
+        let (k, j) = chain.fk_jacobian(&qv);
+        for (what, k) in [("fk", chain.fk(&qv)), ("fk_jacobian: K", k)] {
+            probe.compare(what, &model.fk, &top(&k))?;
+        }
         for (i, (f, m)) in model.frames.iter().zip(chain.frames(&qv).iter()).enumerate() {
             probe.compare(&format!("frames[{i}]"), f, &top(m))?;
         }
-        let j = chain.jacobian(&qv).transpose();
-        probe.compare("jacobian (column-major)", model.jacobian.as_flattened(), &dynamic(&j))?;
+        for (what, j) in [("jacobian (column-major)", chain.jacobian(&qv)), ("fk_jacobian: J (column-major)", j)] {
+            probe.compare(what, model.jacobian.as_flattened(), &dynamic(&j.transpose()))?;
+        }
+        probe.compare("jacobian_dot_qd", &model.jacobian_dot_qd, &dynamic(&chain.jacobian_dot_qd(&qv, &qdv)))?;
     }
     Ok(())
 }
@@ -142,16 +149,50 @@ fn check_dynamics_n<const N: usize>(table: &DhTable, model: &DynamicsModel, tol:
         let at = (&q, &qd, &qdd, &tau);
         let probe = Probe::new(&model.dag, &[&q, &qd, &qdd, &tau], tol, &at);
         let [qv, qdv, qddv, tauv] = [&q, &qd, &qdd, &tau].map(|x| SVector::<f64, N>::from_column_slice(x));
-        let zero = SVector::<f64, N>::zeros();
         let column = |v: SVector<f64, N>| dynamic(&v);
         probe.compare("mass_matrix", &model.mass_matrix, &dynamic(&chain.mass_matrix(&qv)))?;
         probe.compare("coriolis", &model.coriolis, &dynamic(&chain.coriolis(&qv, &qdv)))?;
         probe.compare("gravity", &model.gravity, &column(chain.gravity(&qv)))?;
         probe.compare("inverse_dynamics", &model.inverse_dynamics, &column(chain.inverse_dynamics(&qv, &qdv, &qddv)))?;
-        probe.compare("bias", &model.bias, &column(chain.inverse_dynamics(&qv, &qdv, &zero)))?;
+        probe.compare("bias", &model.bias, &column(chain.bias(&qv, &qdv)))?;
         if let Ok(qdd) = chain.try_forward_dynamics(&qv, &qdv, &tauv) {
             probe.compare("forward_dynamics", &model.forward_dynamics.qdd, &column(qdd))?;
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn puma() -> DhTable {
+        DhTable::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/puma560.toml")).unwrap()
+    }
+
+    fn self_check_message(result: Result<(), GenerateError>) -> String {
+        match result {
+            Err(GenerateError::SelfCheck(s)) => s,
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_wrong_jacobian_dot_qd_is_caught() {
+        let t = puma();
+        let mut m = kinematics::model(&t);
+        assert_eq!(check_model(&t, &m, 1e-9, 4), Ok(()));
+        m.jacobian_dot_qd[4] = m.jacobian_dot_qd[3];
+        let msg = self_check_message(check_model(&t, &m, 1e-9, 4));
+        assert!(msg.starts_with("jacobian_dot_qd[(4, 0)] differs"), "{msg}");
+    }
+
+    #[test]
+    fn a_wrong_bias_is_caught() {
+        let t = puma();
+        let mut m = dynamics::model(&t).unwrap();
+        m.bias[1] = m.inverse_dynamics[1];
+        let msg = self_check_message(check_dynamics(&t, &m, 1e-9, 4));
+        assert!(msg.starts_with("bias[(1, 0)] differs"), "{msg}");
+    }
 }

@@ -60,15 +60,26 @@ fn pose_names(top: &[Id; 12]) -> Vec<(Id, String)> {
     top.iter().enumerate().map(|(e, &id)| (id, name(e))).collect()
 }
 
-/// `fk` (K(q)), `frames` (⁰T_i) and `jacobian` (J, column by column).
+/// `fk` (K(q)), `frames` (⁰T_i), `jacobian` (J, column by column), `fk_jacobian`
+/// (K and J in one body) and `jacobian_dot_qd` (J̇ q̇).
 #[must_use]
 pub fn kinematics(model: &KinematicsModel) -> Vec<Function> {
     let frames = model.frames.iter().enumerate().flat_map(|(i, f)| pose_parts(&format!("⁰T_{}", i + 1), f)).collect();
-    let columns = model.jacobian.iter().enumerate().map(|(i, c)| part(format!("J: column {}", i + 1), c)).collect();
+    let columns: Vec<Part> = model.jacobian.iter().enumerate().map(|(i, c)| part(format!("J: column {}", i + 1), c)).collect();
     vec![
         Function { name: "fk", parts: pose_parts("K(q)", &model.fk).to_vec(), named: pose_names(&model.fk) },
         Function { name: "frames", parts: frames, named: Vec::new() },
-        Function { name: "jacobian", parts: columns, named: Vec::new() },
+        Function { name: "jacobian", parts: columns.clone(), named: Vec::new() },
+        Function {
+            name: "fk_jacobian",
+            parts: [pose_parts("K(q)", &model.fk).to_vec(), columns].concat(),
+            named: pose_names(&model.fk),
+        },
+        Function {
+            name: "jacobian_dot_qd",
+            parts: vec![part("J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i]", &model.jacobian_dot_qd)],
+            named: Vec::new(),
+        },
     ]
 }
 
@@ -80,8 +91,8 @@ fn used(dag: &Dag, ids: &[Id], roots: &[Id]) -> Vec<Id> {
     ids.iter().copied().filter(|id| live[id.index()]).collect()
 }
 
-/// `mass_matrix` (D), `coriolis` (C), `gravity` (G), `inverse_dynamics` (τ) and
-/// `forward_dynamics` (q̈), whose roots include the pivots and D, which its code tests.
+/// `mass_matrix` (D), `coriolis` (C), `gravity` (G), `inverse_dynamics` (τ), `bias`
+/// (C q̇ + G) and `forward_dynamics` (q̈), whose roots include the pivots and D, which its code tests.
 #[must_use]
 pub fn dynamics(model: &DynamicsModel) -> Vec<Function> {
     let (n, fd) = (model.dof, &model.forward_dynamics);
@@ -98,6 +109,7 @@ pub fn dynamics(model: &DynamicsModel) -> Vec<Function> {
         function("coriolis", vec![part("Christoffel symbols c_ijk", &used(&model.dag, &model.christoffel, &model.coriolis)), part("C(q, q̇): C_ij = Σ_k c_ijk q̇_k", &model.coriolis)]),
         function("gravity", vec![part("G(q)", &model.gravity)]),
         function("inverse_dynamics", vec![part("τ = D q̈ + C q̇ + G, by Newton–Euler", &model.inverse_dynamics)]),
+        function("bias", vec![part("b = C q̇ + G = τ(q, q̇, 0), by Newton–Euler", &model.bias)]),
         Function {
             name: "forward_dynamics",
             parts: vec![

@@ -32,6 +32,8 @@ pub struct KinematicsModel {
     pub frames: Vec<[Id; 12]>,
     /// J(q) column by column, [J_v; J_ω].
     pub jacobian: Vec<[Id; 6]>,
+    /// J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i] from J's nodes.
+    pub jacobian_dot_qd: [Id; 6],
 }
 
 /// A sum of joint variables plus a constant.
@@ -163,6 +165,16 @@ impl Builder {
         std::array::from_fn(|k| self.dag.add(u[k], v[k]))
     }
 
+    /// acc + u × v.
+    fn plus_cross(&mut self, acc: Vec3, u: Vec3, v: Vec3) -> Vec3 {
+        let cross = std::array::from_fn(|k| {
+            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+            let (a, b) = (self.dag.mul(u[i], v[j]), self.dag.mul(u[j], v[i]));
+            self.dag.sub(a, b)
+        });
+        self.plus(acc, cross)
+    }
+
     /// R·Rz(φ): x' = x c + y s, y' = y c − x s.
     fn rot_z(&mut self, [x, y, z]: Rot, phi: &Angle) -> Rot {
         let (s, c) = self.trig(phi);
@@ -259,7 +271,8 @@ pub fn model(table: &DhTable) -> KinematicsModel {
     let (v0, suffixes) = suffix_pass(&mut b, &w, t, w.ops.len());
     let fk = fk(&mut b, &w, base, tool, from_base.rotation, v0);
     let jacobian = jacobian(&mut b, table, &w, base.0, &from_base.prefixes, &suffixes);
-    KinematicsModel { dag: b.dag, fk, frames: from_base.frames, jacobian }
+    let jacobian_dot_qd = jacobian_dot_qd(&mut b, &jacobian);
+    KinematicsModel { dag: b.dag, fk, frames: from_base.frames, jacobian, jacobian_dot_qd }
 }
 
 /// The frames base·A_1⋯A_i, by multiplying the rotations out from the base (the
@@ -455,4 +468,40 @@ fn column(b: &mut Builder, kind: JointKind, (r, phi): &AxisPrefix, suffix: &Suff
         }
         JointKind::Prismatic => [z[0], z[1], z[2], zero, zero, zero],
     }
+}
+
+/// J̇ q̇ from the columns of J, in the cheaper of two groupings of the runtime's sum
+/// (`jacobian_dot::jacobian_dot_qd`), with v_i = J_v,i q̇_i and w_i = J_ω,i q̇_i:
+/// from the base, ω_i = ω_{i−1} + w_i (ω_0 = 0),
+/// [Σ_i (ω_{i−1} + ω_i) × v_i; Σ_i ω_{i−1} × w_i] (ω_{i−1} × ω_i without ω × ω = 0);
+/// from the tool, V_i = Σ_{k>i} v_k and W_i = Σ_{k>i} w_k,
+/// [Σ_i w_i × (v_i + V_i + V_i); Σ_i w_i × W_i], to which a prismatic joint (w_i = 0)
+/// adds nothing but its v_i.
+fn jacobian_dot_qd(b: &mut Builder, jacobian: &[[Id; 6]]) -> [Id; 6] {
+    let rates: Vec<(Vec3, Vec3)> = jacobian
+        .iter()
+        .enumerate()
+        .map(|(i, column)| {
+            let qd = b.dag.var(Var::Qd(u16::try_from(i).unwrap_or(u16::MAX)));
+            (std::array::from_fn(|k| b.dag.mul(column[k], qd)), std::array::from_fn(|k| b.dag.mul(column[3 + k], qd)))
+        })
+        .collect();
+    let zero = b.consts([0.0; 3]);
+    let (mut linear, mut angular, mut omega) = (zero, zero, zero);
+    for &(v, w) in &rates {
+        let next = b.plus(omega, w);
+        let both = b.plus(omega, next);
+        (linear, angular) = (b.plus_cross(linear, both, v), b.plus_cross(angular, omega, w));
+        omega = next;
+    }
+    let from_base = [linear[0], linear[1], linear[2], angular[0], angular[1], angular[2]];
+    let (mut linear, mut angular, mut v_after, mut w_after) = (zero, zero, zero, zero);
+    for &(v, w) in rates.iter().rev() {
+        let lever = b.plus(v, v_after);
+        let lever = b.plus(lever, v_after);
+        (linear, angular) = (b.plus_cross(linear, w, lever), b.plus_cross(angular, w, w_after));
+        (v_after, w_after) = (b.plus(v_after, v), b.plus(w_after, w));
+    }
+    let from_tool = [linear[0], linear[1], linear[2], angular[0], angular[1], angular[2]];
+    if b.dag.cost(&from_tool) < b.dag.cost(&from_base) { from_tool } else { from_base }
 }

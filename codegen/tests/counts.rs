@@ -17,38 +17,50 @@ fn robot(name: &str) -> DhTable {
 }
 
 /// (robot, function, [add, mul, neg, div, sqrt, sin_cos]) as reached.
-const PINNED: [(&str, &str, [usize; 6]); 32] = [
+const PINNED: [(&str, &str, [usize; 6]); 44] = [
     ("scara", "fk", [5, 4, 1, 0, 0, 3]),
     ("scara", "frames", [5, 4, 3, 0, 0, 3]),
     ("scara", "jacobian", [3, 4, 2, 0, 0, 2]),
+    ("scara", "fk_jacobian", [5, 4, 3, 0, 0, 3]),
+    ("scara", "jacobian_dot_qd", [7, 12, 2, 0, 0, 2]),
     ("scara", "mass_matrix", [2, 2, 0, 0, 0, 1]),
     ("scara", "coriolis", [1, 3, 2, 0, 0, 1]),
     ("scara", "gravity", [0, 0, 0, 0, 0, 0]),
     ("scara", "inverse_dynamics", [16, 20, 0, 0, 0, 1]),
+    ("scara", "bias", [6, 12, 0, 0, 0, 1]),
     ("scara", "forward_dynamics", [21, 30, 0, 3, 0, 1]),
     ("puma560", "fk", [23, 48, 4, 0, 0, 6]),
     ("puma560", "frames", [26, 55, 12, 0, 0, 6]),
     ("puma560", "jacobian", [13, 32, 9, 0, 0, 5]),
+    ("puma560", "fk_jacobian", [29, 64, 13, 0, 0, 6]),
+    ("puma560", "jacobian_dot_qd", [59, 85, 3, 0, 0, 5]),
     ("puma560", "mass_matrix", [90, 112, 6, 0, 0, 5]),
     ("puma560", "coriolis", [255, 312, 2, 0, 0, 7]),
     ("puma560", "gravity", [8, 12, 3, 0, 0, 4]),
     ("puma560", "inverse_dynamics", [145, 194, 0, 0, 0, 5]),
+    ("puma560", "bias", [123, 183, 0, 0, 0, 5]),
     ("puma560", "forward_dynamics", [282, 381, 0, 6, 0, 6]),
     ("ur5", "fk", [22, 39, 4, 0, 0, 6]),
     ("ur5", "frames", [24, 50, 12, 0, 0, 6]),
     ("ur5", "jacobian", [15, 35, 10, 0, 0, 5]),
+    ("ur5", "fk_jacobian", [33, 59, 12, 0, 0, 6]),
+    ("ur5", "jacobian_dot_qd", [80, 101, 0, 0, 0, 5]),
     ("ur5", "mass_matrix", [102, 139, 0, 0, 0, 5]),
     ("ur5", "coriolis", [298, 348, 2, 0, 0, 9]),
     ("ur5", "gravity", [8, 7, 0, 0, 0, 4]),
     ("ur5", "inverse_dynamics", [147, 197, 0, 0, 0, 5]),
+    ("ur5", "bias", [127, 186, 0, 0, 0, 5]),
     ("ur5", "forward_dynamics", [299, 411, 0, 6, 0, 5]),
     ("iiwa7", "fk", [37, 77, 1, 0, 0, 7]),
     ("iiwa7", "frames", [38, 71, 8, 0, 0, 7]),
     ("iiwa7", "jacobian", [44, 89, 8, 0, 0, 6]),
+    ("iiwa7", "fk_jacobian", [62, 122, 9, 0, 0, 7]),
+    ("iiwa7", "jacobian_dot_qd", [126, 188, 0, 0, 0, 6]),
     ("iiwa7", "mass_matrix", [127, 170, 5, 0, 0, 5]),
     ("iiwa7", "coriolis", [629, 794, 0, 0, 0, 5]),
     ("iiwa7", "gravity", [21, 38, 1, 0, 0, 5]),
     ("iiwa7", "inverse_dynamics", [177, 241, 0, 0, 0, 6]),
+    ("iiwa7", "bias", [163, 235, 1, 0, 0, 6]),
     ("iiwa7", "forward_dynamics", [394, 531, 0, 7, 0, 6]),
 ];
 
@@ -75,7 +87,21 @@ fn scara_fk_is_the_lectures_three_sin_cos_four_mul_five_add() {
 fn counts_are_listed_for_each_function_without_division() {
     let c = op_counts(&common::panda()).unwrap();
     let names: Vec<_> = c.iter().map(|(n, _)| *n).collect();
-    assert_eq!(names, ["fk", "frames", "jacobian"]);
+    assert_eq!(names, ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd"]);
     assert!(c.iter().all(|(_, c)| c.div == 0 && c.sqrt == 0));
-    assert_eq!(c.iter().map(|(_, c)| c.sin_cos).collect::<Vec<_>>(), [7, 7, 6]);
+    assert_eq!(c.iter().map(|(_, c)| c.sin_cos).collect::<Vec<_>>(), [7, 7, 6, 7, 6]);
+}
+
+/// `fk_jacobian` is one body: every robot's costs no more `sin_cos` than its `fk`, and
+/// fewer operations than `fk` and `jacobian` apart, no fewer than either.
+#[test]
+fn fk_jacobian_computes_each_sin_cos_once() {
+    for name in ["scara", "puma560", "stanford", "ur5", "panda", "iiwa7", "planar2r", "planar3r"] {
+        let t = robot(name);
+        let [fk, jacobian, both] = ["fk", "jacobian", "fk_jacobian"].map(|f| of(&t, f));
+        let ops = |c: OpCounts| c.add + c.mul + c.neg;
+        assert_eq!(both.sin_cos, fk.sin_cos, "{name}: {both:?}, fk {fk:?}");
+        assert!(ops(both) < ops(fk) + ops(jacobian), "{name}: {both:?}, fk {fk:?}, jacobian {jacobian:?}");
+        assert!(ops(both) >= ops(fk).max(ops(jacobian)), "{name}: {both:?}");
+    }
 }

@@ -144,7 +144,7 @@ fn no_dynamics_without_inertia_of_every_link() {
     let t = common::puma();
     assert!(dynamics::model(&t).is_none());
     let names: Vec<_> = op_counts(&t).unwrap().into_iter().map(|(n, _)| n).collect();
-    assert_eq!(names, ["fk", "frames", "jacobian"]);
+    assert_eq!(names, ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd"]);
 }
 
 fn count_of(table: &DhTable, f: &str) -> OpCounts {
@@ -155,7 +155,10 @@ fn count_of(table: &DhTable, f: &str) -> OpCounts {
 fn puma_counts() {
     let t = puma();
     let names: Vec<_> = op_counts(&t).unwrap().into_iter().map(|(n, _)| n).collect();
-    assert_eq!(names, ["fk", "frames", "jacobian", "mass_matrix", "coriolis", "gravity", "inverse_dynamics", "forward_dynamics"]);
+    assert_eq!(
+        names,
+        ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd", "mass_matrix", "coriolis", "gravity", "inverse_dynamics", "bias", "forward_dynamics"]
+    );
     let d = count_of(&t, "mass_matrix");
     assert!(d.mul <= 112 && d.add <= 90, "{d:?}");
     let c = count_of(&t, "coriolis");

@@ -34,10 +34,13 @@
 /// | `fk` | 23 | 48 | 4 | 0 | 0 | 6 |
 /// | `frames` | 26 | 55 | 12 | 0 | 0 | 6 |
 /// | `jacobian` | 13 | 32 | 9 | 0 | 0 | 5 |
+/// | `fk_jacobian` | 29 | 64 | 13 | 0 | 0 | 6 |
+/// | `jacobian_dot_qd` | 59 | 85 | 3 | 0 | 0 | 5 |
 /// | `mass_matrix` | 90 | 112 | 6 | 0 | 0 | 5 |
 /// | `coriolis` | 255 | 312 | 2 | 0 | 0 | 7 |
 /// | `gravity` | 8 | 12 | 3 | 0 | 0 | 4 |
 /// | `inverse_dynamics` | 145 | 194 | 0 | 0 | 0 | 5 |
+/// | `bias` | 123 | 183 | 0 | 0 | 0 | 5 |
 /// | `forward_dynamics` | 282 | 381 | 0 | 6 | 0 | 6 |
 pub struct Puma560;
 #[allow(clippy::approx_constant, clippy::unreadable_literal)]
@@ -692,6 +695,220 @@ impl<
                 t21,
             ],
         )
+    }
+    /// (K(q), J(q)), as `fk` and `jacobian` return them, from one body: each `sin_cos` and every subexpression they share computed once.
+    ///
+    /// Straight-line code: 64 mul, 29 add, 13 neg, 0 div, 0 sqrt, 6 sin_cos.
+    #[inline]
+    fn fk_jacobian(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 6>,
+    ) -> (
+        ::denavit::__private::nalgebra::Matrix4<T>,
+        ::denavit::__private::nalgebra::SMatrix<T, 6, 6>,
+    ) {
+        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
+        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
+        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
+        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
+        // K(q): rotation
+        let (s1, c1) = q[0].sin_cos();
+        let q23 = q[1] + q[2];
+        let (s23, c23) = q23.sin_cos();
+        let t1 = c1 * c23;
+        let t2 = s1 * c23;
+        let t3 = c1 * s23;
+        let t4 = s1 * s23;
+        let (s4, c4) = q[3].sin_cos();
+        let t5 = t1 * c4 - s1 * s4;
+        let t6 = t2 * c4 + c1 * s4;
+        let t7 = s23 * c4;
+        let t8 = s1 * c4;
+        let t9 = t8 + t1 * s4;
+        let t10 = c1 * c4;
+        let t11 = t10 - t2 * s4;
+        let t12 = s23 * s4;
+        let (s5, c5) = q[4].sin_cos();
+        let t13 = t5 * c5 - t3 * s5;
+        let t14 = t6 * c5 - t4 * s5;
+        let t15 = t7 * c5 + c23 * s5;
+        let r13 = -(t3 * c5 + t5 * s5);
+        let r23 = -(t4 * c5 + t6 * s5);
+        let t16 = c23 * c5;
+        let r33 = t16 - t7 * s5;
+        let (s6, c6) = q[5].sin_cos();
+        let r11 = t13 * c6 - t9 * s6;
+        let r21 = t14 * c6 + t11 * s6;
+        let r31 = t15 * c6 - t12 * s6;
+        let r12 = -(t9 * c6 + t13 * s6);
+        let r22 = t11 * c6 - t14 * s6;
+        let r32 = -(t12 * c6 + t15 * s6);
+        // K(q): position
+        let (s2, c2) = q[1].sin_cos();
+        let t17 = a3 * c23 + k1 * s23;
+        let t18 = a3 * s23 + a2_d4 * c23;
+        let t19 = a2_d4 * c2 + t17;
+        let pz = a2_d4 * s2 + t18;
+        let px = c1 * t19 - k2 * s1;
+        let py = k2 * c1 + s1 * t19;
+        // J: column 1
+        let t20 = -py;
+        // J: column 2
+        let t21 = -c1;
+        let t22 = -(c1 * pz);
+        let t23 = -(s1 * pz);
+        // J: column 3
+        let t24 = -(c1 * t18);
+        let t25 = -(s1 * t18);
+        // J: column 4
+        let t26 = -t3;
+        let t27 = -t4;
+        // J: column 5
+        let t28 = c23 * s4;
+        let t29 = t8 + c1 * t28;
+        let t30 = s1 * t28 - t10;
+        // J: column 6
+        let t31 = c4 * s5;
+        let t32 = s4 * s5;
+        let t33 = c23 * t31 + s23 * c5;
+        let t34 = t16 - s23 * t31;
+        let t35 = s1 * t32 - c1 * t33;
+        let t36 = -(s1 * t33 + c1 * t32);
+        (
+            ::denavit::__private::nalgebra::Matrix4::new(
+                r11,
+                r12,
+                r13,
+                px,
+                r21,
+                r22,
+                r23,
+                py,
+                r31,
+                r32,
+                r33,
+                pz,
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                T::one(),
+            ),
+            ::denavit::__private::nalgebra::SMatrix::<
+                T,
+                6,
+                6,
+            >::from_column_slice(
+                &[
+                    t20,
+                    px,
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::one(),
+                    t22,
+                    t23,
+                    t19,
+                    s1,
+                    t21,
+                    T::zero(),
+                    t24,
+                    t25,
+                    t17,
+                    s1,
+                    t21,
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    t26,
+                    t27,
+                    c23,
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    t29,
+                    t30,
+                    t12,
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    t35,
+                    t36,
+                    t34,
+                ],
+            ),
+        )
+    }
+    /// J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i], ω_i = Σ_{k≤i} J_ω,k q̇_k the angular velocity of link i: the tool point's acceleration (m/s²) and the tool frame's angular acceleration (rad/s²) at q̈ = 0, world frame.
+    ///
+    /// Straight-line code: 85 mul, 59 add, 3 neg, 0 div, 0 sqrt, 5 sin_cos.
+    #[inline]
+    fn jacobian_dot_qd(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 6>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 6>,
+    ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
+        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
+        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
+        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
+        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
+        // J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i]
+        let (s1, c1) = q[0].sin_cos();
+        let (s2, c2) = q[1].sin_cos();
+        let q23 = q[1] + q[2];
+        let (s23, c23) = q23.sin_cos();
+        let (s4, c4) = q[3].sin_cos();
+        let (s5, c5) = q[4].sin_cos();
+        let t1 = a3 * c23 + k1 * s23;
+        let t2 = a3 * s23 + a2_d4 * c23;
+        let t3 = a2_d4 * c2 + t1;
+        let t4 = a2_d4 * s2 + t2;
+        let t5 = c23 * s4;
+        let t6 = c4 * s5;
+        let t7 = s4 * s5;
+        let t8 = c23 * t6 + s23 * c5;
+        let t9 = s1 * qd[1];
+        let t10 = c1 * qd[1];
+        let t11 = c1 * t2 * qd[2];
+        let t12 = s1 * t2 * qd[2];
+        let t13 = t1 * qd[2];
+        let t14 = s1 * qd[2];
+        let t15 = c1 * qd[2];
+        let t16 = c1 * s23 * qd[3];
+        let t17 = s1 * s23 * qd[3];
+        let t18 = c23 * qd[3];
+        let t19 = (s1 * c4 + c1 * t5) * qd[4];
+        let t20 = (s1 * t5 - c1 * c4) * qd[4];
+        let t21 = s23 * s4 * qd[4];
+        let t22 = (s1 * t7 - c1 * t8) * qd[5];
+        let t23 = (s1 * t8 + c1 * t7) * qd[5];
+        let t24 = (c23 * c5 - s23 * t6) * qd[5];
+        let t25 = t19 + t22;
+        let t26 = t20 - t23;
+        let t27 = t21 + t24;
+        let t28 = t25 - t16;
+        let t29 = t26 - t17;
+        let t30 = t18 + t27;
+        let t31 = t14 + t28;
+        let t32 = t29 - t15;
+        let t33 = c1 * t4 * qd[1] + t11;
+        let t34 = s1 * t4 * qd[1] + t12;
+        let t35 = t13 + (t3 * qd[1] + t13);
+        let t36 = -(t12 * t14 + t11 * t15 + (t9 * (t12 + t34) + t10 * (t11 + t33)));
+        let t37 = t17 * t25 - t16 * t26 - (t19 * t23 + t20 * t22)
+            + (t14 * t29 + t15 * t28) + (t9 * t32 + t10 * t31);
+        let t38 = -(t13 * t15 + t10 * t35
+            + qd[0] * ((c1 * t3 - k2 * s1) * qd[0] - t34 - t34));
+        let t39 = -(t13 * t14 + t9 * t35
+            + qd[0] * (t33 + ((k2 * c1 + s1 * t3) * qd[0] + t33)));
+        let t40 = t20 * t24 + t21 * t23 - (t17 * t27 + t18 * t26) - t15 * t30 - t10 * t30
+            - qd[0] * (t32 - t10);
+        let t41 = t21 * t22 - t19 * t24 + (t18 * t25 + t16 * t27) - t14 * t30 - t9 * t30
+            + qd[0] * (t9 + t31);
+        ::denavit::__private::nalgebra::SVector::<
+            T,
+            6,
+        >::new(t38, t39, t36, t40, t41, t37)
     }
     /// The joint limits `[lower, upper]` of each q_i from the table (rad, or m at prismatic joints).
     #[inline]
@@ -1543,6 +1760,195 @@ impl<
             T,
             6,
         >::from_column_slice(&[t75, t74, t70, t65, t59, t53])
+    }
+    /// The bias b = C(q, q̇) q̇ + G(q) = τ(q, q̇, 0) by the customized Newton–Euler recursion at q̈ = 0, in N·m (N at prismatic joints): the b that `try_forward_dynamics` solves D q̈ = τ − b with.
+    ///
+    /// Straight-line code: 183 mul, 123 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos.
+    #[inline]
+    fn bias(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 6>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 6>,
+    ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
+        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
+        let k2: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.6903913435000002);
+        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
+        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
+        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
+        let k6: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(1.7481140020000003);
+        let k7: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.32511984550000006);
+        let k8: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.011273199000000001);
+        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0047376);
+        let k10: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.35865007050000003);
+        let k11: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0002999999999999999);
+        let k12: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0015999999999999999);
+        let k13: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.0028799999999999997);
+        let k14: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00024216);
+        let k15: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
+        let k16: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00004);
+        let k17: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
+        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
+        let k18: T = ::denavit::__private::nalgebra::convert::<f64, T>(2.0);
+        let k19: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
+        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0203);
+        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
+        let k21: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0028799999999999997);
+        let k22: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.00004);
+        let k23: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.0015999999999999999);
+        let k24: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.8913300000000002);
+        let k25: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.011273199000000001);
+        let k26: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.025374999999999998);
+        let k27: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.025374999999999998);
+        let k28: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0047376);
+        let k29: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.8913300000000002);
+        let k30: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(3.7955899999999994);
+        let k31: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.10439999999999999);
+        let k32: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.023751);
+        let k33: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0070992);
+        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
+        // b = C q̇ + G = τ(q, q̇, 0), by Newton–Euler
+        let (s2, c2) = q[1].sin_cos();
+        let (s3, c3) = q[2].sin_cos();
+        let (s4, c4) = q[3].sin_cos();
+        let (s5, c5) = q[4].sin_cos();
+        let (s6, c6) = q[5].sin_cos();
+        let t1 = k1 * s2;
+        let t2 = k1 * c2;
+        let t3 = s2 * qd[0];
+        let t4 = c2 * qd[0];
+        let t5 = qd[1] * t4;
+        let t6 = qd[1] * t3;
+        let t7 = t4 * t4;
+        let t8 = k2 * qd[1] + (k3 * t3 + k4 * t4);
+        let t9 = k4 * t3 + k5 * qd[1];
+        let t10 = k6 * qd[1] + (k2 * t3 + k5 * t4);
+        let t11 = c3 * t3 + s3 * t4;
+        let t12 = c3 * t4 - s3 * t3;
+        let t13 = qd[1] + qd[2];
+        let t14 = t13 * t13;
+        let t15 = t12 * t12 + t14;
+        let t16 = t11 * t12;
+        let t17 = t11 * t11 + t14;
+        let t18 = k7 * t11 + k8 * t12;
+        let t19 = k8 * t11 + k9 * t13;
+        let t20 = k9 * t12 + k10 * t13;
+        let t21 = c4 * t11 - s4 * t13;
+        let t22 = s4 * t11 + c4 * t13;
+        let t23 = qd[3] + t12;
+        let t24 = k11 * t21;
+        let t25 = k12 * t23;
+        let t26 = c5 * t21 + s5 * t23;
+        let t27 = c5 * t23 - s5 * t21;
+        let t28 = qd[4] + t22;
+        let t29 = k13 * (t26 * t26 + t28 * t28);
+        let t30 = k14 * t26;
+        let t31 = k15 * t28;
+        let t32 = k16 * (qd[5] + t27);
+        let t33 = (s6 * t26 + c6 * t28) * t32;
+        let t34 = (c6 * t26 - s6 * t28) * t32;
+        let t35 = k17 * (t3 * t3 + t7) + a2_d4 * (k18 * t6);
+        let t36 = t1 + k19 * (t7 + qd[1] * qd[1]);
+        let t37 = t2 + a2_d4 * (t3 * t4);
+        let t38 = c3 * t36 + s3 * t37;
+        let t39 = c3 * t37 - s3 * t36;
+        let t40 = qd[2] * t12 + (c3 * t5 - s3 * t6);
+        let t41 = qd[2] * t11 + (s3 * t5 + c3 * t6);
+        let t42 = t11 * t13 + t41;
+        let t43 = t12 * t13 + t40;
+        let t44 = t38 + (k20 * t15 + a2_d4 * t16);
+        let t45 = t35 + (a3 * t42 + a2_d4 * t43);
+        let t46 = c4 * t40 - qd[3] * t22;
+        let t47 = qd[3] * t21 + s4 * t40;
+        let t48 = qd[4] * t27 + (c5 * t46 - s5 * t41);
+        let t49 = k21 * (t26 * t27 - t47);
+        let t50 = k22 * (qd[4] * t26 + (s5 * t46 + c5 * t41));
+        let t51 = s6 * t34 - c6 * t33
+            + (k21 * (s4 * t44 + c4 * t45) + (t27 * t31 + k14 * t48));
+        let t52 = t28 * t30 - t26 * t31 + t50;
+        let t53 = s6 * t33 + c6 * t34
+            + (k13 * (c5 * (c4 * t44 - s4 * t45) + s5 * (t39 + (k19 * t17 + a3 * t16)))
+                + (k15 * t47 - t27 * t30));
+        let t54 = c5 * t49 - s5 * t29;
+        let t55 = k13 * (t27 * t28 + t48);
+        let t56 = c5 * t29 + s5 * t49;
+        let t57 = k11 * t46 - t22 * t25 + (c5 * t51 - s5 * t52);
+        let t58 = t23 * t24 - t21 * t25 - t53;
+        let t59 = t22 * t24 + k23 * t41 + (s5 * t51 + c5 * t52);
+        let t60 = c4 * t54 - s4 * t55;
+        let t61 = s4 * t54 + c4 * t55;
+        let t62 = k19 * t61
+            + (k24 * t35 + (t12 * t20 - t13 * t19 + (k7 * t40 + k25 * t41))
+                + (c4 * t57 - s4 * t58));
+        let t63 = a3 * t61 + (k26 * t35 + (t13 * t18 - t11 * t20 + k8 * t40) + t59);
+        let t64 = a3 * t56 - a2_d4 * t60
+            + (k27 * t39 - k24 * t38 + (t11 * t19 - t12 * t18 + k28 * t41)
+                - (s4 * t57 + c4 * t58));
+        let t65 = k26 * t15 + k24 * t16 + t60;
+        let t66 = k29 * t17 + k27 * t16 + t56;
+        let t67 = s3 * t65 + c3 * t66;
+        let t68 = a2_d4 * t67
+            + (k30 * t2 - k31 * t1 + (t3 * t9 - t4 * t8 + (k2 * t5 + k32 * t6)) + t64);
+        let t69 = s2
+            * (k17 * t67
+                + (t4 * t10 - qd[1] * t9 + (k3 * t5 + k33 * t6) + (c3 * t62 - s3 * t63)))
+            + c2
+                * (d3 * (c3 * t65 - s3 * t66) - a2_d4 * (k27 * t42 + k24 * t43 - t61)
+                    + (qd[1] * t8 - t3 * t10 + k4 * t5 + (s3 * t62 + c3 * t63)));
+        ::denavit::__private::nalgebra::SVector::<
+            T,
+            6,
+        >::from_column_slice(&[t69, t68, t64, t59, t53, t50])
     }
     /// q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)) in rad/s² (m/s² at prismatic joints), by an unrolled D = L diag(p) Lᵀ solve; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.
     ///

@@ -26,10 +26,13 @@
 /// | `fk` | 5 | 4 | 1 | 0 | 0 | 3 |
 /// | `frames` | 5 | 4 | 3 | 0 | 0 | 3 |
 /// | `jacobian` | 3 | 4 | 2 | 0 | 0 | 2 |
+/// | `fk_jacobian` | 5 | 4 | 3 | 0 | 0 | 3 |
+/// | `jacobian_dot_qd` | 7 | 12 | 2 | 0 | 0 | 2 |
 /// | `mass_matrix` | 2 | 2 | 0 | 0 | 0 | 1 |
 /// | `coriolis` | 1 | 3 | 2 | 0 | 0 | 1 |
 /// | `gravity` | 0 | 0 | 0 | 0 | 0 | 0 |
 /// | `inverse_dynamics` | 16 | 20 | 0 | 0 | 0 | 1 |
+/// | `bias` | 6 | 12 | 0 | 0 | 0 | 1 |
 /// | `forward_dynamics` | 21 | 30 | 0 | 3 | 0 | 1 |
 pub struct Scara;
 #[allow(clippy::approx_constant, clippy::unreadable_literal)]
@@ -458,6 +461,115 @@ impl<
             ],
         )
     }
+    /// (K(q), J(q)), as `fk` and `jacobian` return them, from one body: each `sin_cos` and every subexpression they share computed once.
+    ///
+    /// Straight-line code: 4 mul, 5 add, 3 neg, 0 div, 0 sqrt, 3 sin_cos.
+    #[inline]
+    fn fk_jacobian(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 4>,
+    ) -> (
+        ::denavit::__private::nalgebra::Matrix4<T>,
+        ::denavit::__private::nalgebra::SMatrix<T, 6, 4>,
+    ) {
+        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
+        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
+        let d1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.246);
+        // K(q): rotation
+        let q12 = q[0] + q[1];
+        let q124 = q12 + q[3];
+        let (s124, c124) = q124.sin_cos();
+        let r12 = -s124;
+        // K(q): position
+        let (s1, c1) = q[0].sin_cos();
+        let (s12, c12) = q12.sin_cos();
+        let t1 = a2 * c12;
+        let t2 = a2 * s12;
+        let px = a1 * c1 + t1;
+        let py = a1 * s1 + t2;
+        let pz = d1 + q[2];
+        // J: column 1
+        let t3 = -py;
+        // J: column 2
+        let t4 = -t2;
+        (
+            ::denavit::__private::nalgebra::Matrix4::new(
+                c124,
+                r12,
+                T::zero(),
+                px,
+                s124,
+                c124,
+                T::zero(),
+                py,
+                T::zero(),
+                T::zero(),
+                T::one(),
+                pz,
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                T::one(),
+            ),
+            ::denavit::__private::nalgebra::SMatrix::<
+                T,
+                6,
+                4,
+            >::from_column_slice(
+                &[
+                    t3,
+                    px,
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::one(),
+                    t4,
+                    t1,
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::one(),
+                    T::zero(),
+                    T::zero(),
+                    T::one(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::one(),
+                ],
+            ),
+        )
+    }
+    /// J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i], ω_i = Σ_{k≤i} J_ω,k q̇_k the angular velocity of link i: the tool point's acceleration (m/s²) and the tool frame's angular acceleration (rad/s²) at q̈ = 0, world frame.
+    ///
+    /// Straight-line code: 12 mul, 7 add, 2 neg, 0 div, 0 sqrt, 2 sin_cos.
+    #[inline]
+    fn jacobian_dot_qd(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 4>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 4>,
+    ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
+        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
+        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
+        // J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i]
+        let (s1, c1) = q[0].sin_cos();
+        let q12 = q[0] + q[1];
+        let (s12, c12) = q12.sin_cos();
+        let t1 = a2 * c12;
+        let t2 = a2 * s12;
+        let t3 = qd[0] + (qd[0] + qd[1]);
+        let t4 = -(qd[0] * ((a1 * c1 + t1) * qd[0]) + t1 * qd[1] * t3);
+        let t5 = -(qd[0] * ((a1 * s1 + t2) * qd[0]) + t2 * qd[1] * t3);
+        ::denavit::__private::nalgebra::SVector::<
+            T,
+            6,
+        >::new(t4, t5, T::zero(), T::zero(), T::zero(), T::zero())
+    }
     /// The joint limits `[lower, upper]` of each q_i from the table (rad, or m at prismatic joints).
     #[inline]
     fn joint_limits(&self) -> [::core::option::Option<[T; 2]>; 4] {
@@ -650,6 +762,36 @@ impl<
             T,
             4,
         >::from_column_slice(&[t11, t10, t8, t9])
+    }
+    /// The bias b = C(q, q̇) q̇ + G(q) = τ(q, q̇, 0) by the customized Newton–Euler recursion at q̈ = 0, in N·m (N at prismatic joints): the b that `try_forward_dynamics` solves D q̈ = τ − b with.
+    ///
+    /// Straight-line code: 12 mul, 6 add, 0 neg, 0 div, 0 sqrt, 1 sin_cos.
+    #[inline]
+    fn bias(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 4>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 4>,
+    ) -> ::denavit::__private::nalgebra::SVector<T, 4> {
+        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.125);
+        let k2: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.43500000000000005);
+        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.225);
+        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
+        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
+        // b = C q̇ + G = τ(q, q̇, 0), by Newton–Euler
+        let (s2, c2) = q[1].sin_cos();
+        let t1 = k1 * (qd[0] * qd[0]);
+        let t2 = s2 * t1;
+        let t3 = qd[0] + qd[1];
+        let t4 = t3 * t3;
+        let t5 = k2 * t2 + k3 * t2;
+        let t6 = t5 + a1 * (s2 * (k2 * t4 + (c2 * t1 + k3 * t4)) - c2 * t2);
+        ::denavit::__private::nalgebra::SVector::<
+            T,
+            4,
+        >::from_column_slice(&[t6, t5, k4, T::zero()])
     }
     /// q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)) in rad/s² (m/s² at prismatic joints), by an unrolled D = L diag(p) Lᵀ solve; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.
     ///

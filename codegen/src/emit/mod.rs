@@ -48,6 +48,9 @@ fn purpose(name: &str) -> &'static str {
         "coriolis" => "C(q, q̇) in the Christoffel form, C_ij = Σ_k c_ijk q̇_k with c_ijk = ½ (∂D_ij/∂q_k + ∂D_ik/∂q_j − ∂D_jk/∂q_i), so that Ḋ − 2C is skew-symmetric; C q̇ in N·m (N at prismatic joints).",
         "gravity" => "G(q), the joint torques (N·m; N at prismatic joints) that hold the arm still against the table's gravity vector, given in the world frame.",
         "inverse_dynamics" => "τ = D(q) q̈ + C(q, q̇) q̇ + G(q) by the customized Newton–Euler recursion, in N·m (N at prismatic joints).",
+        "bias" => "The bias b = C(q, q̇) q̇ + G(q) = τ(q, q̇, 0) by the customized Newton–Euler recursion at q̈ = 0, in N·m (N at prismatic joints): the b that `try_forward_dynamics` solves D q̈ = τ − b with.",
+        "fk_jacobian" => "(K(q), J(q)), as `fk` and `jacobian` return them, from one body: each `sin_cos` and every subexpression they share computed once.",
+        "jacobian_dot_qd" => "J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i], ω_i = Σ_{k≤i} J_ω,k q̇_k the angular velocity of link i: the tool point's acceleration (m/s²) and the tool frame's angular acceleration (rad/s²) at q̈ = 0, world frame.",
         _ => "q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)) in rad/s² (m/s² at prismatic joints), by an unrolled D = L diag(p) Lᵀ solve; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.",
     }
 }
@@ -84,7 +87,8 @@ pub struct Emitted {
     pub sections: Vec<Section>,
 }
 
-/// `impl Kinematics<T, N> for #ident` with `fk`, `frames`, `jacobian`, `joint_limits`.
+/// `impl Kinematics<T, N> for #ident` with `fk`, `frames`, `jacobian`, `fk_jacobian`,
+/// `jacobian_dot_qd`, `joint_limits`.
 #[must_use]
 pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) -> Emitted {
     let dag = &model.dag;
@@ -92,18 +96,25 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
     let na = quote!(::denavit::__private::nalgebra);
     let functions = functions::kinematics(model);
     let bodies: Vec<Body<'_>> = functions.iter().map(|f| Body::new(dag, f, method(f))).collect();
-    let [fk, frames, jac] = [0, 1, 2].map(|i| {
+    let params: [&[&str]; 5] = [&["q"], &["q"], &["q"], &["q"], &["q", "qd"]];
+    let [fk, frames, jac, fk_jac, jdq] = [0, 1, 2, 3, 4].map(|i| {
         let lets = bodies[i].statements();
-        let unused = unused(&bodies[i], &["q"]);
+        let unused = unused(&bodies[i], params[i]);
         (quote!(#(#unused)* #(#lets)*), doc(&functions[i], dag))
     });
     let matrix4 = |body: &Body<'_>, top: &[Id; 12]| {
         let entries = top.iter().map(|&id| body.operand(id));
         quote!(#na::Matrix4::new(#(#entries,)* T::zero(), T::zero(), T::zero(), T::one()))
     };
+    let jacobian = |body: &Body<'_>| {
+        let entries = model.jacobian.iter().flatten().map(|&id| body.operand(id));
+        quote!(#na::SMatrix::<T, 6, #n>::from_column_slice(&[#(#entries),*]))
+    };
     let fk_value = matrix4(&bodies[0], &model.fk);
     let frame_values = model.frames.iter().map(|f| matrix4(&bodies[1], f));
-    let jac_values = model.jacobian.iter().flatten().map(|&id| bodies[2].operand(id));
+    let jac_value = jacobian(&bodies[2]);
+    let (fk_jac_k, fk_jac_j) = (matrix4(&bodies[3], &model.fk), jacobian(&bodies[3]));
+    let jdq_values = model.jacobian_dot_qd.iter().map(|&id| bodies[4].operand(id));
     let limits = table.joints.iter().map(|j| match j.limits {
         Some([lo, hi]) => {
             let (lo, hi) = (convert(lo), convert(hi));
@@ -112,6 +123,7 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
         None => quote!(::core::option::Option::None),
     });
     let ((fk, fk_doc), (frames, frames_doc), (jac, jac_doc)) = (fk, frames, jac);
+    let ((fk_jac, fk_jac_doc), (jdq, jdq_doc)) = (fk_jac, jdq);
     let reach = reach(table);
     let items = quote! {
         #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
@@ -134,7 +146,21 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
             #[inline]
             fn jacobian(&self, q: &#na::SVector<T, #n>) -> #na::SMatrix<T, 6, #n> {
                 #jac
-                #na::SMatrix::<T, 6, #n>::from_column_slice(&[#(#jac_values),*])
+                #jac_value
+            }
+
+            #fk_jac_doc
+            #[inline]
+            fn fk_jacobian(&self, q: &#na::SVector<T, #n>) -> (#na::Matrix4<T>, #na::SMatrix<T, 6, #n>) {
+                #fk_jac
+                (#fk_jac_k, #fk_jac_j)
+            }
+
+            #jdq_doc
+            #[inline]
+            fn jacobian_dot_qd(&self, q: &#na::SVector<T, #n>, qd: &#na::SVector<T, #n>) -> #na::SVector<T, 6> {
+                #jdq
+                #na::SVector::<T, 6>::new(#(#jdq_values),*)
             }
 
             /// The joint limits `[lower, upper]` of each q_i from the table (rad, or m at prismatic joints).
@@ -186,7 +212,7 @@ fn pivot_test(body: &Body<'_>, model: &DynamicsModel) -> TokenStream {
 }
 
 /// `impl Dynamics<T, N> for #ident`: `mass_matrix`, `coriolis`, `gravity`,
-/// `inverse_dynamics` and `try_forward_dynamics` (the trait's `forward_dynamics`
+/// `inverse_dynamics`, `bias` and `try_forward_dynamics` (the trait's `forward_dynamics`
 /// turns its error into NaN).
 #[must_use]
 pub fn dynamics_impl(model: &DynamicsModel, ident: &Ident) -> Emitted {
@@ -195,11 +221,17 @@ pub fn dynamics_impl(model: &DynamicsModel, ident: &Ident) -> Emitted {
     let na = quote!(::denavit::__private::nalgebra);
     let functions = functions::dynamics(model);
     let bodies: Vec<Body<'_>> = functions.iter().map(|f| Body::new(dag, f, method(f))).collect();
-    let params: [&[&str]; 5] = [&["q"], &["q", "qd"], &["q"], &["q", "qd", "qdd"], &["q", "qd", "tau"]];
+    let params: [&[&str]; 6] = [&["q"], &["q", "qd"], &["q"], &["q", "qd", "qdd"], &["q", "qd"], &["q", "qd", "tau"]];
     let matrix = quote!(#na::SMatrix::<T, #nn, #nn>::from_row_slice);
     let vector = quote!(#na::SVector::<T, #nn>::from_column_slice);
-    let returns = [(&model.mass_matrix, &matrix), (&model.coriolis, &matrix), (&model.gravity, &vector), (&model.inverse_dynamics, &vector)];
-    let [d, c, g, tau, fd] = [0, 1, 2, 3, 4].map(|i| {
+    let returns = [
+        (&model.mass_matrix, &matrix),
+        (&model.coriolis, &matrix),
+        (&model.gravity, &vector),
+        (&model.inverse_dynamics, &vector),
+        (&model.bias, &vector),
+    ];
+    let [d, c, g, tau, bias, fd] = [0, 1, 2, 3, 4, 5].map(|i| {
         let (body, f) = (&bodies[i], &functions[i]);
         let (unused, lets, doc) = (unused(body, params[i]), body.statements(), doc(f, dag));
         let value = match returns.get(i) {
@@ -213,6 +245,7 @@ pub fn dynamics_impl(model: &DynamicsModel, ident: &Ident) -> Emitted {
     });
     let vec = quote!(#na::SVector<T, #nn>);
     let ((d_doc, d), (c_doc, c), (g_doc, g), (tau_doc, tau), (fd_doc, fd)) = (d, c, g, tau, fd);
+    let (bias_doc, bias) = bias;
     let items = quote! {
         #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
         impl<T: #na::RealField + Copy> ::denavit::__private::denavit_runtime::Dynamics<T, #nn> for #ident {
@@ -238,6 +271,12 @@ pub fn dynamics_impl(model: &DynamicsModel, ident: &Ident) -> Emitted {
             #[inline]
             fn inverse_dynamics(&self, q: &#vec, qd: &#vec, qdd: &#vec) -> #vec {
                 #tau
+            }
+
+            #bias_doc
+            #[inline]
+            fn bias(&self, q: &#vec, qd: &#vec) -> #vec {
+                #bias
             }
 
             #fd_doc
