@@ -1,5 +1,5 @@
-//! Symbolic kinematics of a DH table: K(q), the frames base·A_1⋯A_i and the geometric
-//! Jacobian as DAG nodes, built to need few operations.
+//! Symbolic kinematics of a DH table: K(q), the frames base·A_1⋯A_i, the geometric
+//! Jacobian and J̇ q̇ (from J's nodes) as DAG nodes, built to need few operations.
 //!
 //! The chain is a word of elementary transforms, per row Rz(θ) Tz(d) Tx(a) Rx(α)
 //! (standard) or Rx(α) Tx(a) Rz(θ) Tz(d) (modified). Rotations are multiplied out from
