@@ -150,6 +150,18 @@ fn angle_let(dag: &Dag, id: Id) -> Option<TokenStream> {
         Node::Sqrt(a) => method(v(a), "sqrt"),
         Node::Sin(a) => method(v(a), "sin"),
         Node::Cos(a) => method(v(a), "cos"),
+        Node::Max0(a) => {
+            let a = v(a);
+            quote!(#a.max(T::zero()))
+        }
+        Node::Select(c, a, b) => {
+            let (c, a, b) = (v(c), v(a), v(b));
+            quote!(if #c > T::zero() { #a } else { #b })
+        }
+        Node::Atan2(y, x, a, b) => {
+            let [y, x, a, b] = [y, x, a, b].map(v);
+            quote!(::denavit::closed_form::atan2_or_zero(#y, #x, #a, #b))
+        }
     };
     Some(quote!(let #t: T = #expr;))
 }

@@ -1,7 +1,8 @@
 //! The lecture's trajectory problem, y(t) → q(t): the PUMA 560 tracks a straight line and
-//! a circle at a fixed orientation, by the closed-form `ik_nearest` of the runtime
-//! (the branch kept: each sample's solution nearest the previous q) and by the numeric
-//! `Kinematics::ik` warm-started from the previous q. The line takes the wrist through
+//! a circle at a fixed orientation, by the generated closed-form `ik_nearest`
+//! (`#[robot(…, ik = "closed_form")]`: the branch kept, each sample's solution nearest
+//! the previous q) and by the numeric `Kinematics::ik` warm-started from the previous q.
+//! The README's plot is this example's output (`docs/trajectory.svg`). The line takes the wrist through
 //! q5 = 0 (the boundary of the wrist flip). Prints the largest joint step between
 //! samples and the largest pose error of each method, and plots q(t) to an SVG
 //! (`target/trajectory.svg`, or the path given as the first argument).
@@ -11,11 +12,16 @@
 use std::f64::consts::PI;
 use std::process::ExitCode;
 
+use denavit::closed_form::ClosedFormIk;
 use denavit::nalgebra::{Matrix4, SVector, Vector3};
-use denavit::{DhChain, DhTable, IkOptions, Kinematics};
+use denavit::{robot, IkOptions, Kinematics};
 use plotters::prelude::*;
 
 type Q = SVector<f64, 6>;
+
+/// The PUMA 560, its closed-form IK demanded: a compile error if the table had none.
+#[robot(file = "robots/puma560.toml", ik = "closed_form")]
+struct Puma560;
 
 /// Samples per path.
 const SAMPLES: usize = 201;
@@ -40,8 +46,8 @@ struct Track {
 }
 
 /// The path's targets: the start's orientation, its position moved by `offset(t)`.
-fn targets(puma: &DhChain<f64, 6>, path: &Path) -> Vec<Matrix4<f64>> {
-    let t0 = puma.fk(&path.start);
+fn targets(path: &Path) -> Vec<Matrix4<f64>> {
+    let t0 = Puma560.fk(&path.start);
     let p0 = t0.fixed_view::<3, 1>(0, 3).into_owned();
     (0..SAMPLES)
         .map(|i| {
@@ -55,7 +61,6 @@ fn targets(puma: &DhChain<f64, 6>, path: &Path) -> Vec<Matrix4<f64>> {
 
 /// Solves each target from the previous q (the start first) with `solve`.
 fn track(
-    puma: &DhChain<f64, 6>,
     path: &Path,
     targets: &[Matrix4<f64>],
     solve: impl Fn(&Matrix4<f64>, &Q) -> Result<Q, String>,
@@ -65,7 +70,7 @@ fn track(
     for (i, target) in targets.iter().enumerate() {
         let next = solve(target, &prev).map_err(|e| format!("{}, sample {i}: {e}", path.name))?;
         max_step = max_step.max((next - prev).amax());
-        max_error = max_error.max((puma.fk(&next) - target).amax());
+        max_error = max_error.max((Puma560.fk(&next) - target).amax());
         q.push(next);
         prev = next;
     }
@@ -114,8 +119,6 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let out = std::env::args()
         .nth(1)
         .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/target/trajectory.svg").to_owned());
-    let table = DhTable::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/puma560.toml"))?;
-    let puma = DhChain::<f64, 6>::from_table(&table)?;
     let paths = [
         // In the arm's plane (x–z at q1 = 0): q2 + q3 changes, q4 = q6 = 0 stay, and q5
         // goes through 0.
@@ -133,12 +136,9 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let options = IkOptions::default();
     let mut tracks = Vec::new();
     for path in &paths {
-        let targets = targets(&puma, path);
-        let closed = track(&puma, path, &targets, |t, q| {
-            puma.ik_nearest(t, q).map_err(|e| e.to_string())?.ok_or_else(|| "unreachable".to_owned())
-        })?;
-        let numeric =
-            track(&puma, path, &targets, |t, q| puma.ik(t, q, &options).map(|s| s.q).map_err(|e| format!("{e:?}")))?;
+        let targets = targets(path);
+        let closed = track(path, &targets, |t, q| Puma560.ik_nearest(t, q).ok_or_else(|| "unreachable".to_owned()))?;
+        let numeric = track(path, &targets, |t, q| Puma560.ik(t, q, &options).map(|s| s.q).map_err(|e| format!("{e:?}")))?;
         let q5 = closed.q.iter().map(|q| q[4]);
         let (q5_lo, q5_hi) = q5.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| (l.min(x), h.max(x)));
         println!("{}: q5 from {q5_lo:.3} to {q5_hi:.3} rad", path.name);

@@ -11,6 +11,7 @@ mod common;
 
 use std::path::Path;
 
+use denavit::closed_form::ClosedFormIk;
 use denavit::{Dynamics, Kinematics, SplitMix64};
 
 /// The checked-in expansions, compiled; a statement whose value is never read is an
@@ -55,8 +56,9 @@ fn puma560_expansion_matches_golden() {
 
 /// fk, jacobian, fk_jacobian, J̇ q̇, D, C, G, τ, the bias and forward dynamics of a
 /// compiled golden file equal the runtime's at 100 random states (within 1e-12 of the
-/// size of the runtime's value, and q̈ of the forward dynamics within 1e-8).
-fn golden_code_agrees_with_the_runtime<const N: usize, R: Dynamics<f64, N>>(robot: &R, chain: &denavit::DhChain<f64, N>) {
+/// size of the runtime's value, and q̈ of the forward dynamics within 1e-8); its
+/// closed-form `ik_all` of K(q) holds q and is the runtime twin's set (1e-9).
+fn golden_code_agrees_with_the_runtime<const N: usize, R: Dynamics<f64, N> + ClosedFormIk<f64, N>>(robot: &R, chain: &denavit::DhChain<f64, N>) {
     let mut rng = SplitMix64::new(7);
     for _ in 0..100 {
         let [q, qd, qdd] = [0; 3].map(|_| common::config(&mut rng, chain));
@@ -78,6 +80,10 @@ fn golden_code_agrees_with_the_runtime<const N: usize, R: Dynamics<f64, N>>(robo
         for (what, error, bound) in errors {
             assert!(error <= bound, "{what}: relative error {error:e} at q = {q}");
         }
+        let (got, want) = (robot.ik_all(&chain.fk(&q)), chain.ik_all(&chain.fk(&q)).unwrap());
+        assert_eq!(got.len(), want.len(), "ik_all at q = {q}");
+        assert!(want.iter().all(|w| got.iter().any(|g| got.distance(g, w) <= 1e-9)), "ik_all at q = {q}");
+        assert!(got.iter().any(|g| got.distance(g, &q) <= 1e-9), "ik_all misses q = {q}");
     }
 }
 

@@ -43,10 +43,13 @@ fn inline_mistakes_are_compile_errors() {
         "generic-struct",
         "missing-file",
         "file-with-rows",
+        "ik-not-closed-form",
+        "ik-unknown-option",
     ] {
         t.compile_fail(format!("tests/ui/{case}.rs"));
     }
     t.pass("tests/ui/pass-inline.rs");
+    t.pass("tests/ui/pass-ik.rs");
 }
 
 /// The file form end to end: a table that parses, one that does not and one that is no

@@ -1,10 +1,11 @@
-//! `denavit ik`: the closed-form IK family of a table and the task it solves, or why the
-//! table is in none. A table outside the families is an answer, not an error.
+//! `denavit ik`: the closed-form IK family of a table, the task it solves and the op
+//! counts of the generated solver, or why the table is in none (in its cells). A table
+//! outside the families is an answer, not an error.
 
 use std::path::Path;
 
-use denavit_runtime::table::MAX_JOINTS;
-use denavit_runtime::{with_dof, ClosedFormIkError, DhChain, DhTable, IkFamily};
+use denavit_codegen::ik;
+use denavit_runtime::{DhTable, IkFamily};
 use serde_json::json;
 
 /// The family's key in `--json` and the components of the target it solves.
@@ -22,23 +23,33 @@ fn describe(family: IkFamily) -> (&'static str, &'static [&'static str]) {
 
 pub(crate) fn run(path: &Path, as_json: bool) -> Result<String, String> {
     let table = DhTable::from_path(path).map_err(|e| e.to_string())?;
-    let n = table.dof();
-    let family = with_dof!(n, family(&table), Err(format!("the table has {n} joints; expected 1 to {MAX_JOINTS}")))?;
-    Ok(match (family, as_json) {
-        (Ok(f), false) => format!("{}: {f}\n", table.name),
-        (Err(why), false) => format!("{}: no closed-form family: {why}\n", table.name),
-        (Ok(f), true) => {
-            let (key, task) = describe(f);
-            json!({ "robot": table.name.as_str(), "family": key, "task": task }).to_string() + "\n"
+    let model = ik::model(&table);
+    Ok(match (model, as_json) {
+        (Ok(m), false) => {
+            let c = m.function().count(&m.dag);
+            format!(
+                "{}: {}\nik_all: {} candidates; {} add, {} mul, {} neg, {} div, {} sqrt, {} sin_cos, {} atan2, then K(q) of each\n",
+                table.name,
+                m.family,
+                m.candidates.len(),
+                c.add,
+                c.mul,
+                c.neg,
+                c.div,
+                c.sqrt,
+                c.sin_cos,
+                c.atan2
+            )
+        }
+        (Err(why), false) => format!("{}: no closed-form family: {}\n", table.name, ik::explain(&table, &why)),
+        (Ok(m), true) => {
+            let (key, task) = describe(m.family);
+            let c = m.function().count(&m.dag);
+            let ops = json!({ "add": c.add, "mul": c.mul, "neg": c.neg, "div": c.div, "sqrt": c.sqrt, "sin_cos": c.sin_cos, "atan2": c.atan2 });
+            json!({ "robot": table.name.as_str(), "family": key, "task": task, "candidates": m.candidates.len(), "ik_all": ops }).to_string() + "\n"
         }
         (Err(why), true) => {
-            json!({ "robot": table.name.as_str(), "family": null, "reason": why.to_string() }).to_string() + "\n"
+            json!({ "robot": table.name.as_str(), "family": null, "reason": ik::explain(&table, &why) }).to_string() + "\n"
         }
     })
-}
-
-/// The family of the table as a `DhChain<f64, N>`, or why it has none.
-fn family<const N: usize>(table: &DhTable) -> Result<Result<IkFamily, ClosedFormIkError>, String> {
-    let chain = DhChain::<f64, N>::from_table(table).map_err(|e| e.to_string())?;
-    Ok(chain.ik_family())
 }

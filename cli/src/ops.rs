@@ -1,4 +1,5 @@
-//! `denavit ops`: operation counts of the generated functions.
+//! `denavit ops`: operation counts of the generated functions (`ik_all`: of its
+//! straight-line candidates, before the K(q) of each).
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -13,15 +14,15 @@ pub(crate) fn run(path: &Path, as_json: bool) -> Result<String, String> {
         let map: Map<String, Value> = counts
             .iter()
             .map(|(name, c)| {
-                let v = json!({ "add": c.add, "mul": c.mul, "neg": c.neg, "div": c.div, "sqrt": c.sqrt, "sin_cos": c.sin_cos });
+                let v = json!({ "add": c.add, "mul": c.mul, "neg": c.neg, "div": c.div, "sqrt": c.sqrt, "sin_cos": c.sin_cos, "atan2": c.atan2 });
                 ((*name).to_owned(), v)
             })
             .collect();
         return Ok(Value::Object(map).to_string() + "\n");
     }
-    let mut out = format!("{}\n{:<18}{:>8}{:>8}{:>6}{:>6}{:>6}{:>9}\n", table.name, "function", "add", "mul", "neg", "div", "sqrt", "sin_cos");
+    let mut out = format!("{}\n{:<18}{:>8}{:>8}{:>6}{:>6}{:>6}{:>9}{:>7}\n", table.name, "function", "add", "mul", "neg", "div", "sqrt", "sin_cos", "atan2");
     for (name, c) in &counts {
-        let _ = writeln!(out, "{name:<18}{:>8}{:>8}{:>6}{:>6}{:>6}{:>9}", c.add, c.mul, c.neg, c.div, c.sqrt, c.sin_cos);
+        let _ = writeln!(out, "{name:<18}{:>8}{:>8}{:>6}{:>6}{:>6}{:>9}{:>7}", c.add, c.mul, c.neg, c.div, c.sqrt, c.sin_cos, c.atan2);
     }
     Ok(out)
 }

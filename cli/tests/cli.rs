@@ -280,9 +280,12 @@ fn ik_names_the_family_or_the_reason() {
         assert_eq!(v["family"], family, "{robot}");
         assert_eq!(v["task"], serde_json::json!(task), "{robot}");
     }
+    let v = json(&["ik", "robots/puma560.toml", "--json"]);
+    assert_eq!(v["candidates"], 8);
+    assert!(v["ik_all"]["mul"].as_u64().is_some_and(|m| m > 0) && v["ik_all"]["atan2"].as_u64().is_some_and(|a| a >= 6));
     let (ok, stdout, _) = denavit(&["ik", "robots/scara.toml"]);
     assert!(ok);
-    assert_eq!(stdout, "KUKA SCARA (lecture II): SCARA (task: x, y, z and the angle about the axes)\n");
+    assert!(stdout.starts_with("KUKA SCARA (lecture II): SCARA (task: x, y, z and the angle about the axes)\nik_all: 2 candidates; "), "{stdout}");
     let reason = "no closed-form family has 7 joints: planar arms have 2 to 4, a spherical wrist arm 6";
     let v = json(&["ik", "robots/panda.toml", "--json"]);
     assert_eq!((v["family"].is_null(), v["reason"].as_str()), (true, Some(reason)));

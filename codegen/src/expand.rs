@@ -62,8 +62,9 @@ pub(crate) fn expand_in(args: TokenStream, item: TokenStream, manifest_dir: Opti
     };
     let include = input.file.as_deref().map(include_file);
     let warnings = warn::tokens(&input.warnings);
+    let ik = input.closed_form_ik.and_then(|span| closed_form_missing(&input.table, span));
     match expand_table(&input.table, &item) {
-        Ok(tokens) => quote!(#tokens #include #warnings),
+        Ok(tokens) => quote!(#tokens #include #warnings #ik),
         Err(e) => {
             let e = syn::Error::new(Span::call_site(), e.to_string()).to_compile_error();
             let tokens = items(&input.table, &item, None);
@@ -80,6 +81,14 @@ pub(crate) fn expand_in(args: TokenStream, item: TokenStream, manifest_dir: Opti
 pub fn expand_table(table: &DhTable, item: &ItemStruct) -> Result<TokenStream, GenerateError> {
     let generated = generate(table, &item.ident)?;
     Ok(items(table, item, Some(&generated)))
+}
+
+/// The compile error of `ik = "closed_form"` (at `span`) for a table in no closed-form
+/// family, saying which condition fails in the table's cells.
+fn closed_form_missing(table: &DhTable, span: Span) -> Option<TokenStream> {
+    let e = crate::ik::model(table).err()?;
+    let message = format!("`ik = \"closed_form\"`, but the table has no closed-form inverse kinematics: {}", crate::ik::explain(table, &e));
+    Some(syn::Error::new(span, message).to_compile_error())
 }
 
 fn generics_error(item: &ItemStruct) -> Option<syn::Error> {

@@ -16,60 +16,60 @@ fn robot(name: &str) -> DhTable {
     DhTable::from_path(&path).unwrap()
 }
 
-/// (robot, function, [add, mul, neg, div, sqrt, sin_cos]) as reached.
-const PINNED: [(&str, &str, [usize; 6]); 44] = [
-    ("scara", "fk", [5, 4, 1, 0, 0, 3]),
-    ("scara", "frames", [5, 4, 3, 0, 0, 3]),
-    ("scara", "jacobian", [3, 4, 2, 0, 0, 2]),
-    ("scara", "fk_jacobian", [5, 4, 3, 0, 0, 3]),
-    ("scara", "jacobian_dot_qd", [7, 12, 2, 0, 0, 2]),
-    ("scara", "mass_matrix", [2, 2, 0, 0, 0, 1]),
-    ("scara", "coriolis", [1, 3, 2, 0, 0, 1]),
-    ("scara", "gravity", [0, 0, 0, 0, 0, 0]),
-    ("scara", "inverse_dynamics", [16, 20, 0, 0, 0, 1]),
-    ("scara", "bias", [6, 12, 0, 0, 0, 1]),
-    ("scara", "forward_dynamics", [21, 30, 0, 3, 0, 1]),
-    ("puma560", "fk", [23, 48, 4, 0, 0, 6]),
-    ("puma560", "frames", [26, 55, 12, 0, 0, 6]),
-    ("puma560", "jacobian", [13, 32, 9, 0, 0, 5]),
-    ("puma560", "fk_jacobian", [29, 64, 13, 0, 0, 6]),
-    ("puma560", "jacobian_dot_qd", [59, 85, 3, 0, 0, 5]),
-    ("puma560", "mass_matrix", [90, 112, 6, 0, 0, 5]),
-    ("puma560", "coriolis", [255, 312, 2, 0, 0, 7]),
-    ("puma560", "gravity", [8, 12, 3, 0, 0, 4]),
-    ("puma560", "inverse_dynamics", [145, 194, 0, 0, 0, 5]),
-    ("puma560", "bias", [123, 183, 0, 0, 0, 5]),
-    ("puma560", "forward_dynamics", [282, 381, 0, 6, 0, 6]),
-    ("ur5", "fk", [22, 39, 4, 0, 0, 6]),
-    ("ur5", "frames", [24, 50, 12, 0, 0, 6]),
-    ("ur5", "jacobian", [15, 35, 10, 0, 0, 5]),
-    ("ur5", "fk_jacobian", [33, 59, 12, 0, 0, 6]),
-    ("ur5", "jacobian_dot_qd", [80, 101, 0, 0, 0, 5]),
-    ("ur5", "mass_matrix", [102, 139, 0, 0, 0, 5]),
-    ("ur5", "coriolis", [298, 348, 2, 0, 0, 9]),
-    ("ur5", "gravity", [8, 7, 0, 0, 0, 4]),
-    ("ur5", "inverse_dynamics", [147, 197, 0, 0, 0, 5]),
-    ("ur5", "bias", [127, 186, 0, 0, 0, 5]),
-    ("ur5", "forward_dynamics", [299, 411, 0, 6, 0, 5]),
-    ("iiwa7", "fk", [37, 77, 1, 0, 0, 7]),
-    ("iiwa7", "frames", [38, 71, 8, 0, 0, 7]),
-    ("iiwa7", "jacobian", [44, 89, 8, 0, 0, 6]),
-    ("iiwa7", "fk_jacobian", [62, 122, 9, 0, 0, 7]),
-    ("iiwa7", "jacobian_dot_qd", [126, 188, 0, 0, 0, 6]),
-    ("iiwa7", "mass_matrix", [127, 170, 5, 0, 0, 5]),
-    ("iiwa7", "coriolis", [629, 794, 0, 0, 0, 5]),
-    ("iiwa7", "gravity", [21, 38, 1, 0, 0, 5]),
-    ("iiwa7", "inverse_dynamics", [177, 241, 0, 0, 0, 6]),
-    ("iiwa7", "bias", [163, 235, 1, 0, 0, 6]),
-    ("iiwa7", "forward_dynamics", [394, 531, 0, 7, 0, 6]),
+/// (robot, function, [add, mul, neg, div, sqrt, sin_cos, atan2]) as reached.
+const PINNED: [(&str, &str, [usize; 7]); 44] = [
+    ("scara", "fk", [5, 4, 1, 0, 0, 3, 0]),
+    ("scara", "frames", [5, 4, 3, 0, 0, 3, 0]),
+    ("scara", "jacobian", [3, 4, 2, 0, 0, 2, 0]),
+    ("scara", "fk_jacobian", [5, 4, 3, 0, 0, 3, 0]),
+    ("scara", "jacobian_dot_qd", [7, 12, 2, 0, 0, 2, 0]),
+    ("scara", "mass_matrix", [2, 2, 0, 0, 0, 1, 0]),
+    ("scara", "coriolis", [1, 3, 2, 0, 0, 1, 0]),
+    ("scara", "gravity", [0, 0, 0, 0, 0, 0, 0]),
+    ("scara", "inverse_dynamics", [16, 20, 0, 0, 0, 1, 0]),
+    ("scara", "bias", [6, 12, 0, 0, 0, 1, 0]),
+    ("scara", "forward_dynamics", [21, 30, 0, 3, 0, 1, 0]),
+    ("puma560", "fk", [23, 48, 4, 0, 0, 6, 0]),
+    ("puma560", "frames", [26, 55, 12, 0, 0, 6, 0]),
+    ("puma560", "jacobian", [13, 32, 9, 0, 0, 5, 0]),
+    ("puma560", "fk_jacobian", [29, 64, 13, 0, 0, 6, 0]),
+    ("puma560", "jacobian_dot_qd", [59, 85, 3, 0, 0, 5, 0]),
+    ("puma560", "mass_matrix", [90, 112, 6, 0, 0, 5, 0]),
+    ("puma560", "coriolis", [255, 312, 2, 0, 0, 7, 0]),
+    ("puma560", "gravity", [8, 12, 3, 0, 0, 4, 0]),
+    ("puma560", "inverse_dynamics", [145, 194, 0, 0, 0, 5, 0]),
+    ("puma560", "bias", [123, 183, 0, 0, 0, 5, 0]),
+    ("puma560", "forward_dynamics", [282, 381, 0, 6, 0, 6, 0]),
+    ("ur5", "fk", [22, 39, 4, 0, 0, 6, 0]),
+    ("ur5", "frames", [24, 50, 12, 0, 0, 6, 0]),
+    ("ur5", "jacobian", [15, 35, 10, 0, 0, 5, 0]),
+    ("ur5", "fk_jacobian", [33, 59, 12, 0, 0, 6, 0]),
+    ("ur5", "jacobian_dot_qd", [80, 101, 0, 0, 0, 5, 0]),
+    ("ur5", "mass_matrix", [102, 139, 0, 0, 0, 5, 0]),
+    ("ur5", "coriolis", [298, 348, 2, 0, 0, 9, 0]),
+    ("ur5", "gravity", [8, 7, 0, 0, 0, 4, 0]),
+    ("ur5", "inverse_dynamics", [147, 197, 0, 0, 0, 5, 0]),
+    ("ur5", "bias", [127, 186, 0, 0, 0, 5, 0]),
+    ("ur5", "forward_dynamics", [299, 411, 0, 6, 0, 5, 0]),
+    ("iiwa7", "fk", [37, 77, 1, 0, 0, 7, 0]),
+    ("iiwa7", "frames", [38, 71, 8, 0, 0, 7, 0]),
+    ("iiwa7", "jacobian", [44, 89, 8, 0, 0, 6, 0]),
+    ("iiwa7", "fk_jacobian", [62, 122, 9, 0, 0, 7, 0]),
+    ("iiwa7", "jacobian_dot_qd", [126, 188, 0, 0, 0, 6, 0]),
+    ("iiwa7", "mass_matrix", [127, 170, 5, 0, 0, 5, 0]),
+    ("iiwa7", "coriolis", [629, 794, 0, 0, 0, 5, 0]),
+    ("iiwa7", "gravity", [21, 38, 1, 0, 0, 5, 0]),
+    ("iiwa7", "inverse_dynamics", [177, 241, 0, 0, 0, 6, 0]),
+    ("iiwa7", "bias", [163, 235, 1, 0, 0, 6, 0]),
+    ("iiwa7", "forward_dynamics", [394, 531, 0, 7, 0, 6, 0]),
 ];
 
 #[test]
 fn counts_are_pinned_exactly() {
     let mut wrong = Vec::new();
-    for (name, function, [add, mul, neg, div, sqrt, sin_cos]) in PINNED {
+    for (name, function, [add, mul, neg, div, sqrt, sin_cos, atan2]) in PINNED {
         let got = of(&robot(name), function);
-        let want = OpCounts { add, mul, neg, div, sqrt, sin_cos };
+        let want = OpCounts { add, mul, neg, div, sqrt, sin_cos, atan2 };
         if got != want {
             wrong.push(format!("{name} {function}: {got:?}, pinned {want:?}"));
         }

@@ -56,7 +56,7 @@ fn values(m: &DynamicsModel, q: &[f64], qd: &[f64], qdd: &[f64]) -> Vec<f64> {
         Var::Q(i) => q[usize::from(i)],
         Var::Qd(i) => qd[usize::from(i)],
         Var::Qdd(i) => qdd[usize::from(i)],
-        Var::Tau(_) | Var::Param(_) => f64::NAN,
+        Var::Tau(_) | Var::Param(_) | Var::Target(_) | Var::Eps => f64::NAN,
     })
 }
 
@@ -144,7 +144,7 @@ fn no_dynamics_without_inertia_of_every_link() {
     let t = common::puma();
     assert!(dynamics::model(&t).is_none());
     let names: Vec<_> = op_counts(&t).unwrap().into_iter().map(|(n, _)| n).collect();
-    assert_eq!(names, ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd"]);
+    assert_eq!(names, ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd", "ik_all"]);
 }
 
 fn count_of(table: &DhTable, f: &str) -> OpCounts {
@@ -157,7 +157,7 @@ fn puma_counts() {
     let names: Vec<_> = op_counts(&t).unwrap().into_iter().map(|(n, _)| n).collect();
     assert_eq!(
         names,
-        ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd", "mass_matrix", "coriolis", "gravity", "inverse_dynamics", "bias", "forward_dynamics"]
+        ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd", "mass_matrix", "coriolis", "gravity", "inverse_dynamics", "bias", "forward_dynamics", "ik_all"]
     );
     let d = count_of(&t, "mass_matrix");
     assert!(d.mul <= 112 && d.add <= 90, "{d:?}");

@@ -65,11 +65,10 @@ fn ident() -> Ident {
 }
 
 #[test]
-fn emitted_tokens_parse_as_an_item() {
+fn emitted_tokens_parse_as_items() {
     for t in [common::scara(), common::puma(), common::panda()] {
         let g = generate(&t, &ident()).unwrap();
-        let item: syn::Item = syn::parse2(g.items.clone()).unwrap();
-        let file = syn::File { shebang: None, attrs: vec![], items: vec![item] };
+        let file: syn::File = syn::parse2(g.items.clone()).unwrap();
         let text = prettyplease::unparse(&file);
         assert!(text.contains("fn jacobian"));
         assert!(g.doc.contains("| `fk` |"));

@@ -29,19 +29,20 @@
 ///
 /// Operations of the generated code:
 ///
-/// | function | add | mul | neg | div | sqrt | sin_cos |
-/// |---|---:|---:|---:|---:|---:|---:|
-/// | `fk` | 23 | 48 | 4 | 0 | 0 | 6 |
-/// | `frames` | 26 | 55 | 12 | 0 | 0 | 6 |
-/// | `jacobian` | 13 | 32 | 9 | 0 | 0 | 5 |
-/// | `fk_jacobian` | 29 | 64 | 13 | 0 | 0 | 6 |
-/// | `jacobian_dot_qd` | 59 | 85 | 3 | 0 | 0 | 5 |
-/// | `mass_matrix` | 90 | 112 | 6 | 0 | 0 | 5 |
-/// | `coriolis` | 255 | 312 | 2 | 0 | 0 | 7 |
-/// | `gravity` | 8 | 12 | 3 | 0 | 0 | 4 |
-/// | `inverse_dynamics` | 145 | 194 | 0 | 0 | 0 | 5 |
-/// | `bias` | 123 | 183 | 0 | 0 | 0 | 5 |
-/// | `forward_dynamics` | 282 | 381 | 0 | 6 | 0 | 6 |
+/// | function | add | mul | neg | div | sqrt | sin_cos | atan2 |
+/// |---|---:|---:|---:|---:|---:|---:|---:|
+/// | `fk` | 23 | 48 | 4 | 0 | 0 | 6 | 0 |
+/// | `frames` | 26 | 55 | 12 | 0 | 0 | 6 | 0 |
+/// | `jacobian` | 13 | 32 | 9 | 0 | 0 | 5 | 0 |
+/// | `fk_jacobian` | 29 | 64 | 13 | 0 | 0 | 6 | 0 |
+/// | `jacobian_dot_qd` | 59 | 85 | 3 | 0 | 0 | 5 | 0 |
+/// | `mass_matrix` | 90 | 112 | 6 | 0 | 0 | 5 | 0 |
+/// | `coriolis` | 255 | 312 | 2 | 0 | 0 | 7 | 0 |
+/// | `gravity` | 8 | 12 | 3 | 0 | 0 | 4 | 0 |
+/// | `inverse_dynamics` | 145 | 194 | 0 | 0 | 0 | 5 | 0 |
+/// | `bias` | 123 | 183 | 0 | 0 | 0 | 5 | 0 |
+/// | `forward_dynamics` | 282 | 381 | 0 | 6 | 0 | 6 | 0 |
+/// | `ik_all` | 262 | 460 | 43 | 16 | 27 | 8 | 30 |
 pub struct Puma560;
 #[allow(clippy::approx_constant, clippy::unreadable_literal)]
 impl Puma560 {
@@ -2376,5 +2377,844 @@ impl<
                 6,
             >::from_column_slice(&[qdd1, qdd2, qdd3, qdd4, qdd5, qdd6]),
         )
+    }
+}
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+impl<
+    T: ::denavit::__private::nalgebra::RealField + Copy,
+> ::denavit::__private::denavit_runtime::closed_form::ClosedFormIk<T, 6> for Puma560 {
+    /// Every solution q of K(q) = `target` in closed form (6-DoF with a spherical wrist (task: the full pose)), within the joint limits (revolute angles in (−π, π], or ± 2π to fit the limits), duplicates merged, each reproducing the target's task to 1e4 ε; empty when the pose is out of reach or `target` is no rigid transform.
+    ///
+    /// Straight-line code of the 8 candidates: 460 mul, 262 add, 43 neg, 16 div, 27 sqrt, 8 sin_cos, 30 atan2; then K(q) of each candidate that exists.
+    fn ik_all(
+        &self,
+        target: &::denavit::__private::nalgebra::Matrix4<T>,
+    ) -> ::denavit::__private::denavit_runtime::closed_form::IkSolutions<T, 6> {
+        let mut out = ::denavit::__private::denavit_runtime::closed_form::IkSolutions::new([
+            ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            ::denavit::__private::denavit_runtime::JointKind::Revolute,
+        ]);
+        if !::denavit::__private::denavit_runtime::closed_form::is_rigid(target) {
+            return out;
+        }
+        let eps = T::default_epsilon()
+            * ::denavit::__private::nalgebra::convert::<f64, T>(1000.0);
+        let k1: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(1.0690526024999998);
+        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.3958295725);
+        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.5);
+        let k4: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0348408995890292);
+        let k5: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.008765539999999994);
+        let k6: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.18645124000000002);
+        let k7: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(28.701899543227718);
+        let k8: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.020299999999999985);
+        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
+        let k10: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
+        let k11: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.022515002499999996);
+        let k12: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
+        let k13: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-28.701899543227718);
+        let k14: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.5826485607275222);
+        let k15: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(12.39348022276573);
+        let k16: T = ::denavit::__private::nalgebra::convert::<f64, T>(2.0);
+        let k17: T = ::denavit::__private::nalgebra::convert::<f64, T>(-2.0);
+        // every candidate of the 6-DoF with a spherical wrist (task: the full pose) solver
+        let t1 = k1 * eps;
+        let t2 = target[(2, 3)] * target[(2, 3)];
+        let t3 = target[(0, 3)] * target[(0, 3)] + target[(1, 3)] * target[(1, 3)];
+        let t4 = t2 + t3;
+        let t5 = k3 * (k2 - t4);
+        let t6 = k4 - t5 * t5;
+        let t7 = t6 + k4 * eps;
+        let t8 = t6.max(T::zero()).sqrt();
+        let t9 = k5 * t5;
+        let t10 = k6 * t5;
+        let t11 = k5 * t8;
+        let t12 = k6 * t8;
+        let t13 = t9 - t12;
+        let t14 = t10 + t11;
+        let t15 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t14,
+            t13,
+            T::one(),
+            T::one(),
+        );
+        let t16 = k7 * t13;
+        let t17 = k7 * t14;
+        let t18 = t9 + t12;
+        let t19 = t10 - t11;
+        let t20 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t19,
+            t18,
+            T::one(),
+            T::one(),
+        );
+        let t21 = k7 * t18;
+        let t22 = k7 * t19;
+        let t23 = k8 * t17 + k9 * t16;
+        let t24 = k9 + (k8 * t16 + k10 * t17);
+        let t25 = t24 * t24;
+        let t26 = t23 * t23;
+        let t27 = t26 + (k11 + t25);
+        let t28 = t2 + k11;
+        let t29 = t27 - t28;
+        let t30 = t1 + t29;
+        let t31 = t29.max(T::zero()).sqrt();
+        let t32 = eps * eps;
+        let t33 = t3 - t4 * t32;
+        let t34 = t25 + t26 - t27 * t32;
+        let t35 = if t33 > T::zero() {
+            if t34 > T::zero() { t31 } else { t24 }
+        } else {
+            target[(0, 3)]
+        };
+        let t36 = if t33 > T::zero() { k12 } else { target[(1, 3)] };
+        let t37 = if t33 > T::zero() {
+            if t34 > T::zero() { target[(2, 3)] } else { t23 }
+        } else {
+            target[(2, 3)]
+        };
+        let t38 = t24 * t37;
+        let t39 = t38 - t23 * t35;
+        let t40 = t23 * t37;
+        let t41 = t24 * t35 + t40;
+        let t42 = t35 * t35;
+        let t43 = t37 * t37;
+        let t44 = t36 * t36;
+        let t45 = t42 + t44;
+        let t46 = t32 * (t43 + t45);
+        let t47 = t42 + t43 - t46;
+        let t48 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t39,
+            t41,
+            t34,
+            t47,
+        );
+        let t49 = T::one() / (t41 * t41 + t39 * t39).sqrt();
+        let t50 = if t34 > T::zero() {
+            if t47 > T::zero() { t41 * t49 } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t51 = if t34 > T::zero() {
+            if t47 > T::zero() { t39 * t49 } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t52 = target[(0, 3)] * t36;
+        let t53 = target[(1, 3)] * t35 - t52;
+        let t54 = target[(1, 3)] * t36;
+        let t55 = target[(0, 3)] * t35 + t54;
+        let t56 = t45 - t46;
+        let t57 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t53,
+            t55,
+            t56,
+            t33,
+        );
+        let t58 = T::one() / (t55 * t55 + t53 * t53).sqrt();
+        let t59 = if t56 > T::zero() {
+            if t33 > T::zero() { t55 * t58 } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t60 = if t56 > T::zero() {
+            if t33 > T::zero() { t53 * t58 } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t61 = if t33 > T::zero() {
+            if t34 > T::zero() { -t31 } else { t24 }
+        } else {
+            target[(0, 3)]
+        };
+        let t62 = t38 - t23 * t61;
+        let t63 = t40 + t24 * t61;
+        let t64 = t61 * t61;
+        let t65 = t44 + t64;
+        let t66 = t32 * (t43 + t65);
+        let t67 = t43 + t64 - t66;
+        let t68 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t62,
+            t63,
+            t34,
+            t67,
+        );
+        let t69 = T::one() / (t63 * t63 + t62 * t62).sqrt();
+        let t70 = if t34 > T::zero() {
+            if t67 > T::zero() { t63 * t69 } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t71 = if t34 > T::zero() {
+            if t67 > T::zero() { t62 * t69 } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t72 = target[(1, 3)] * t61 - t52;
+        let t73 = t54 + target[(0, 3)] * t61;
+        let t74 = t65 - t66;
+        let t75 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t72,
+            t73,
+            t74,
+            t33,
+        );
+        let t76 = T::one() / (t73 * t73 + t72 * t72).sqrt();
+        let t77 = if t74 > T::zero() {
+            if t33 > T::zero() { t73 * t76 } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t78 = if t74 > T::zero() {
+            if t33 > T::zero() { t72 * t76 } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t79 = k13 * t19;
+        let t80 = k14 * t19 + k15 * t18;
+        let t81 = k9 + (k14 * t18 + k9 * t79);
+        let t82 = t81 * t81;
+        let t83 = t80 * t80;
+        let t84 = t83 + (k11 + t82);
+        let t85 = t84 - t28;
+        let t86 = t1 + t85;
+        let t87 = t85.max(T::zero()).sqrt();
+        let t88 = t82 + t83 - t32 * t84;
+        let t89 = if t33 > T::zero() {
+            if t88 > T::zero() { t87 } else { t81 }
+        } else {
+            target[(0, 3)]
+        };
+        let t90 = if t33 > T::zero() {
+            if t88 > T::zero() { target[(2, 3)] } else { t80 }
+        } else {
+            target[(2, 3)]
+        };
+        let t91 = t81 * t90;
+        let t92 = t91 - t80 * t89;
+        let t93 = t80 * t90;
+        let t94 = t81 * t89 + t93;
+        let t95 = t89 * t89;
+        let t96 = t90 * t90;
+        let t97 = t44 + t95;
+        let t98 = t32 * (t96 + t97);
+        let t99 = t95 + t96 - t98;
+        let t100 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t92,
+            t94,
+            t88,
+            t99,
+        );
+        let t101 = T::one() / (t94 * t94 + t92 * t92).sqrt();
+        let t102 = if t88 > T::zero() {
+            if t99 > T::zero() { t94 * t101 } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t103 = if t88 > T::zero() {
+            if t99 > T::zero() { t92 * t101 } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t104 = target[(1, 3)] * t89 - t52;
+        let t105 = t54 + target[(0, 3)] * t89;
+        let t106 = t97 - t98;
+        let t107 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t104,
+            t105,
+            t106,
+            t33,
+        );
+        let t108 = T::one() / (t105 * t105 + t104 * t104).sqrt();
+        let t109 = if t106 > T::zero() {
+            if t33 > T::zero() { t105 * t108 } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t110 = if t106 > T::zero() {
+            if t33 > T::zero() { t104 * t108 } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t111 = if t33 > T::zero() {
+            if t88 > T::zero() { -t87 } else { t81 }
+        } else {
+            target[(0, 3)]
+        };
+        let t112 = t91 - t80 * t111;
+        let t113 = t93 + t81 * t111;
+        let t114 = t111 * t111;
+        let t115 = t44 + t114;
+        let t116 = t32 * (t96 + t115);
+        let t117 = t96 + t114 - t116;
+        let t118 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t112,
+            t113,
+            t88,
+            t117,
+        );
+        let t119 = T::one() / (t113 * t113 + t112 * t112).sqrt();
+        let t120 = if t88 > T::zero() {
+            if t117 > T::zero() { t113 * t119 } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t121 = if t88 > T::zero() {
+            if t117 > T::zero() { t112 * t119 } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t122 = target[(1, 3)] * t111 - t52;
+        let t123 = t54 + target[(0, 3)] * t111;
+        let t124 = t115 - t116;
+        let t125 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t122,
+            t123,
+            t124,
+            t33,
+        );
+        let t126 = T::one() / (t123 * t123 + t122 * t122).sqrt();
+        let t127 = if t124 > T::zero() {
+            if t33 > T::zero() { t123 * t126 } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t128 = if t124 > T::zero() {
+            if t33 > T::zero() { t122 * t126 } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t129 = t50 * t59;
+        let t130 = t51 * t59;
+        let t131 = t50 * t60;
+        let t132 = t51 * t60;
+        let t133 = t16 * t129 - t17 * t130;
+        let t134 = t17 * t129 + t16 * t130;
+        let t135 = t16 * t131 - t17 * t132;
+        let t136 = t17 * t131 + t16 * t132;
+        let t137 = t16 * t51 + t17 * t50;
+        let t138 = t16 * t50 - t17 * t51;
+        let t139 = target[(2, 1)] * t137
+            + (target[(0, 1)] * t133 + target[(1, 1)] * t135);
+        let t140 = target[(2, 2)] * t137
+            + (target[(0, 2)] * t133 + target[(1, 2)] * t135);
+        let t141 = target[(0, 2)] * t60;
+        let t142 = target[(1, 2)] * t59;
+        let t143 = t142 - t141;
+        let t144 = target[(2, 2)] * t138
+            - (target[(0, 2)] * t134 + target[(1, 2)] * t136);
+        let t145 = target[(0, 1)] * t60 - target[(1, 1)] * t59;
+        let t146 = target[(0, 1)] * t134 + target[(1, 1)] * t136 - target[(2, 1)] * t138;
+        let t147 = t141 - t142;
+        let t148 = T::one() - t144;
+        let t149 = T::one() + t144;
+        let t150 = t140 * t140;
+        let t151 = t150 + t143 * t143;
+        let t152 = k16
+            * ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+                (t148 * t148 + (t150 + t147 * t147)).sqrt(),
+                (t149 * t149 + t151).sqrt(),
+                T::one(),
+                T::one(),
+            );
+        let (st152, ct152) = t152.sin_cos();
+        let t153 = -t152;
+        let (st153, ct153) = t153.sin_cos();
+        let t154 = t143 * st152;
+        let t155 = t140 * st152;
+        let t156 = st152 * st152;
+        let t157 = t156 - t32 * (t156 + ct152 * ct152);
+        let t158 = t151 - t32 * (t151 + t144 * t144);
+        let t159 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t154,
+            -t155,
+            t157,
+            t158,
+        );
+        let t160 = T::one() / (t155 * t155 + t154 * t154).sqrt();
+        let t161 = if t157 > T::zero() {
+            if t158 > T::zero() { -(t155 * t160) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t162 = if t157 > T::zero() {
+            if t158 > T::zero() { -(t154 * t160) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t163 = t146 * st152 + (t145 * (ct152 * t162) - t139 * (ct152 * t161));
+        let t164 = t139 * t162 + t145 * t161;
+        let t165 = t146 * ct152 + (t139 * (st152 * t161) - t145 * (st152 * t162));
+        let t166 = T::one() - t32;
+        let t167 = t163 * t163 + t164 * t164;
+        let t168 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t163,
+            -t164,
+            t166,
+            t167 - t32 * (t167 + t165 * t165),
+        );
+        let t169 = t143 * st153;
+        let t170 = t140 * st153;
+        let t171 = st153 * st153;
+        let t172 = t171 - t32 * (t171 + ct153 * ct153);
+        let t173 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t169,
+            -t170,
+            t172,
+            t158,
+        );
+        let t174 = T::one() / (t170 * t170 + t169 * t169).sqrt();
+        let t175 = if t172 > T::zero() {
+            if t158 > T::zero() { -(t170 * t174) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t176 = if t172 > T::zero() {
+            if t158 > T::zero() { -(t169 * t174) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t177 = t146 * st153 + (t145 * (ct153 * t176) - t139 * (ct153 * t175));
+        let t178 = t139 * t176 + t145 * t175;
+        let t179 = t146 * ct153 + (t139 * (st153 * t175) - t145 * (st153 * t176));
+        let t180 = t177 * t177 + t178 * t178;
+        let t181 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t177,
+            -t178,
+            t166,
+            t180 - t32 * (t180 + t179 * t179),
+        );
+        let t182 = t70 * t77;
+        let t183 = t71 * t77;
+        let t184 = t70 * t78;
+        let t185 = t71 * t78;
+        let t186 = t16 * t182 - t17 * t183;
+        let t187 = t17 * t182 + t16 * t183;
+        let t188 = t16 * t184 - t17 * t185;
+        let t189 = t17 * t184 + t16 * t185;
+        let t190 = t16 * t71 + t17 * t70;
+        let t191 = t16 * t70 - t17 * t71;
+        let t192 = target[(2, 1)] * t190
+            + (target[(0, 1)] * t186 + target[(1, 1)] * t188);
+        let t193 = target[(2, 2)] * t190
+            + (target[(0, 2)] * t186 + target[(1, 2)] * t188);
+        let t194 = target[(0, 2)] * t78;
+        let t195 = target[(1, 2)] * t77;
+        let t196 = t195 - t194;
+        let t197 = target[(2, 2)] * t191
+            - (target[(0, 2)] * t187 + target[(1, 2)] * t189);
+        let t198 = target[(0, 1)] * t78 - target[(1, 1)] * t77;
+        let t199 = target[(0, 1)] * t187 + target[(1, 1)] * t189 - target[(2, 1)] * t191;
+        let t200 = t194 - t195;
+        let t201 = T::one() - t197;
+        let t202 = T::one() + t197;
+        let t203 = t193 * t193;
+        let t204 = t203 + t196 * t196;
+        let t205 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            (t201 * t201 + (t203 + t200 * t200)).sqrt(),
+            (t202 * t202 + t204).sqrt(),
+            T::one(),
+            T::one(),
+        );
+        let t206 = k16 * t205;
+        let (st206, ct206) = t206.sin_cos();
+        let t207 = k17 * t205;
+        let (st207, ct207) = t207.sin_cos();
+        let t208 = t196 * st206;
+        let t209 = t193 * st206;
+        let t210 = st206 * st206;
+        let t211 = t210 - t32 * (t210 + ct206 * ct206);
+        let t212 = t204 - t32 * (t204 + t197 * t197);
+        let t213 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t208,
+            -t209,
+            t211,
+            t212,
+        );
+        let t214 = T::one() / (t209 * t209 + t208 * t208).sqrt();
+        let t215 = if t211 > T::zero() {
+            if t212 > T::zero() { -(t209 * t214) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t216 = if t211 > T::zero() {
+            if t212 > T::zero() { -(t208 * t214) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t217 = t199 * st206 + (t198 * (ct206 * t216) - t192 * (ct206 * t215));
+        let t218 = t192 * t216 + t198 * t215;
+        let t219 = t199 * ct206 + (t192 * (st206 * t215) - t198 * (st206 * t216));
+        let t220 = t217 * t217 + t218 * t218;
+        let t221 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t217,
+            -t218,
+            t166,
+            t220 - t32 * (t220 + t219 * t219),
+        );
+        let t222 = t196 * st207;
+        let t223 = t193 * st207;
+        let t224 = st207 * st207;
+        let t225 = t224 - t32 * (t224 + ct207 * ct207);
+        let t226 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t222,
+            -t223,
+            t225,
+            t212,
+        );
+        let t227 = T::one() / (t223 * t223 + t222 * t222).sqrt();
+        let t228 = if t225 > T::zero() {
+            if t212 > T::zero() { -(t223 * t227) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t229 = if t225 > T::zero() {
+            if t212 > T::zero() { -(t222 * t227) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t230 = t199 * st207 + (t198 * (ct207 * t229) - t192 * (ct207 * t228));
+        let t231 = t192 * t229 + t198 * t228;
+        let t232 = t199 * ct207 + (t192 * (st207 * t228) - t198 * (st207 * t229));
+        let t233 = t230 * t230 + t231 * t231;
+        let t234 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t230,
+            -t231,
+            t166,
+            t233 - t32 * (t233 + t232 * t232),
+        );
+        let t235 = t102 * t109;
+        let t236 = t103 * t109;
+        let t237 = t102 * t110;
+        let t238 = t103 * t110;
+        let t239 = t21 * t235 - t22 * t236;
+        let t240 = t79 * t235 - t21 * t236;
+        let t241 = t21 * t237 - t22 * t238;
+        let t242 = t79 * t237 - t21 * t238;
+        let t243 = t21 * t103 + t22 * t102;
+        let t244 = t79 * t103 + t21 * t102;
+        let t245 = target[(2, 1)] * t243
+            + (target[(0, 1)] * t239 + target[(1, 1)] * t241);
+        let t246 = target[(2, 2)] * t243
+            + (target[(0, 2)] * t239 + target[(1, 2)] * t241);
+        let t247 = target[(0, 2)] * t110;
+        let t248 = target[(1, 2)] * t109;
+        let t249 = t248 - t247;
+        let t250 = target[(2, 1)] * t244
+            + (target[(0, 1)] * t240 + target[(1, 1)] * t242);
+        let t251 = target[(2, 2)] * t244
+            + (target[(0, 2)] * t240 + target[(1, 2)] * t242);
+        let t252 = target[(0, 1)] * t110 - target[(1, 1)] * t109;
+        let t253 = t247 - t248;
+        let t254 = T::one() - t251;
+        let t255 = T::one() + t251;
+        let t256 = t246 * t246;
+        let t257 = t256 + t249 * t249;
+        let t258 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            (t254 * t254 + (t256 + t253 * t253)).sqrt(),
+            (t255 * t255 + t257).sqrt(),
+            T::one(),
+            T::one(),
+        );
+        let t259 = k16 * t258;
+        let (st259, ct259) = t259.sin_cos();
+        let t260 = k17 * t258;
+        let (st260, ct260) = t260.sin_cos();
+        let t261 = t249 * st259;
+        let t262 = t246 * st259;
+        let t263 = st259 * st259;
+        let t264 = t263 - t32 * (t263 + ct259 * ct259);
+        let t265 = t257 - t32 * (t257 + t251 * t251);
+        let t266 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t261,
+            -t262,
+            t264,
+            t265,
+        );
+        let t267 = T::one() / (t262 * t262 + t261 * t261).sqrt();
+        let t268 = if t264 > T::zero() {
+            if t265 > T::zero() { -(t262 * t267) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t269 = if t264 > T::zero() {
+            if t265 > T::zero() { -(t261 * t267) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t270 = t252 * (ct259 * t269) - t245 * (ct259 * t268) - t250 * st259;
+        let t271 = t245 * t269 + t252 * t268;
+        let t272 = t245 * (st259 * t268) - t252 * (st259 * t269) - t250 * ct259;
+        let t273 = t270 * t270 + t271 * t271;
+        let t274 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t270,
+            -t271,
+            t166,
+            t273 - t32 * (t273 + t272 * t272),
+        );
+        let t275 = t249 * st260;
+        let t276 = t246 * st260;
+        let t277 = st260 * st260;
+        let t278 = t277 - t32 * (t277 + ct260 * ct260);
+        let t279 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t275,
+            -t276,
+            t278,
+            t265,
+        );
+        let t280 = T::one() / (t276 * t276 + t275 * t275).sqrt();
+        let t281 = if t278 > T::zero() {
+            if t265 > T::zero() { -(t276 * t280) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t282 = if t278 > T::zero() {
+            if t265 > T::zero() { -(t275 * t280) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t283 = t252 * (ct260 * t282) - t245 * (ct260 * t281) - t250 * st260;
+        let t284 = t245 * t282 + t252 * t281;
+        let t285 = t245 * (st260 * t281) - t252 * (st260 * t282) - t250 * ct260;
+        let t286 = t283 * t283 + t284 * t284;
+        let t287 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t283,
+            -t284,
+            t166,
+            t286 - t32 * (t286 + t285 * t285),
+        );
+        let t288 = t120 * t127;
+        let t289 = t121 * t127;
+        let t290 = t120 * t128;
+        let t291 = t121 * t128;
+        let t292 = t21 * t288 - t22 * t289;
+        let t293 = t79 * t288 - t21 * t289;
+        let t294 = t21 * t290 - t22 * t291;
+        let t295 = t79 * t290 - t21 * t291;
+        let t296 = t21 * t121 + t22 * t120;
+        let t297 = t79 * t121 + t21 * t120;
+        let t298 = target[(2, 1)] * t296
+            + (target[(0, 1)] * t292 + target[(1, 1)] * t294);
+        let t299 = target[(2, 2)] * t296
+            + (target[(0, 2)] * t292 + target[(1, 2)] * t294);
+        let t300 = target[(0, 2)] * t128;
+        let t301 = target[(1, 2)] * t127;
+        let t302 = t301 - t300;
+        let t303 = target[(2, 1)] * t297
+            + (target[(0, 1)] * t293 + target[(1, 1)] * t295);
+        let t304 = target[(2, 2)] * t297
+            + (target[(0, 2)] * t293 + target[(1, 2)] * t295);
+        let t305 = target[(0, 1)] * t128 - target[(1, 1)] * t127;
+        let t306 = t300 - t301;
+        let t307 = T::one() - t304;
+        let t308 = T::one() + t304;
+        let t309 = t299 * t299;
+        let t310 = t309 + t302 * t302;
+        let t311 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            (t307 * t307 + (t309 + t306 * t306)).sqrt(),
+            (t308 * t308 + t310).sqrt(),
+            T::one(),
+            T::one(),
+        );
+        let t312 = k16 * t311;
+        let (st312, ct312) = t312.sin_cos();
+        let t313 = k17 * t311;
+        let (st313, ct313) = t313.sin_cos();
+        let t314 = t302 * st312;
+        let t315 = t299 * st312;
+        let t316 = st312 * st312;
+        let t317 = t316 - t32 * (t316 + ct312 * ct312);
+        let t318 = t310 - t32 * (t310 + t304 * t304);
+        let t319 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t314,
+            -t315,
+            t317,
+            t318,
+        );
+        let t320 = T::one() / (t315 * t315 + t314 * t314).sqrt();
+        let t321 = if t317 > T::zero() {
+            if t318 > T::zero() { -(t315 * t320) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t322 = if t317 > T::zero() {
+            if t318 > T::zero() { -(t314 * t320) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t323 = t305 * (ct312 * t322) - t298 * (ct312 * t321) - t303 * st312;
+        let t324 = t298 * t322 + t305 * t321;
+        let t325 = t298 * (st312 * t321) - t305 * (st312 * t322) - t303 * ct312;
+        let t326 = t323 * t323 + t324 * t324;
+        let t327 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t323,
+            -t324,
+            t166,
+            t326 - t32 * (t326 + t325 * t325),
+        );
+        let t328 = t302 * st313;
+        let t329 = t299 * st313;
+        let t330 = st313 * st313;
+        let t331 = t330 - t32 * (t330 + ct313 * ct313);
+        let t332 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t328,
+            -t329,
+            t331,
+            t318,
+        );
+        let t333 = T::one() / (t329 * t329 + t328 * t328).sqrt();
+        let t334 = if t331 > T::zero() {
+            if t318 > T::zero() { -(t329 * t333) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t335 = if t331 > T::zero() {
+            if t318 > T::zero() { -(t328 * t333) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t336 = t305 * (ct313 * t335) - t298 * (ct313 * t334) - t303 * st313;
+        let t337 = t298 * t335 + t305 * t334;
+        let t338 = t298 * (st313 * t334) - t305 * (st313 * t335) - t303 * ct313;
+        let t339 = t336 * t336 + t337 * t337;
+        let t340 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t336,
+            -t337,
+            t166,
+            t339 - t32 * (t339 + t338 * t338),
+        );
+        let accept = ::denavit::__private::denavit_runtime::closed_form::Acceptance::full_pose(
+            ::denavit::__private::nalgebra::convert::<f64, T>(1.03395),
+        );
+        if t7 >= T::zero() && t30 >= T::zero() {
+            accept
+                .push(
+                    self,
+                    target,
+                    ::denavit::__private::nalgebra::SVector::<
+                        T,
+                        6,
+                    >::from_column_slice(&[t57, t48, t15, t159, t152, t168]),
+                    &mut out,
+                );
+        }
+        if t7 >= T::zero() && t30 >= T::zero() {
+            accept
+                .push(
+                    self,
+                    target,
+                    ::denavit::__private::nalgebra::SVector::<
+                        T,
+                        6,
+                    >::from_column_slice(&[t57, t48, t15, t173, t153, t181]),
+                    &mut out,
+                );
+        }
+        if t7 >= T::zero() && t30 >= T::zero() {
+            accept
+                .push(
+                    self,
+                    target,
+                    ::denavit::__private::nalgebra::SVector::<
+                        T,
+                        6,
+                    >::from_column_slice(&[t75, t68, t15, t213, t206, t221]),
+                    &mut out,
+                );
+        }
+        if t7 >= T::zero() && t30 >= T::zero() {
+            accept
+                .push(
+                    self,
+                    target,
+                    ::denavit::__private::nalgebra::SVector::<
+                        T,
+                        6,
+                    >::from_column_slice(&[t75, t68, t15, t226, t207, t234]),
+                    &mut out,
+                );
+        }
+        if t7 >= T::zero() && t86 >= T::zero() {
+            accept
+                .push(
+                    self,
+                    target,
+                    ::denavit::__private::nalgebra::SVector::<
+                        T,
+                        6,
+                    >::from_column_slice(&[t107, t100, t20, t266, t259, t274]),
+                    &mut out,
+                );
+        }
+        if t7 >= T::zero() && t86 >= T::zero() {
+            accept
+                .push(
+                    self,
+                    target,
+                    ::denavit::__private::nalgebra::SVector::<
+                        T,
+                        6,
+                    >::from_column_slice(&[t107, t100, t20, t279, t260, t287]),
+                    &mut out,
+                );
+        }
+        if t7 >= T::zero() && t86 >= T::zero() {
+            accept
+                .push(
+                    self,
+                    target,
+                    ::denavit::__private::nalgebra::SVector::<
+                        T,
+                        6,
+                    >::from_column_slice(&[t125, t118, t20, t319, t312, t327]),
+                    &mut out,
+                );
+        }
+        if t7 >= T::zero() && t86 >= T::zero() {
+            accept
+                .push(
+                    self,
+                    target,
+                    ::denavit::__private::nalgebra::SVector::<
+                        T,
+                        6,
+                    >::from_column_slice(&[t125, t118, t20, t332, t313, t340]),
+                    &mut out,
+                );
+        }
+        out
     }
 }

@@ -21,19 +21,20 @@
 ///
 /// Operations of the generated code:
 ///
-/// | function | add | mul | neg | div | sqrt | sin_cos |
-/// |---|---:|---:|---:|---:|---:|---:|
-/// | `fk` | 5 | 4 | 1 | 0 | 0 | 3 |
-/// | `frames` | 5 | 4 | 3 | 0 | 0 | 3 |
-/// | `jacobian` | 3 | 4 | 2 | 0 | 0 | 2 |
-/// | `fk_jacobian` | 5 | 4 | 3 | 0 | 0 | 3 |
-/// | `jacobian_dot_qd` | 7 | 12 | 2 | 0 | 0 | 2 |
-/// | `mass_matrix` | 2 | 2 | 0 | 0 | 0 | 1 |
-/// | `coriolis` | 1 | 3 | 2 | 0 | 0 | 1 |
-/// | `gravity` | 0 | 0 | 0 | 0 | 0 | 0 |
-/// | `inverse_dynamics` | 16 | 20 | 0 | 0 | 0 | 1 |
-/// | `bias` | 6 | 12 | 0 | 0 | 0 | 1 |
-/// | `forward_dynamics` | 21 | 30 | 0 | 3 | 0 | 1 |
+/// | function | add | mul | neg | div | sqrt | sin_cos | atan2 |
+/// |---|---:|---:|---:|---:|---:|---:|---:|
+/// | `fk` | 5 | 4 | 1 | 0 | 0 | 3 | 0 |
+/// | `frames` | 5 | 4 | 3 | 0 | 0 | 3 | 0 |
+/// | `jacobian` | 3 | 4 | 2 | 0 | 0 | 2 | 0 |
+/// | `fk_jacobian` | 5 | 4 | 3 | 0 | 0 | 3 | 0 |
+/// | `jacobian_dot_qd` | 7 | 12 | 2 | 0 | 0 | 2 | 0 |
+/// | `mass_matrix` | 2 | 2 | 0 | 0 | 0 | 1 | 0 |
+/// | `coriolis` | 1 | 3 | 2 | 0 | 0 | 1 | 0 |
+/// | `gravity` | 0 | 0 | 0 | 0 | 0 | 0 | 0 |
+/// | `inverse_dynamics` | 16 | 20 | 0 | 0 | 0 | 1 | 0 |
+/// | `bias` | 6 | 12 | 0 | 0 | 0 | 1 | 0 |
+/// | `forward_dynamics` | 21 | 30 | 0 | 3 | 0 | 1 | 0 |
+/// | `ik_all` | 29 | 32 | 0 | 0 | 1 | 0 | 5 |
 pub struct Scara;
 #[allow(clippy::approx_constant, clippy::unreadable_literal)]
 impl Scara {
@@ -868,5 +869,153 @@ impl<
                 4,
             >::from_column_slice(&[qdd1, qdd2, qdd3, qdd4]),
         )
+    }
+}
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+impl<
+    T: ::denavit::__private::nalgebra::RealField + Copy,
+> ::denavit::__private::denavit_runtime::closed_form::ClosedFormIk<T, 4> for Scara {
+    /// Every solution q of K(q) = `target` in closed form (SCARA (task: x, y, z and the angle about the axes)), within the joint limits (revolute angles in (−π, π], or ± 2π to fit the limits), duplicates merged, each reproducing the target's task to 1e4 ε; empty when the pose is out of reach or `target` is no rigid transform.
+    ///
+    /// Straight-line code of the 2 candidates: 32 mul, 29 add, 0 neg, 0 div, 1 sqrt, 0 sin_cos, 5 atan2; then K(q) of each candidate that exists.
+    fn ik_all(
+        &self,
+        target: &::denavit::__private::nalgebra::Matrix4<T>,
+    ) -> ::denavit::__private::denavit_runtime::closed_form::IkSolutions<T, 4> {
+        let mut out = ::denavit::__private::denavit_runtime::closed_form::IkSolutions::new([
+            ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            ::denavit::__private::denavit_runtime::JointKind::Prismatic,
+            ::denavit::__private::denavit_runtime::JointKind::Revolute,
+        ]);
+        if !::denavit::__private::denavit_runtime::closed_form::is_rigid(target) {
+            return out;
+        }
+        let eps = T::default_epsilon()
+            * ::denavit::__private::nalgebra::convert::<f64, T>(1000.0);
+        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.246);
+        let k2: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.06624999999999999);
+        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.5);
+        let k4: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0007910156249999998);
+        let k5: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.028124999999999997);
+        let k6: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.028124999999999997);
+        let k7: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.22499999999999998);
+        let k8: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-35.55555555555556);
+        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
+        let k10: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(1264.1975308641977);
+        let k11: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(284.44444444444446);
+        // every candidate of the SCARA (task: x, y, z and the angle about the axes) solver
+        let t1 = eps * eps;
+        let t2 = target[(0, 0)] * target[(0, 0)] + target[(1, 0)] * target[(1, 0)];
+        let t3 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            target[(1, 0)],
+            target[(0, 0)],
+            T::one() - t1,
+            t2 - t1 * (t2 + target[(2, 0)] * target[(2, 0)]),
+        );
+        let t4 = target[(2, 3)] - k1;
+        let t5 = target[(0, 3)] * target[(0, 3)] + target[(1, 3)] * target[(1, 3)];
+        let t6 = k3 * (k2 - t5);
+        let t7 = k4 - t6 * t6;
+        let t8 = t7 + k4 * eps;
+        let t9 = t7.max(T::zero()).sqrt();
+        let t10 = k5 * t6;
+        let t11 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            k5 * t9,
+            t10,
+            T::one(),
+            T::one(),
+        );
+        let t12 = k6 * t9;
+        let t13 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t12,
+            t10,
+            T::one(),
+            T::one(),
+        );
+        let t14 = k7 * (k8 * t9);
+        let t15 = k9 + k7 * (k10 * t10);
+        let t16 = k1 + (k1 + t4 - k1);
+        let t17 = target[(1, 3)] * t15;
+        let t18 = target[(0, 3)] * t15;
+        let t19 = t15 * t15;
+        let t20 = t19 + t14 * t14;
+        let t21 = t16 * t16;
+        let t22 = t5 - t1 * (t5 + target[(2, 3)] * target[(2, 3)]);
+        let t23 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t17 - target[(0, 3)] * t14,
+            t18 + target[(1, 3)] * t14,
+            t20 - t1 * (t20 + t21),
+            t22,
+        );
+        let t24 = t3 - t23 - t11;
+        let t25 = k11 * t12;
+        let t26 = t19 + t25 * t25;
+        let t27 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t17 - target[(0, 3)] * t25,
+            t18 + target[(1, 3)] * t25,
+            t26 - t1 * (t21 + t26),
+            t22,
+        );
+        let t28 = t3 - t27 - t13;
+        let accept = ::denavit::__private::denavit_runtime::closed_form::Acceptance::planar(
+            &::denavit::__private::nalgebra::Vector3::new(
+                ::denavit::__private::nalgebra::convert::<f64, T>(0.0),
+                ::denavit::__private::nalgebra::convert::<f64, T>(0.0),
+                ::denavit::__private::nalgebra::convert::<f64, T>(1.0),
+            ),
+            true,
+            true,
+            ::denavit::__private::nalgebra::convert::<f64, T>(0.796),
+        );
+        if t8 >= T::zero() {
+            accept
+                .push(
+                    self,
+                    target,
+                    ::denavit::__private::nalgebra::SVector::<
+                        T,
+                        4,
+                    >::from_column_slice(&[t23, t11, t4, t24]),
+                    &mut out,
+                );
+        }
+        if t8 >= T::zero() {
+            accept
+                .push(
+                    self,
+                    target,
+                    ::denavit::__private::nalgebra::SVector::<
+                        T,
+                        4,
+                    >::from_column_slice(&[t27, t13, t4, t28]),
+                    &mut out,
+                );
+        }
+        out
     }
 }

@@ -24,10 +24,10 @@ use crate::kinematics::KinematicsModel;
 #[must_use]
 pub fn markdown(counts: &[(&'static str, OpCounts)]) -> String {
     let mut s = String::from(
-        "Operations of the generated code:\n\n| function | add | mul | neg | div | sqrt | sin_cos |\n|---|---:|---:|---:|---:|---:|---:|\n",
+        "Operations of the generated code:\n\n| function | add | mul | neg | div | sqrt | sin_cos | atan2 |\n|---|---:|---:|---:|---:|---:|---:|---:|\n",
     );
     for (name, c) in counts {
-        s += &format!("| `{name}` | {} | {} | {} | {} | {} | {} |\n", c.add, c.mul, c.neg, c.div, c.sqrt, c.sin_cos);
+        s += &format!("| `{name}` | {} | {} | {} | {} | {} | {} | {} |\n", c.add, c.mul, c.neg, c.div, c.sqrt, c.sin_cos, c.atan2);
     }
     s
 }

@@ -1,7 +1,9 @@
 //! The expansion-time self-check of the closed-form solver: at pseudo-random
 //! configurations q within the joint limits, the target K(q) of the runtime, the solver's DAG
 //! evaluated in f64 with the runtime's acceptance: the solutions must be the runtime
-//! twin's (`DhChain::ik_all`) one for one within 1e-9, and contain q itself.
+//! twin's (`DhChain::ik_all`) one for one within 1e-9. (That q itself is among them is
+//! the tests' to prove, on the zoo: on a degenerate table, such as a planar 2R arm with
+//! a_2 = 0, a joint is free and 0 is taken for it.)
 
 use denavit_runtime::closed_form::{Acceptance, IkSolutions};
 use denavit_runtime::nalgebra::{Matrix4, SVector, Vector3};
@@ -62,9 +64,6 @@ fn check_n<const N: usize>(table: &DhTable, model: &IkModel, configs: usize) -> 
         }
         if !want.iter().all(|w| got.iter().any(|g| got.distance(g, w) <= tol)) {
             return Err(differs("differs"));
-        }
-        if !got.iter().any(|g| got.distance(g, &q) <= tol) {
-            return Err(differs("misses q"));
         }
     }
     Ok(())

@@ -8,6 +8,7 @@
 
 mod check;
 mod families;
+mod reason;
 mod subproblems;
 mod sym;
 
@@ -18,6 +19,7 @@ use denavit_runtime::{with_dof, DhChain, DhTable, JointKind};
 use crate::expr::{Dag, Id};
 use crate::functions::{Function, Part};
 pub use check::check;
+pub use reason::explain;
 use sym::Sym;
 
 /// The axes at q = 0 (world frame), K(0) and the arm's size, as plain numbers.
@@ -103,7 +105,7 @@ fn model_n<const N: usize>(table: &DhTable) -> Result<IkModel, ClosedFormIkError
     let plan = g.classify()?;
     let axes = axes(&g);
     let mut dag = Dag::new();
-    let mut sym = Sym { dag: &mut dag };
+    let mut sym = Sym { dag: &mut dag, scale: g.scale };
     let v = |x: &denavit_runtime::nalgebra::Vector3<f64>| [x.x, x.y, x.z];
     let (candidates, task) = match &plan {
         Plan::Planar { h, revolute, count, prismatic } => {

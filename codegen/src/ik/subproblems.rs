@@ -55,10 +55,22 @@ impl Sym<'_> {
     /// The two roots θ = atan2(B, A) ± atan2(√(ρ² − d²), d) of A cos θ + B sin θ = d,
     /// ρ² = A² + B², existing when ρ² − d² ≥ −1000 ε ρ²: in closed form,
     /// cos θ = (A d ∓ B √x) / ρ², sin θ = (B d ± A √x) / ρ² with x = ρ² − d², so a
-    /// constant ρ² costs no `sin_cos` (a varying one: the `sin_cos` of θ).
+    /// constant ρ² costs no `sin_cos` (a varying one: the `sin_cos` of θ). With ρ = 0
+    /// (a degenerate table: a link of length 0) every θ fits when d = 0 within
+    /// 1000 ε (1 + size)²: θ = 0.
     pub(crate) fn cos_sin_roots(&mut self, a: Id, b: Id, d: Id) -> [Root; 2] {
         let (aa, bb, dd) = (self.dag.mul(a, a), self.dag.mul(b, b), self.dag.mul(d, d));
         let rho2 = self.dag.add(aa, bb);
+        if self.dag.as_const(rho2) == Some(0.0) {
+            let eps = self.dag.var(Var::Eps);
+            let size = self.k((1.0 + self.scale).powi(2));
+            let tol = self.dag.mul(eps, size);
+            let tt = self.dag.mul(tol, tol);
+            let valid = self.dag.sub(tt, dd);
+            let (zero, one) = (self.k(0.0), self.k(1.0));
+            let free = Root { angle: Angle { theta: zero, c: one, s: zero }, valid: vec![valid] };
+            return [free.clone(), free];
+        }
         let x = self.dag.sub(rho2, dd);
         let eps = self.dag.var(Var::Eps);
         let slack = self.dag.mul(eps, rho2);

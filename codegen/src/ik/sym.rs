@@ -21,6 +21,8 @@ pub(crate) struct Angle {
 /// Arithmetic on [`V3`] and [`M3`] in one DAG.
 pub(crate) struct Sym<'a> {
     pub(crate) dag: &'a mut Dag,
+    /// The arm's size (m), the scale of the tolerance of a free angle.
+    pub(crate) scale: f64,
 }
 
 impl Sym<'_> {

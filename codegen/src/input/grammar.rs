@@ -6,6 +6,7 @@
 //! entry   := "file" "=" STRING
 //!          | "name" "=" STRING | "source" "=" STRING
 //!          | "convention" "=" ("standard" | "modified")
+//!          | "ik" "=" STRING
 //!          | "gravity" "=" "[" q "," q "," q "]"
 //!          | ("base" | "tool") "=" "{" pose ("," pose)* ","? "}"
 //!          | ("revolute" | "prismatic") "(" cell "," cell "," cell "," cell ("," key)* ","? ")"
@@ -31,6 +32,7 @@ mod kw {
     syn::custom_keyword!(name);
     syn::custom_keyword!(source);
     syn::custom_keyword!(convention);
+    syn::custom_keyword!(ik);
     syn::custom_keyword!(gravity);
     syn::custom_keyword!(base);
     syn::custom_keyword!(tool);
@@ -94,6 +96,8 @@ pub(crate) enum Setting {
     Source(LitStr),
     /// `convention = standard | modified`.
     Convention(Convention),
+    /// `ik = "closed_form"`: a generator option, not part of the table.
+    Ik(LitStr),
     /// `gravity = [gx, gy, gz]`.
     Gravity(Expr),
     /// `base = { … }`.
@@ -206,6 +210,8 @@ impl Parse for Entry {
             Ok(Self::Setting(key!(input, tool), Setting::Tool(input.parse()?)))
         } else if la.peek(kw::source) {
             Ok(Self::Setting(key!(input, source), Setting::Source(input.parse()?)))
+        } else if la.peek(kw::ik) {
+            Ok(Self::Setting(key!(input, ik), Setting::Ik(input.parse()?)))
         } else if la.peek(kw::file) {
             Ok(Self::Setting(key!(input, file), Setting::File(input.parse()?)))
         } else {

@@ -129,7 +129,9 @@ fn setting_into(table: &mut DhTable, spans: &mut Spans, setting: &Setting, error
         }
         Setting::Base(p) => table.base = errors.ok(pose(p)),
         Setting::Tool(p) => table.tool = errors.ok(pose(p)),
-        // The file form is taken apart before lowering (see `super::parse_args`).
+        // Generator options and the file form are taken apart before lowering (see
+        // `super::read_args`).
+        Setting::Ik(_) => {}
         Setting::File(lit) => errors.at(lit.span(), "`file` cannot be combined with an inline table"),
     }
 }

@@ -31,6 +31,9 @@ pub struct Input {
     /// What the table is accepted with but is most likely a mistake (a bare angle
     /// beyond ±2π), for compiler warnings.
     pub warnings: Vec<Warning>,
+    /// `ik = "closed_form"`, where it was written: the table must have a closed-form
+    /// inverse kinematics.
+    pub closed_form_ik: Option<proc_macro2::Span>,
 }
 
 /// Parses the attribute's arguments `args` into a validated table. `manifest_dir` is the
@@ -61,10 +64,15 @@ pub struct Rejected {
 /// A [`Rejected`] with every mistake found.
 pub fn read_args(args: TokenStream, manifest_dir: Option<&Path>, default_name: &str) -> Result<Input, Rejected> {
     let args: Args = syn::parse2(args).map_err(|error| Rejected { error, partial: None })?;
+    let ik = match closed_form_ik(&args) {
+        Ok(ik) => ik,
+        Err(error) => return Err(Rejected { error, partial: None }),
+    };
+    let input = |table, file, warnings| Input { table, file, warnings, closed_form_ik: ik };
     let read = match file_literal(&args) {
         Err(error) => Err(Rejected { error, partial: None }),
-        Ok(Some(lit)) => file::from_literal(lit, manifest_dir).map(|(table, path, warnings)| Input { table, file: Some(path), warnings }),
-        Ok(None) => lower::lower(&args, default_name).map(|table| Input { table, file: None, warnings: warnings::bare_angles(&args) }),
+        Ok(Some(lit)) => file::from_literal(lit, manifest_dir).map(|(table, path, warnings)| input(table, Some(path), warnings)),
+        Ok(None) => lower::lower(&args, default_name).map(|table| input(table, None, warnings::bare_angles(&args))),
     };
     // The syntax errors of the entries that did not parse come first.
     match (args.error, read) {
@@ -77,8 +85,26 @@ pub fn read_args(args: TokenStream, manifest_dir: Option<&Path>, default_name: &
     }
 }
 
-/// The `file = "…"` literal, if the arguments are the file form; then nothing else may
-/// be given.
+/// The span of `ik = "closed_form"` if given (once); another value is an error.
+fn closed_form_ik(args: &Args) -> syn::Result<Option<proc_macro2::Span>> {
+    let mut errors = Errors::default();
+    let mut found = None;
+    for entry in &args.entries {
+        if let Entry::Setting(key, Setting::Ik(lit)) = entry {
+            if found.is_some() {
+                errors.at(key.span, "duplicate key `ik`");
+            } else if lit.value() == "closed_form" {
+                found = Some(lit.span());
+            } else {
+                errors.at(lit.span(), format!("unknown `ik` value {:?}: the one option is \"closed_form\"", lit.value()));
+            }
+        }
+    }
+    errors.finish(found)
+}
+
+/// The `file = "…"` literal, if the arguments are the file form; then nothing else of
+/// the table may be given (generator options may).
 fn file_literal(args: &Args) -> syn::Result<Option<&syn::LitStr>> {
     let file = args.entries.iter().find_map(|e| match e {
         Entry::Setting(_, Setting::File(lit)) => Some(lit),
@@ -90,6 +116,7 @@ fn file_literal(args: &Args) -> syn::Result<Option<&syn::LitStr>> {
         match entry {
             Entry::Setting(_, Setting::File(other)) if std::ptr::eq(other, lit) => {}
             Entry::Setting(key, Setting::File(_)) => errors.at(key.span, "duplicate key `file`"),
+            Entry::Setting(_, Setting::Ik(_)) => {}
             Entry::Setting(key, _) => errors.at(
                 key.span,
                 format!("`{}` beside `file`; the table file holds the whole robot", key.name),

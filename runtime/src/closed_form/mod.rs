@@ -161,9 +161,21 @@ impl<T: RealField + Copy, const N: usize> IkSolutions<T, N> {
 }
 
 /// Closed-form IK of a robot in a supported family (DESIGN.md): every solution, and
-/// the one nearest to a reference. For the generated solver; [`DhChain`] does not
-/// implement it, since its [`DhChain::ik_all`] returns `Result` (a table may be in no
-/// family), and has inherent `ik_all` and `ik_nearest` instead.
+/// the one nearest to a reference. The `#[robot]` macro implements it for every table
+/// in a family ([`IkFamily`]); `ik = "closed_form"` in the attribute makes a table
+/// outside them a compile error that says why. [`DhChain`] does not implement it, since
+/// its [`DhChain::ik_all`] returns `Result` (a table may be in no family), and has
+/// inherent `ik_all` and `ik_nearest` instead.
+///
+/// A generated `ik_all` returns an empty list for a target that is no rigid transform
+/// ([`is_rigid`]). Arms with fewer than 6 joints solve the part of the pose they
+/// control (the table of the [module docs](self)).
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` has no closed-form inverse kinematics: its table is in no closed-form family",
+    label = "no `denavit::closed_form::ClosedFormIk<{T}, {N}>` for this robot",
+    note = "the families: planar 2R/3R, SCARA, 6 joints with a spherical wrist, 6R with axes 2 ∥ 3 ∥ 4 (UR); `denavit ik FILE` or `DhChain::ik_family` says which condition fails",
+    note = "`Kinematics::ik` (numeric) solves any table"
+)]
 pub trait ClosedFormIk<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
     /// Every solution of `target`, within the joint limits; empty when unreachable.
     fn ik_all(&self, target: &Matrix4<T>) -> IkSolutions<T, N>;

@@ -58,14 +58,14 @@ fn ops_block(robots: &[Robot]) -> String {
     for r in robots {
         let _ = write!(
             out,
-            "\n### {}: {}\n\n| function | add | mul | neg | div | sqrt | sin_cos |\n|---|---:|---:|---:|---:|---:|---:|\n",
+            "\n### {}: {}\n\n| function | add | mul | neg | div | sqrt | sin_cos | atan2 |\n|---|---:|---:|---:|---:|---:|---:|---:|\n",
             r.file, r.table.name
         );
         for (name, c) in &r.counts {
             let _ = writeln!(
                 out,
-                "| `{name}` | {} | {} | {} | {} | {} | {} |",
-                c.add, c.mul, c.neg, c.div, c.sqrt, c.sin_cos
+                "| `{name}` | {} | {} | {} | {} | {} | {} | {} |",
+                c.add, c.mul, c.neg, c.div, c.sqrt, c.sin_cos, c.atan2
             );
         }
     }
