@@ -1,50 +1,59 @@
-//! The dynamics algorithms of the runtime on a 6-DoF PUMA 560 (Corke's parameters), f64:
+//! The dynamics algorithms of the runtime on the PUMA 560 (`robots/puma560.toml`, Corke's
+//! parameters), f64:
 //! Euler–Lagrange against Newton–Euler and CRBA, for D, C, G and τ. The `Dynamics` impl of
-//! `DhChain` uses the fastest of each.
+//! `DhChain` uses the fastest of each. Each benchmark cycles through the 1024 random
+//! configurations within the joint limits that `generated.rs` times the PUMA 560 on
+//! (`support/cycle.rs`), q̇ and q̈ uniform in [−1, 1).
 //!
 //! `cargo bench -p denavit-benches --bench dynamics_algorithms`
 #![allow(missing_docs)] // `criterion_group!` defines an undocumented `pub fn`
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
+#[path = "support/cycle.rs"]
+mod cycle;
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use cycle::{bench_cycled, CYCLE, SEED};
 use denavit_runtime::nalgebra::SVector;
-use denavit_runtime::{crba, lagrange, rnea, DhChain};
+use denavit_runtime::{crba, lagrange, rnea, DhChain, DhTable};
 
-#[allow(dead_code)] // the tests' other tables
-#[path = "../runtime/tests/tables/mod.rs"]
-mod tables;
-
-fn puma() -> DhChain<f64, 6> {
-    DhChain::from_table(&tables::puma()).expect("a valid table")
+/// q, q̇ and q̈ of one call.
+struct State {
+    q: SVector<f64, 6>,
+    qd: SVector<f64, 6>,
+    qdd: SVector<f64, 6>,
 }
 
 fn bench(c: &mut Criterion) {
-    let chain = puma();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/puma560.toml");
+    let table = DhTable::from_path(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let chain = DhChain::<f64, 6>::from_table(&table).unwrap_or_else(|e| panic!("{path}: {e}"));
     let g = chain.gravity;
-    let q = SVector::<f64, 6>::from([0.1, -0.7, 0.9, 0.4, -1.2, 0.3]);
-    let qd = SVector::<f64, 6>::from([0.5, -0.3, 0.8, -1.0, 0.6, 0.2]);
-    let qdd = SVector::<f64, 6>::from([-0.4, 0.9, 0.1, 0.7, -0.2, 1.1]);
-    let (q, qd, qdd) = (black_box(q), black_box(qd), black_box(qdd));
+    let qs = cycle::configurations::<6>(&table, CYCLE, SEED);
+    let qds = cycle::uniform_vectors::<6>(CYCLE, SEED + 1, -1.0, 1.0);
+    let qdds = cycle::uniform_vectors::<6>(CYCLE, SEED + 2, -1.0, 1.0);
+    let xs: Vec<State> = (0..CYCLE).map(|k| State { q: qs[k], qd: qds[k], qdd: qdds[k] }).collect();
 
+    let id = BenchmarkId::from_parameter;
     let mut group = c.benchmark_group("mass_matrix");
-    group.bench_function("lagrange", |b| b.iter(|| lagrange::mass_matrix(&chain, &q)));
-    group.bench_function("rnea_columns", |b| b.iter(|| rnea::mass_matrix(&chain, &q)));
-    group.bench_function("crba", |b| b.iter(|| crba::mass_matrix(&chain, &q)));
+    bench_cycled(&mut group, id("lagrange"), &xs, |x| lagrange::mass_matrix(&chain, &x.q));
+    bench_cycled(&mut group, id("rnea_columns"), &xs, |x| rnea::mass_matrix(&chain, &x.q));
+    bench_cycled(&mut group, id("crba"), &xs, |x| crba::mass_matrix(&chain, &x.q));
     group.finish();
 
     let mut group = c.benchmark_group("coriolis");
-    group.bench_function("lagrange_matrix", |b| b.iter(|| lagrange::coriolis(&chain, &q, &qd)));
-    group.bench_function("lagrange_summed_matrix", |b| b.iter(|| lagrange::coriolis_summed(&chain, &q, &qd)));
-    group.bench_function("rnea_torques", |b| b.iter(|| rnea::coriolis_torques(&chain, &q, &qd)));
+    bench_cycled(&mut group, id("lagrange_matrix"), &xs, |x| lagrange::coriolis(&chain, &x.q, &x.qd));
+    bench_cycled(&mut group, id("lagrange_summed_matrix"), &xs, |x| lagrange::coriolis_summed(&chain, &x.q, &x.qd));
+    bench_cycled(&mut group, id("rnea_torques"), &xs, |x| rnea::coriolis_torques(&chain, &x.q, &x.qd));
     group.finish();
 
     let mut group = c.benchmark_group("gravity");
-    group.bench_function("lagrange", |b| b.iter(|| lagrange::gravity(&chain, &q, &g)));
-    group.bench_function("rnea", |b| b.iter(|| rnea::gravity(&chain, &q, &g)));
+    bench_cycled(&mut group, id("lagrange"), &xs, |x| lagrange::gravity(&chain, &x.q, &g));
+    bench_cycled(&mut group, id("rnea"), &xs, |x| rnea::gravity(&chain, &x.q, &g));
     group.finish();
 
     let mut group = c.benchmark_group("inverse_dynamics");
-    group.bench_function("lagrange", |b| b.iter(|| lagrange::inverse_dynamics(&chain, &q, &qd, &qdd, &g)));
-    group.bench_function("rnea", |b| b.iter(|| rnea::inverse_dynamics(&chain, &q, &qd, &qdd, &g)));
+    bench_cycled(&mut group, id("lagrange"), &xs, |x| lagrange::inverse_dynamics(&chain, &x.q, &x.qd, &x.qdd, &g));
+    bench_cycled(&mut group, id("rnea"), &xs, |x| rnea::inverse_dynamics(&chain, &x.q, &x.qd, &x.qdd, &g));
     group.finish();
 }
 

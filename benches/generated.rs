@@ -4,9 +4,11 @@
 //! twin `X::chain()` (`<function>/runtime`), and for fk and jacobian the floor
 //! (`<function>/floor`, from `build.rs`): only the distinct `sin_cos` calls of the
 //! generated body. One criterion group per robot, as in `peers.rs`, so that
-//! `bench-report` puts them in one table. Before timing, the generated code is checked
-//! against the runtime at four configurations (f64 to 1e-9, f32 to 1e-3, relative to the
-//! largest entry).
+//! `bench-report` puts them in one table. Every benchmark cycles through the robot's
+//! 1024 random configurations (`support/cycle.rs`), the floor too. Before timing, the
+//! generated code is checked against the runtime at every one of them (f64 to 1e-9, f32
+//! to 1e-3, relative to the largest entry; the IK by the pose K(q) its solution reaches,
+//! in f64 only).
 //!
 //!     cargo bench -p denavit-benches --bench generated -- --warm-up-time 1 --measurement-time 3
 //!     cargo run -p denavit-bench-report -- --criterion target/criterion --out docs/
@@ -14,14 +16,15 @@
 // `criterion_group!` emits an undocumented `pub fn`.
 #![allow(missing_docs)]
 
+#[path = "support/cycle.rs"]
+mod cycle;
 #[path = "support/timing.rs"]
 mod timing;
 
-use std::hint::black_box;
-
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use cycle::bench_cycled;
 use denavit::nalgebra::{RealField, SVector};
-use denavit::{robot, DhChain, Dynamics, IkOptions, Kinematics};
+use denavit::{robot, DhChain, DhTable, Dynamics, IkOptions, Kinematics};
 use timing::Inputs;
 
 #[robot(file = "../robots/scara.toml")]
@@ -67,14 +70,17 @@ fn to_f32<const N: usize>(x: &Inputs<f64, N>) -> Inputs<f32, N> {
     }
 }
 
-/// Each quantity of `robot` at `x`, by name, as f64 entries.
+/// Each quantity of `robot` at `x`, by name, as f64 entries. For `ik` that is K(q) of
+/// the solution q by `chain` (every q that reaches the target agrees: a redundant arm
+/// has many), empty where the IK did not converge.
 fn quantities<T: RealField + Copy + Into<f64>, R: Dynamics<T, N>, const N: usize>(
     robot: &R,
+    chain: &DhChain<f64, N>,
     x: &Inputs<T, N>,
 ) -> Vec<(&'static str, Vec<f64>)> {
     let f = |m: &[T]| m.iter().map(|&v| v.into()).collect::<Vec<f64>>();
-    let ik =
-        robot.ik(&x.target, &x.q0, &IkOptions::default()).map_or_else(|_| vec![f64::NAN; N], |s| f(s.q.as_slice()));
+    let reached = |q: &SVector<T, N>| chain.fk(&SVector::from_fn(|i, _| q[i].into())).as_slice().to_vec();
+    let ik = robot.ik(&x.target, &x.q0, &IkOptions::default()).map_or_else(|_| Vec::new(), |s| reached(&s.q));
     vec![
         ("fk", f(robot.fk(&x.q).as_slice())),
         ("jacobian", f(robot.jacobian(&x.q).as_slice())),
@@ -87,13 +93,13 @@ fn quantities<T: RealField + Copy + Into<f64>, R: Dynamics<T, N>, const N: usize
     ]
 }
 
-/// Panics unless `got` (of `implementation`) matches the runtime's `want` within `tol`.
-fn check(robot: &str, implementation: &str, got: &[(&str, Vec<f64>)], want: &[(&str, Vec<f64>)], tol: f64, s: f64) {
+/// Panics unless `got` (of `implementation`) matches the runtime's `want` within `tol`
+/// (an IK that converges for one and not the other does not match).
+fn check(robot: &str, implementation: &str, got: &[(&str, Vec<f64>)], want: &[(&str, Vec<f64>)], tol: f64, k: usize) {
     for ((function, a), (_, b)) in got.iter().zip(want) {
-        let e = apart(a, b);
-        // NaN: an IK that did not converge.
+        let e = if a.len() == b.len() { apart(a, b) } else { f64::INFINITY };
         if e.is_nan() || e > tol {
-            panic!("{robot} at configuration {s}: {function}/{implementation} is {e:e} from the runtime (tolerance {tol:e}), so its timings would mean nothing");
+            panic!("{robot} at configuration {k} of the cycle: {function}/{implementation} is {e:e} from the runtime (tolerance {tol:e}), so its timings would mean nothing");
         }
     }
 }
@@ -102,43 +108,51 @@ fn bench_robot<R, const N: usize>(
     c: &mut Criterion,
     name: &str,
     robot: &R,
+    table: &DhTable,
     chain: &DhChain<f64, N>,
     fk_floor: impl Fn(&SVector<f64, N>) -> f64,
     jacobian_floor: impl Fn(&SVector<f64, N>) -> f64,
 ) where
     R: Dynamics<f64, N> + Dynamics<f32, N>,
 {
-    for s in [0.0, 0.25, 0.5, 0.75] {
-        let x = Inputs::at(chain, s);
-        let want = quantities(chain, &x);
-        check(name, "generated", &quantities(robot, &x), &want, TOL_F64, s);
-        check(name, "generated_f32", &quantities(robot, &to_f32(&x)), &want, TOL_F32, s);
+    let xs = Inputs::cycle(table, chain);
+    let xs32: Vec<Inputs<f32, N>> = xs.iter().map(to_f32).collect();
+    // The f32 IK (not timed) is not compared: in f32 the solver's convergence and
+    // branch follow the rounding on ill-conditioned configurations.
+    let without_ik = |v: Vec<(&'static str, Vec<f64>)>| v.into_iter().filter(|(f, _)| *f != "ik").collect::<Vec<_>>();
+    for (k, (x, x32)) in xs.iter().zip(&xs32).enumerate() {
+        let want = quantities(chain, chain, x);
+        check(name, "generated", &quantities(robot, chain, x), &want, TOL_F64, k);
+        check(name, "generated_f32", &without_ik(quantities(robot, chain, x32)), &without_ik(want), TOL_F32, k);
     }
-    let x = Inputs::at(chain, 0.0);
-    let x32 = to_f32(&x);
     let mut group = c.benchmark_group(name);
-    timing::time_all(&mut group, "generated", robot, &x);
-    timing::time_all(&mut group, "runtime", chain, &x);
-    group.bench_function(BenchmarkId::new("fk", "floor"), |b| b.iter(|| fk_floor(black_box(&x.q))));
-    group.bench_function(BenchmarkId::new("jacobian", "floor"), |b| b.iter(|| jacobian_floor(black_box(&x.q))));
+    timing::time_all(&mut group, "generated", robot, &xs);
+    timing::time_all(&mut group, "runtime", chain, &xs);
+    bench_cycled(&mut group, BenchmarkId::new("fk", "floor"), &xs, |x| fk_floor(&x.q));
+    bench_cycled(&mut group, BenchmarkId::new("jacobian", "floor"), &xs, |x| jacobian_floor(&x.q));
     let f32_id = |function| BenchmarkId::new(function, "generated_f32");
-    group.bench_function(f32_id("fk"), |b| b.iter(|| Kinematics::<f32, N>::fk(robot, black_box(&x32.q))));
-    group.bench_function(f32_id("jacobian"), |b| b.iter(|| Kinematics::<f32, N>::jacobian(robot, black_box(&x32.q))));
-    group.bench_function(f32_id("inverse_dynamics"), |b| {
-        b.iter(|| {
-            Dynamics::<f32, N>::inverse_dynamics(robot, black_box(&x32.q), black_box(&x32.qd), black_box(&x32.qdd))
-        })
+    bench_cycled(&mut group, f32_id("fk"), &xs32, |x| Kinematics::<f32, N>::fk(robot, &x.q));
+    bench_cycled(&mut group, f32_id("jacobian"), &xs32, |x| Kinematics::<f32, N>::jacobian(robot, &x.q));
+    bench_cycled(&mut group, f32_id("inverse_dynamics"), &xs32, |x| {
+        Dynamics::<f32, N>::inverse_dynamics(robot, &x.q, &x.qd, &x.qdd)
     });
     group.finish();
 }
 
+/// [`bench_robot`] of the `#[robot]` struct `$robot` as `$name`, with its floors.
+macro_rules! bench {
+    ($c:expr, $name:literal, $robot:ident, $fk_floor:ident, $jacobian_floor:ident) => {
+        bench_robot($c, $name, &$robot, &$robot::table(), &$robot::chain(), $fk_floor::<f64>, $jacobian_floor::<f64>)
+    };
+}
+
 fn robots(c: &mut Criterion) {
-    bench_robot(c, "scara", &Scara, &Scara::chain(), scara_fk_floor::<f64>, scara_jacobian_floor::<f64>);
-    bench_robot(c, "puma560", &Puma560, &Puma560::chain(), puma560_fk_floor::<f64>, puma560_jacobian_floor::<f64>);
-    bench_robot(c, "ur5", &Ur5, &Ur5::chain(), ur5_fk_floor::<f64>, ur5_jacobian_floor::<f64>);
-    bench_robot(c, "panda", &Panda, &Panda::chain(), panda_fk_floor::<f64>, panda_jacobian_floor::<f64>);
-    bench_robot(c, "iiwa7", &Iiwa7, &Iiwa7::chain(), iiwa7_fk_floor::<f64>, iiwa7_jacobian_floor::<f64>);
-    bench_robot(c, "stanford", &Stanford, &Stanford::chain(), stanford_fk_floor::<f64>, stanford_jacobian_floor::<f64>);
+    bench!(c, "scara", Scara, scara_fk_floor, scara_jacobian_floor);
+    bench!(c, "puma560", Puma560, puma560_fk_floor, puma560_jacobian_floor);
+    bench!(c, "ur5", Ur5, ur5_fk_floor, ur5_jacobian_floor);
+    bench!(c, "panda", Panda, panda_fk_floor, panda_jacobian_floor);
+    bench!(c, "iiwa7", Iiwa7, iiwa7_fk_floor, iiwa7_jacobian_floor);
+    bench!(c, "stanford", Stanford, stanford_fk_floor, stanford_jacobian_floor);
 }
 
 criterion_group!(benches, robots);

@@ -1,6 +1,7 @@
 //! The generic runtime `DhChain<f64, N>` on the robots that `generated.rs` does not
 //! cover (the planar 2R and 3R arms): fk, jacobian, D, C, G, τ, forward dynamics and IK
-//! as `<function>/runtime` in a group per robot. The runtime of the six benchmarked
+//! as `<function>/runtime` in a group per robot, each cycled through the robot's 1024
+//! random configurations (`support/cycle.rs`). The runtime of the six benchmarked
 //! arms is timed in `generated.rs`, beside their generated code, so that each id has one
 //! owner.
 //!
@@ -9,22 +10,20 @@
 // `criterion_group!` emits an undocumented `pub fn`.
 #![allow(missing_docs)]
 
+#[path = "support/cycle.rs"]
+mod cycle;
 #[path = "support/timing.rs"]
 mod timing;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use denavit::{DhChain, DhTable};
 
-fn chain<const N: usize>(file: &str) -> DhChain<f64, N> {
+fn bench_robot<const N: usize>(c: &mut Criterion, file: &str) {
     let path = format!("{}/../robots/{file}.toml", env!("CARGO_MANIFEST_DIR"));
     let table = DhTable::from_path(&path).unwrap_or_else(|e| panic!("{e}"));
-    DhChain::from_table(&table).unwrap_or_else(|e| panic!("{path}: {e}"))
-}
-
-fn bench_robot<const N: usize>(c: &mut Criterion, file: &str) {
-    let robot = chain::<N>(file);
+    let robot = DhChain::<f64, N>::from_table(&table).unwrap_or_else(|e| panic!("{path}: {e}"));
     let mut group = c.benchmark_group(file);
-    timing::time_all(&mut group, "runtime", &robot, &timing::Inputs::at(&robot, 0.0));
+    timing::time_all(&mut group, "runtime", &robot, &timing::Inputs::cycle(&table, &robot));
     group.finish();
 }
 

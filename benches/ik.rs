@@ -1,0 +1,120 @@
+//! Inverse kinematics over random reachable poses: per robot, 1024 targets K(q) for q
+//! the robot's cycle of configurations within its limits (`support/cycle.rs`), each
+//! solver timed as `ik_pose/<solver>` in the robot's group, cycled over the targets, so
+//! the time is per pose:
+//!
+//! - `closed_form`: the runtime's `DhChain::ik_all`, every solution within the limits;
+//! - `numeric`: the runtime's `Kinematics::ik` (default options, no restarts) from a
+//!   fixed home, one solution or none;
+//! - `rs_opw`: the peer `rs-opw-kinematics` (`OPWKinematics::inverse`, every solution in
+//!   (−π, π], no limits), given the target as the `Isometry3` it takes, for the PUMA 560
+//!   in the OPW parameters of its table (`support/opw.rs`) and for the ABB IRB 2400/10
+//!   in the crate's own parameters, whose table is built from them.
+//!
+//! Each solver's mean number of solutions per pose is printed before it is timed. A
+//! solver is one `time_solver` line: a closure from the target to its number of
+//! solutions.
+//!
+//!     cargo bench -p denavit-benches --bench ik -- --warm-up-time 1 --measurement-time 3
+
+// `criterion_group!` emits an undocumented `pub fn`.
+#![allow(missing_docs)]
+
+#[allow(dead_code)] // `uniform_vectors`: IK takes only a target
+#[path = "support/cycle.rs"]
+mod cycle;
+#[allow(dead_code)] // `convert`: for the tests
+#[path = "support/opw.rs"]
+mod opw;
+
+use criterion::measurement::WallTime;
+use criterion::{criterion_group, criterion_main, BenchmarkGroup, BenchmarkId, Criterion};
+use cycle::{bench_cycled, CYCLE, SEED};
+use denavit::nalgebra::{Isometry3, Matrix4, SVector};
+use denavit::{DhChain, DhTable, IkOptions, Kinematics};
+use rs_opw_kinematics::kinematic_traits::Kinematics as _;
+use rs_opw_kinematics::kinematics_impl::OPWKinematics;
+use rs_opw_kinematics::parameters::opw_kinematics::Parameters;
+
+/// The seed of the numeric IK's home, a configuration within the limits.
+const HOME_SEED: u64 = SEED + 4;
+
+/// A robot and its targets, as K(q) and as the same pose in an `Isometry3`.
+struct Arm<const N: usize> {
+    name: &'static str,
+    table: DhTable,
+    chain: DhChain<f64, N>,
+    targets: Vec<Matrix4<f64>>,
+    isometries: Vec<Isometry3<f64>>,
+}
+
+impl<const N: usize> Arm<N> {
+    fn new(name: &'static str, table: DhTable) -> Self {
+        let chain = DhChain::from_table(&table).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let qs = cycle::configurations::<N>(&table, CYCLE, SEED);
+        let targets = qs.iter().map(|q| chain.fk(q)).collect();
+        let isometries = qs.iter().map(|q| chain.fk_isometry(q)).collect();
+        Self { name, table, chain, targets, isometries }
+    }
+
+    fn from_file(name: &'static str) -> Self {
+        let path = format!("{}/../robots/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+        Self::new(name, DhTable::from_path(&path).unwrap_or_else(|e| panic!("{path}: {e}")))
+    }
+
+    /// Times the runtime's two solvers, `closed_form` and `numeric`, in `group`.
+    fn time_runtime(&self, group: &mut BenchmarkGroup<'_, WallTime>) {
+        let chain = &self.chain;
+        time_solver(group, self.name, "closed_form", &self.targets, |t| chain.ik_all(t).map_or(0, |s| s.len()));
+        let home: SVector<f64, N> = cycle::configurations(&self.table, 1, HOME_SEED)[0];
+        let options = IkOptions::default();
+        time_solver(group, self.name, "numeric", &self.targets, |t| usize::from(chain.ik(t, &home, &options).is_ok()));
+    }
+}
+
+/// Prints the mean number of solutions per pose that `solve` finds over `poses`, then
+/// times it as `ik_pose/<solver>` in `group` (of robot `robot`), cycled over `poses`.
+fn time_solver<P>(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    robot: &str,
+    solver: &str,
+    poses: &[P],
+    solve: impl Fn(&P) -> usize,
+) {
+    let mean = poses.iter().map(&solve).sum::<usize>() as f64 / poses.len() as f64;
+    eprintln!("{robot} ik_pose/{solver}: {mean:.3} solutions per pose over {} poses", poses.len());
+    bench_cycled(group, BenchmarkId::new("ik_pose", solver), poses, solve);
+}
+
+/// Times rs-opw-kinematics with `parameters` on the poses of `arm`.
+fn time_opw<const N: usize>(group: &mut BenchmarkGroup<'_, WallTime>, arm: &Arm<N>, parameters: Parameters) {
+    let peer = OPWKinematics::new(parameters);
+    time_solver(group, arm.name, "rs_opw", &arm.isometries, |p| peer.inverse(p).len());
+}
+
+fn robots(c: &mut Criterion) {
+    let puma = Arm::<6>::from_file("puma560");
+    let mut group = c.benchmark_group(puma.name);
+    puma.time_runtime(&mut group);
+    time_opw(&mut group, &puma, opw::opw_parameters(&puma.table).unwrap_or_else(|e| panic!("{e}")));
+    group.finish();
+
+    let irb = Arm::<6>::new("irb2400", opw::puma_layout_table("ABB IRB 2400/10", &Parameters::irb2400_10()));
+    let mut group = c.benchmark_group(irb.name);
+    irb.time_runtime(&mut group);
+    time_opw(&mut group, &irb, Parameters::irb2400_10());
+    group.finish();
+
+    let ur5 = Arm::<6>::from_file("ur5");
+    let mut group = c.benchmark_group(ur5.name);
+    ur5.time_runtime(&mut group);
+    group.finish();
+
+    let scara = Arm::<4>::from_file("scara");
+    let mut group = c.benchmark_group(scara.name);
+    scara.time_runtime(&mut group);
+    group.finish();
+}
+
+criterion_group!(benches, robots);
+criterion_main!(benches);
