@@ -10,7 +10,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::error::ReportError;
-use crate::table::{functions, implementations, Row};
+use crate::table::{functions, implementations, Row, IK_KNOWN, KNOWN};
 
 const PANEL: (u32, u32) = (640, 440);
 /// Panels per row.
@@ -22,7 +22,8 @@ const COLUMNS: usize = 4;
 /// [`ReportError::Chart`] when the file cannot be written.
 pub(crate) fn write_svg(rows: &[Row], path: &Path) -> Result<(), ReportError> {
     let functions = functions(rows);
-    let impls = implementations(rows);
+    let known: Vec<&str> = KNOWN.iter().chain(&IK_KNOWN).copied().collect();
+    let impls = implementations(rows, &known);
     let columns = functions.len().clamp(1, COLUMNS);
     let grid = (functions.len().max(1).div_ceil(columns), columns);
     let size = (PANEL.0 * grid.1 as u32, PANEL.1 * grid.0 as u32);

@@ -1,7 +1,8 @@
 //! `bench-report`: criterion's estimates of the benchmarks with groups named after the
 //! robot and ids `<function>/<implementation>` (`generated.rs`, `peers.rs`,
-//! `runtime.rs`) as markdown on stdout — the times with their ratios, then the goals
-//! met and missed — and an SVG bar chart.
+//! `runtime.rs`, `ik.rs`) as markdown on stdout — the times with their ratios, then the
+//! goals met and missed, then the IK solvers (`ik_pose/<solver>`) — and an SVG bar
+//! chart of all of them.
 //!
 //!     cargo run -p denavit-bench-report -- --criterion target/criterion --out docs/
 //!
@@ -67,7 +68,12 @@ fn run(args: &Args) -> Result<(), ReportError> {
         return Err(ReportError::NoBenchmarks(args.criterion.clone()));
     }
     let rows = table::rows(&measurements);
-    let md = format!("{}\n{}", table::markdown(&rows), table::goals_markdown(&rows));
+    let (ik, kernels): (Vec<table::Row>, Vec<table::Row>) =
+        rows.iter().cloned().partition(|r| r.function == table::IK_FUNCTION);
+    let mut md = format!("{}\n{}", table::markdown(&kernels, &table::KERNELS), table::goals_markdown(&kernels));
+    if !ik.is_empty() {
+        md = format!("{md}\n{}", table::markdown(&ik, &table::IK));
+    }
     print!("{md}");
     if let Some(path) = &args.table {
         std::fs::write(path, &md).map_err(|e| ReportError::io(path, e))?;

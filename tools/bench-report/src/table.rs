@@ -1,5 +1,7 @@
 //! The measurements as rows (robot, function) × columns (implementation), the speed
-//! ratios between implementations, and the markdown table of both.
+//! ratios between implementations, and the markdown table of both: one of the
+//! functions of `Kinematics` + `Dynamics` ([`KERNELS`]), one of the IK solvers over
+//! random poses ([`IK`], function [`IK_FUNCTION`]).
 
 use std::collections::BTreeMap;
 use std::fmt::Write;
@@ -12,6 +14,12 @@ pub(crate) const KNOWN: [&str; 5] = ["generated", "generated_f32", "floor", "run
 /// The functions in the order they are shown; others follow, sorted.
 pub(crate) const FUNCTIONS: [&str; 8] =
     ["fk", "jacobian", "mass_matrix", "coriolis", "gravity", "inverse_dynamics", "forward_dynamics", "ik"];
+
+/// The function id of the IK benchmarks (`benches/ik.rs`: `<robot>/ik_pose/<solver>`).
+pub(crate) const IK_FUNCTION: &str = "ik_pose";
+
+/// The IK solvers in the order they are shown; others follow, sorted.
+pub(crate) const IK_KNOWN: [&str; 3] = ["closed_form", "numeric", "rs_opw"];
 
 /// A ratio of two implementations' times: how many times as long the numerator takes.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,6 +43,23 @@ pub(crate) const RATIOS: [Ratio; 5] = [
     ratio("k/runtime", "k", "runtime"),
     ratio("f64/f32", "generated", "generated_f32"),
 ];
+
+/// The ratios of the IK table: the peer and the numeric IK against the closed form.
+pub(crate) const IK_RATIOS: [Ratio; 2] =
+    [ratio("rs_opw/closed_form", "rs_opw", "closed_form"), ratio("numeric/closed_form", "numeric", "closed_form")];
+
+/// The columns of a table: the implementations shown first, and the ratios.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Layout {
+    pub(crate) known: &'static [&'static str],
+    pub(crate) ratios: &'static [Ratio],
+}
+
+/// The table of the functions of `Kinematics` + `Dynamics`.
+pub(crate) const KERNELS: Layout = Layout { known: &KNOWN, ratios: &RATIOS };
+
+/// The table of the IK solvers.
+pub(crate) const IK: Layout = Layout { known: &IK_KNOWN, ratios: &IK_RATIOS };
 
 /// Which side of its bound a ratio must be on.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -135,32 +160,32 @@ pub(crate) fn functions(rows: &[Row]) -> Vec<&str> {
     functions
 }
 
-/// The columns: the [`KNOWN`] implementations, then any others measured, sorted.
+/// The columns: the `known` implementations, then any others measured, sorted.
 #[must_use]
-pub(crate) fn implementations<'a>(rows: impl IntoIterator<Item = &'a Row>) -> Vec<String> {
+pub(crate) fn implementations<'a>(rows: impl IntoIterator<Item = &'a Row>, known: &[&str]) -> Vec<String> {
     let mut others: Vec<&String> =
-        rows.into_iter().flat_map(|r| r.ns.keys()).filter(|k| !KNOWN.contains(&k.as_str())).collect();
+        rows.into_iter().flat_map(|r| r.ns.keys()).filter(|k| !known.contains(&k.as_str())).collect();
     others.sort();
     others.dedup();
-    let known = KNOWN.iter().map(|k| (*k).to_owned());
+    let known = known.iter().map(|k| (*k).to_owned());
     known.chain(others.into_iter().cloned()).collect()
 }
 
-/// The markdown table: robot, function, ns per call of each implementation, then the
-/// [`RATIOS`], each marked ✓ or ✗ where it has a goal; `—` where a value was not
-/// measured.
+/// The markdown table: robot, function, ns per call of each implementation (in the
+/// order of `layout`), then the ratios of `layout`, each marked ✓ or ✗ where it has a
+/// goal; `—` where a value was not measured.
 #[must_use]
-pub(crate) fn markdown(rows: &[Row]) -> String {
-    let impls = implementations(rows);
+pub(crate) fn markdown(rows: &[Row], layout: &Layout) -> String {
+    let impls = implementations(rows, layout.known);
     let mut header = vec!["robot".to_owned(), "function".to_owned()];
     header.extend(impls.iter().map(|i| format!("{i} (ns)")));
-    header.extend(RATIOS.iter().map(|r| r.label.to_owned()));
+    header.extend(layout.ratios.iter().map(|r| r.label.to_owned()));
     let mut out = line(&header);
     out.push_str(&rule(header.len(), 2));
     for row in rows {
         let mut cells = vec![row.robot.clone(), format!("`{}`", row.function)];
         cells.extend(impls.iter().map(|i| row.ns.get(i).map_or_else(dash, |ns| format!("{ns:.1}"))));
-        cells.extend(RATIOS.iter().map(|r| {
+        cells.extend(layout.ratios.iter().map(|r| {
             let mark = GOALS.iter().filter(|g| g.ratio == *r).find_map(|g| row.meets(g)).map(check_mark);
             row.ratio(r).map_or_else(dash, |x| format!("{x:.2}×{}", mark.unwrap_or_default()))
         }));
@@ -272,7 +297,7 @@ mod tests {
 
     #[test]
     fn markdown_has_a_column_per_implementation_and_ratio() {
-        let md = markdown(&sample());
+        let md = markdown(&sample(), &KERNELS);
         let lines: Vec<&str> = md.lines().collect();
         assert_eq!(
             lines[0],
@@ -307,6 +332,27 @@ mod tests {
     #[test]
     fn unknown_implementations_follow_the_known_ones() {
         let r = rows(&[m("a", "fk", "zeta", 1.0), m("a", "fk", "alpha", 1.0), m("a", "fk", "k", 1.0)]);
-        assert_eq!(implementations(&r), ["generated", "generated_f32", "floor", "runtime", "k", "alpha", "zeta"]);
+        assert_eq!(
+            implementations(&r, &KNOWN),
+            ["generated", "generated_f32", "floor", "runtime", "k", "alpha", "zeta"]
+        );
+    }
+
+    #[test]
+    fn the_ik_table_has_the_solvers_and_their_ratios_to_the_closed_form() {
+        let r = rows(&[
+            m("puma560", IK_FUNCTION, "rs_opw", 3000.0),
+            m("puma560", IK_FUNCTION, "closed_form", 1500.0),
+            m("ur5", IK_FUNCTION, "numeric", 20000.0),
+            m("ur5", IK_FUNCTION, "closed_form", 2500.0),
+        ]);
+        let md = markdown(&r, &IK);
+        let lines: Vec<&str> = md.lines().collect();
+        assert_eq!(
+            lines[0],
+            "| robot | function | closed_form (ns) | numeric (ns) | rs_opw (ns) | rs_opw/closed_form | numeric/closed_form |"
+        );
+        assert_eq!(lines[2], "| puma560 | `ik_pose` | 1500.0 | — | 3000.0 | 2.00× | — |");
+        assert_eq!(lines[3], "| ur5 | `ik_pose` | 2500.0 | 20000.0 | — | — | 8.00× |");
     }
 }
