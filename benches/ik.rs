@@ -3,6 +3,8 @@
 //! solver timed as `ik_pose/<solver>` in the robot's group, cycled over the targets, so
 //! the time is per pose:
 //!
+//! - `generated`: the `#[robot]`-generated `ClosedFormIk::ik_all`, every solution
+//!   within the limits (the same set as `closed_form`);
 //! - `closed_form`: the runtime's `DhChain::ik_all`, every solution within the limits;
 //! - `numeric`: the runtime's `Kinematics::ik` (default options, no restarts) from a
 //!   fixed home, one solution or none;
@@ -31,10 +33,18 @@ use criterion::measurement::WallTime;
 use criterion::{criterion_group, criterion_main, BenchmarkGroup, BenchmarkId, Criterion};
 use cycle::{bench_cycled, CYCLE, SEED};
 use denavit::nalgebra::{Isometry3, Matrix4, SVector};
-use denavit::{DhChain, DhTable, IkOptions, Kinematics};
+use denavit::closed_form::ClosedFormIk;
+use denavit::{robot, DhChain, DhTable, IkOptions, Kinematics};
 use rs_opw_kinematics::kinematic_traits::Kinematics as _;
 use rs_opw_kinematics::kinematics_impl::OPWKinematics;
 use rs_opw_kinematics::parameters::opw_kinematics::Parameters;
+
+#[robot(file = "../robots/puma560.toml", ik = "closed_form")]
+struct Puma560;
+#[robot(file = "../robots/ur5.toml", ik = "closed_form")]
+struct Ur5;
+#[robot(file = "../robots/scara.toml", ik = "closed_form")]
+struct Scara;
 
 /// The seed of the numeric IK's home, a configuration within the limits.
 const HOME_SEED: u64 = SEED + 4;
@@ -60,6 +70,11 @@ impl<const N: usize> Arm<N> {
     fn from_file(name: &'static str) -> Self {
         let path = format!("{}/../robots/{name}.toml", env!("CARGO_MANIFEST_DIR"));
         Self::new(name, DhTable::from_path(&path).unwrap_or_else(|e| panic!("{path}: {e}")))
+    }
+
+    /// Times the generated solver of `robot` (this arm's table) in `group`.
+    fn time_generated<R: ClosedFormIk<f64, N>>(&self, group: &mut BenchmarkGroup<'_, WallTime>, robot: &R) {
+        time_solver(group, self.name, "generated", &self.targets, |t| robot.ik_all(t).len());
     }
 
     /// Times the runtime's two solvers, `closed_form` and `numeric`, in `group`.
@@ -95,6 +110,7 @@ fn time_opw<const N: usize>(group: &mut BenchmarkGroup<'_, WallTime>, arm: &Arm<
 fn robots(c: &mut Criterion) {
     let puma = Arm::<6>::from_file("puma560");
     let mut group = c.benchmark_group(puma.name);
+    puma.time_generated(&mut group, &Puma560);
     puma.time_runtime(&mut group);
     time_opw(&mut group, &puma, opw::opw_parameters(&puma.table).unwrap_or_else(|e| panic!("{e}")));
     group.finish();
@@ -107,11 +123,13 @@ fn robots(c: &mut Criterion) {
 
     let ur5 = Arm::<6>::from_file("ur5");
     let mut group = c.benchmark_group(ur5.name);
+    ur5.time_generated(&mut group, &Ur5);
     ur5.time_runtime(&mut group);
     group.finish();
 
     let scara = Arm::<4>::from_file("scara");
     let mut group = c.benchmark_group(scara.name);
+    scara.time_generated(&mut group, &Scara);
     scara.time_runtime(&mut group);
     group.finish();
 }

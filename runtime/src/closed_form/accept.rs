@@ -63,8 +63,12 @@ impl<T: RealField + Copy> Acceptance<T> {
         q: SVector<T, N>,
         out: &mut IkSolutions<T, N>,
     ) -> bool {
+        // The limits first: a candidate outside them costs no K(q); the polish may move
+        // q by a rounding error, so they are applied again after it.
+        let limits = robot.joint_limits();
+        let Some(q) = within_limits(&limits, out.kinds(), q) else { return false };
         let Some(q) = self.polish(robot, target, q) else { return false };
-        let Some(q) = within_limits(&robot.joint_limits(), out.kinds(), q) else { return false };
+        let Some(q) = within_limits(&limits, out.kinds(), q) else { return false };
         out.push(q, T::default_epsilon().sqrt() * nalgebra::convert(10.0))
     }
 

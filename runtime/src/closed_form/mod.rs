@@ -57,6 +57,9 @@ pub(crate) type Candidates<T, const N: usize> = heapless::Vec<SVector<T, N>, MAX
 #[inline]
 #[must_use]
 pub fn wrap_angle<T: RealField + Copy>(theta: T) -> T {
+    if theta > -T::pi() && theta <= T::pi() {
+        return theta;
+    }
     let two_pi = T::two_pi();
     let w = theta - two_pi * (theta / two_pi).round();
     if w <= -T::pi() {
