@@ -32,6 +32,7 @@ mod spatial;
 pub mod table;
 pub mod task;
 pub mod transform;
+pub mod trig;
 
 pub use chain::{ChainJoint, DhChain};
 pub use closed_form::{ClosedFormIk, ClosedFormIkError, IkFamily, IkSolutions};
