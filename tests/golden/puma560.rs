@@ -361,29 +361,33 @@ impl<
         let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
         let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
         let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
-        // K(q): rotation
-        let (s1, c1) = q[0].sin_cos();
+        // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let (s23, c23) = q23.sin_cos();
+        let ([s1, s23, s4, s5, s6, s2], [c1, c23, c4, c5, c6, c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[0],
+            q23,
+            q[3],
+            q[4],
+            q[5],
+            q[1],
+        ]);
+        // K(q): rotation
         let t1 = c1 * c23;
         let t2 = s1 * c23;
         let t3 = c1 * s23;
         let t4 = s1 * s23;
-        let (s4, c4) = q[3].sin_cos();
         let t5 = t1 * c4 - s1 * s4;
         let t6 = t2 * c4 + c1 * s4;
         let t7 = s23 * c4;
         let t8 = s1 * c4 + t1 * s4;
         let t9 = c1 * c4 - t2 * s4;
         let t10 = s23 * s4;
-        let (s5, c5) = q[4].sin_cos();
         let t11 = t5 * c5 - t3 * s5;
         let t12 = t6 * c5 - t4 * s5;
         let t13 = t7 * c5 + c23 * s5;
         let r13 = -(t3 * c5 + t5 * s5);
         let r23 = -(t4 * c5 + t6 * s5);
         let r33 = c23 * c5 - t7 * s5;
-        let (s6, c6) = q[5].sin_cos();
         let r11 = t11 * c6 - t8 * s6;
         let r21 = t12 * c6 + t9 * s6;
         let r31 = t13 * c6 - t10 * s6;
@@ -391,7 +395,6 @@ impl<
         let r22 = t9 * c6 - t12 * s6;
         let r32 = -(t10 * c6 + t13 * s6);
         // K(q): position
-        let (s2, c2) = q[1].sin_cos();
         let t14 = a2_d4 * c2 + (a3 * c23 + k1 * s23);
         let pz = a2_d4 * s2 + (a3 * s23 + a2_d4 * c23);
         let px = c1 * t14 - k2 * s1;
@@ -428,11 +431,19 @@ impl<
         let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
         let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
         let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
+        // sin and cos of the joint angles
+        let q23 = q[1] + q[2];
+        let ([s1, s2, s23, s4, s5, s6], [c1, c2, c23, c4, c5, c6]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[0],
+            q[1],
+            q23,
+            q[3],
+            q[4],
+            q[5],
+        ]);
         // ⁰T_1: rotation
-        let (s1, c1) = q[0].sin_cos();
         let t1 = -c1;
         // ⁰T_2: rotation
-        let (s2, c2) = q[1].sin_cos();
         let t2 = c1 * c2;
         let t3 = s1 * c2;
         let t4 = -(c1 * s2);
@@ -444,8 +455,6 @@ impl<
         let t9 = s1 * t6;
         // ⁰T_3: rotation
         let t10 = -s1;
-        let q23 = q[1] + q[2];
-        let (s23, c23) = q23.sin_cos();
         let t11 = c1 * c23;
         let t12 = s1 * c23;
         let t13 = c1 * s23;
@@ -458,7 +467,6 @@ impl<
         let t19 = t9 + k1 * c1 + s1 * t17;
         let t20 = t7 + a3 * s23;
         // ⁰T_4: rotation
-        let (s4, c4) = q[3].sin_cos();
         let t21 = t11 * c4 - s1 * s4;
         let t22 = t12 * c4 + c1 * s4;
         let t23 = s23 * c4;
@@ -475,7 +483,6 @@ impl<
         let t32 = -t24;
         let t33 = t25 - t26;
         let t34 = -t27;
-        let (s5, c5) = q[4].sin_cos();
         let t35 = t21 * c5 - t13 * s5;
         let t36 = t22 * c5 - t15 * s5;
         let t37 = t23 * c5 + c23 * s5;
@@ -483,7 +490,6 @@ impl<
         let t39 = -(t15 * c5 + t22 * s5);
         let t40 = c23 * c5 - t23 * s5;
         // ⁰T_6: rotation
-        let (s6, c6) = q[5].sin_cos();
         let t41 = t35 * c6 - t24 * s6;
         let t42 = t36 * c6 + t33 * s6;
         let t43 = t37 * c6 - t27 * s6;
@@ -613,11 +619,16 @@ impl<
         let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
         let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
         let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
-        // J: column 1
-        let (s1, c1) = q[0].sin_cos();
-        let (s2, c2) = q[1].sin_cos();
+        // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let (s23, c23) = q23.sin_cos();
+        let ([s1, s2, s23, s4, s5], [c1, c2, c23, c4, c5]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[0],
+            q[1],
+            q23,
+            q[3],
+            q[4],
+        ]);
+        // J: column 1
         let t1 = a3 * c23 + k1 * s23;
         let t2 = a2_d4 * c2 + t1;
         let t3 = c1 * t2 - k2 * s1;
@@ -635,13 +646,11 @@ impl<
         let t12 = -(c1 * s23);
         let t13 = -(s1 * s23);
         // J: column 5
-        let (s4, c4) = q[3].sin_cos();
         let t14 = s23 * s4;
         let t15 = c23 * s4;
         let t16 = s1 * c4 + c1 * t15;
         let t17 = s1 * t15 - c1 * c4;
         // J: column 6
-        let (s5, c5) = q[4].sin_cos();
         let t18 = c4 * s5;
         let t19 = s4 * s5;
         let t20 = c23 * t18 + s23 * c5;
@@ -864,13 +873,16 @@ impl<
             T,
         >(0.3848762940000001);
         let k36: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.010956925);
-        // D(q)
-        let (s2, c2) = q[1].sin_cos();
-        let (s3, c3) = q[2].sin_cos();
-        let (s4, c4) = q[3].sin_cos();
-        let (s5, c5) = q[4].sin_cos();
+        // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let (s23, c23) = q23.sin_cos();
+        let ([s2, s3, s4, s5, s23], [c2, c3, c4, c5, c23]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q23,
+        ]);
+        // D(q)
         let t1 = c4 * s5;
         let t2 = k1 * c5;
         let t3 = k2 * s5;
@@ -1074,13 +1086,20 @@ impl<
             T,
         >(0.6903913435000002);
         let k31: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00107216);
-        // Christoffel symbols c_ijk
-        let (s2, c2) = q[1].sin_cos();
-        let (s3, c3) = q[2].sin_cos();
-        let (s4, c4) = q[3].sin_cos();
-        let (s5, c5) = q[4].sin_cos();
+        // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let (s23, c23) = q23.sin_cos();
+        let t48 = q[2] + k11 * q[1];
+        let q233 = q[2] + q23;
+        let ([s2, s3, s4, s5, s23, st48, s233], [c2, c3, c4, c5, c23, ct48, c233]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q23,
+            t48,
+            q233,
+        ]);
+        // Christoffel symbols c_ijk
         let t1 = c4 * s5;
         let t2 = s4 * s5;
         let t3 = c4 * c5;
@@ -1128,10 +1147,6 @@ impl<
         let t45 = k10 * t1;
         let t46 = k10 * (s4 * c5);
         let t47 = k10 * t4;
-        let t48 = q[2] + k11 * q[1];
-        let (st48, ct48) = t48.sin_cos();
-        let q233 = q[2] + q23;
-        let (s233, c233) = q233.sin_cos();
         let t49 = k3 * t1;
         let t50 = k2 * t1;
         let t51 = k1 - t50;
@@ -1334,12 +1349,15 @@ impl<
         let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.24892875);
         let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(1.024164);
         let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(37.2347379);
-        // G(q)
-        let (s2, c2) = q[1].sin_cos();
-        let (s4, c4) = q[3].sin_cos();
-        let (s5, c5) = q[4].sin_cos();
+        // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let (s23, c23) = q23.sin_cos();
+        let ([s2, s4, s5, s23], [c2, c4, c5, c23]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[1],
+            q[3],
+            q[4],
+            q23,
+        ]);
+        // G(q)
         let t1 = k1 * s5;
         let t2 = k1 * c5;
         let t3 = s23 * (t2 + k2);
@@ -1441,12 +1459,15 @@ impl<
             f64,
             T,
         >(3.1535422856250004);
+        // sin and cos of the joint angles
+        let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+        ]);
         // τ = D q̈ + C q̇ + G, by Newton–Euler
-        let (s2, c2) = q[1].sin_cos();
-        let (s3, c3) = q[2].sin_cos();
-        let (s4, c4) = q[3].sin_cos();
-        let (s5, c5) = q[4].sin_cos();
-        let (s6, c6) = q[5].sin_cos();
         let t1 = k1 * s2;
         let t2 = k1 * c2;
         let t3 = s2 * qd[0];
@@ -1754,13 +1775,17 @@ impl<
             T,
         >(0.6903913435000002);
         let k65: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.00064216);
-        // D(q)
-        let (s2, c2) = q[1].sin_cos();
-        let (s3, c3) = q[2].sin_cos();
-        let (s4, c4) = q[3].sin_cos();
-        let (s5, c5) = q[4].sin_cos();
+        // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let (s23, c23) = q23.sin_cos();
+        let ([s2, s3, s4, s5, s23, s6], [c2, c3, c4, c5, c23, c6]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q23,
+            q[5],
+        ]);
+        // D(q)
         let t1 = c4 * s5;
         let t2 = k1 * c5;
         let t3 = k2 * s5;
@@ -1803,7 +1828,6 @@ impl<
             - c4 * (s5 * (k2 + t12) + t21);
         let t24 = c4 * (t8 - t3) + (k27 + t19);
         // C q̇ + G
-        let (s6, c6) = q[5].sin_cos();
         let t25 = k30 * s2;
         let t26 = k30 * c2;
         let t27 = s2 * qd[0];

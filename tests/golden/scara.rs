@@ -270,14 +270,17 @@ impl<
         let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
         let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
         let d1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.246);
-        // K(q): rotation
+        // sin and cos of the joint angles
         let q12 = q[0] + q[1];
         let q124 = q12 + q[3];
-        let (s124, c124) = q124.sin_cos();
+        let ([s124, s1, s12], [c124, c1, c12]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q124,
+            q[0],
+            q12,
+        ]);
+        // K(q): rotation
         let r12 = -s124;
         // K(q): position
-        let (s1, c1) = q[0].sin_cos();
-        let (s12, c12) = q12.sin_cos();
         let px = a1 * c1 + a2 * c12;
         let py = a1 * s1 + a2 * s12;
         let pz = d1 + q[2];
@@ -311,15 +314,20 @@ impl<
         let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
         let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
         let d1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.246);
+        // sin and cos of the joint angles
+        let q12 = q[0] + q[1];
+        let q124 = q12 + q[3];
+        let ([s1, s12, s124], [c1, c12, c124]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[0],
+            q12,
+            q124,
+        ]);
         // ⁰T_1: rotation
-        let (s1, c1) = q[0].sin_cos();
         let t1 = -s1;
         // ⁰T_1: position
         let t2 = a1 * c1;
         let t3 = a1 * s1;
         // ⁰T_2: rotation
-        let q12 = q[0] + q[1];
-        let (s12, c12) = q12.sin_cos();
         let t4 = -s12;
         // ⁰T_2: position
         let t5 = t2 + a2 * c12;
@@ -327,8 +335,6 @@ impl<
         // ⁰T_3: position
         let t7 = d1 + q[2];
         // ⁰T_4: rotation
-        let q124 = q12 + q[3];
-        let (s124, c124) = q124.sin_cos();
         let t8 = -s124;
         [
             ::denavit::__private::nalgebra::Matrix4::new(
@@ -415,10 +421,13 @@ impl<
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 4> {
         let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
         let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        // J: column 1
-        let (s1, c1) = q[0].sin_cos();
+        // sin and cos of the joint angles
         let q12 = q[0] + q[1];
-        let (s12, c12) = q12.sin_cos();
+        let ([s1, s12], [c1, c12]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[0],
+            q12,
+        ]);
+        // J: column 1
         let t1 = a2 * c12;
         let t2 = a2 * s12;
         let t3 = a1 * c1 + t1;
@@ -515,8 +524,11 @@ impl<
         >(0.13958630000000002);
         let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0825);
         let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00009);
+        // sin and cos of the joint angles
+        let ([_], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[1],
+        ]);
         // D(q)
-        let (_, c2) = q[1].sin_cos();
         let t1 = k1 + k2 * c2;
         let t2 = k3 + k4 * c2;
         ::denavit::__private::nalgebra::SMatrix::<
@@ -554,8 +566,11 @@ impl<
         qd: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 4, 4> {
         let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0825);
+        // sin and cos of the joint angles
+        let ([s2], [_]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[1],
+        ]);
         // Christoffel symbols c_ijk
-        let (s2, _) = q[1].sin_cos();
         let t1 = k1 * s2;
         // C(q, q̇): C_ij = Σ_k c_ijk q̇_k
         let t2 = qd[1] * t1;
@@ -631,8 +646,11 @@ impl<
         >(-0.43500000000000005);
         let k7: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.225);
         let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0798417);
+        // sin and cos of the joint angles
+        let ([s2], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[1],
+        ]);
         // τ = D q̈ + C q̇ + G, by Newton–Euler
-        let (s2, c2) = q[1].sin_cos();
         let t1 = k1 * (qd[0] * qd[0]);
         let t2 = a1 * qdd[0];
         let t3 = c2 * t2 - s2 * t1;
@@ -684,8 +702,11 @@ impl<
             T,
         >(0.000000008100000000000001);
         let k10: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
+        // sin and cos of the joint angles
+        let ([s2], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[1],
+        ]);
         // D(q)
-        let (s2, c2) = q[1].sin_cos();
         let piv1 = k1 + k2 * c2;
         let t1 = k3 + k4 * c2;
         // C q̇ + G

@@ -3,7 +3,9 @@
 //!
 //! - Constants first, named after their table cell (`let a1: T = …(0.125);`), derived
 //!   ones `k1`, `k2`, … in order of first use.
-//! - One `let (s12, c12) = q12.sin_cos();` per distinct angle, `q12` the sum q1 + q2.
+//! - Sine and cosine of every angle computed from the inputs alone in one call,
+//!   `let ([s1, s12], [c1, c12]) = trig::sin_cos_all([q[0], q12]);` (`q12` the sum
+//!   q1 + q2), before the rest; `let (sa, ca) = a.sin_cos();` for another angle.
 //! - A node used once, by an arithmetic node of the same part, is written inside that
 //!   node's expression (parenthesised as the DAG nests it, so the arithmetic is the
 //!   same): the SCARA's position reads `let px = a1 * c1 + a2 * c12;`.
@@ -227,6 +229,7 @@ impl<'a> Body<'a> {
             self.statements.push(quote!(let #name: T = #value;));
         }
         let nodes: Vec<(usize, Id)> = order.iter().copied().filter(|(_, id)| !self.inlined[id.index()]).collect();
+        let nodes = self.gathered_sin_cos(&nodes, method);
         if nodes.len() > MAX_LETS {
             let grouped = self.grouped(&nodes);
             self.statements.extend(grouped);
@@ -241,6 +244,41 @@ impl<'a> Body<'a> {
             }
             self.statements.push(quote!(let #pattern = #value;));
         }
+    }
+
+    /// Emits sin and cos of every angle of `nodes` that depends on the inputs only (a
+    /// joint variable, a sum of them, `q[2] + 2 q[1]`) in one call,
+    /// `let ([s1, s23], [c1, c23]) = trig::sin_cos_all([q[0], q23]);`, after the
+    /// statements its angles read (section "sin and cos of the joint angles"); returns
+    /// the other nodes, in order.
+    fn gathered_sin_cos(&mut self, nodes: &[(usize, Id)], method: &'static str) -> Vec<(usize, Id)> {
+        let dag = self.dag;
+        let mut reads = std::collections::HashSet::new();
+        let mut angles = Vec::new();
+        for &(_, id) in nodes {
+            if let Node::Sin(a) | Node::Cos(a) = dag.node(id) {
+                if let Some(closure) = input_closure(dag, a) {
+                    angles.push((id, a));
+                    reads.extend(closure);
+                }
+            }
+        }
+        if angles.is_empty() {
+            return nodes.to_vec();
+        }
+        let is_pair = |id: Id| angles.iter().any(|&(p, _)| p == id);
+        let (front, rest): (Vec<_>, Vec<_>) = nodes.iter().partition(|(_, id)| reads.contains(id) || is_pair(*id));
+        let lets: Vec<(TokenStream, TokenStream, String)> = front.iter().filter(|(_, id)| !is_pair(*id)).map(|&(_, id)| self.binding(id)).collect();
+        let used = |node| self.dag.find(node).and_then(|x| self.names.get(&x)).map_or(quote!(_), ToTokens::to_token_stream);
+        let (s, c): (Vec<_>, Vec<_>) = angles.iter().map(|&(_, a)| (used(Node::Sin(a)), used(Node::Cos(a)))).unzip();
+        let args: Vec<TokenStream> = angles.iter().map(|&(_, a)| self.operand(a)).collect();
+        let binding = lets.first().map_or_else(|| "sin_cos_all(".to_owned(), |(_, _, b)| b.clone());
+        self.sections.push(Section { function: method, binding, label: "sin and cos of the joint angles".to_owned() });
+        for (pattern, value, _) in lets {
+            self.statements.push(quote!(let #pattern = #value;));
+        }
+        self.statements.push(quote!(let ([#(#s),*], [#(#c),*]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([#(#args),*]);));
+        rest
     }
 
     /// The statements of `nodes` as one `let (t1, t2, …) = (…, …, …);` per level, a
@@ -386,6 +424,24 @@ impl<'a> Body<'a> {
     pub(crate) fn sections(&self) -> &[Section] {
         &self.sections
     }
+}
+
+/// The nodes the angle `a` is computed from, itself included, when they are variables,
+/// constants and arithmetic only; else `None`.
+fn input_closure(dag: &Dag, a: Id) -> Option<std::collections::HashSet<Id>> {
+    let (mut seen, mut stack) = (std::collections::HashSet::new(), vec![a]);
+    while let Some(id) = stack.pop() {
+        match dag.node(id) {
+            Node::Var(_) | Node::Const(_) => {}
+            node if is_arithmetic(node) => {
+                if seen.insert(id) {
+                    stack.extend(dag.children(id));
+                }
+            }
+            _ => return None,
+        }
+    }
+    Some(seen)
 }
 
 /// The parameter a variable is read from: `q`, `qd`, `qdd`, `tau` (`p` for a model
