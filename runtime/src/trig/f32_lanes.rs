@@ -33,8 +33,9 @@ pub(super) fn sin_cos_all<const K: usize>(x: [f32; K]) -> ([f32; K], [f32; K]) {
         let (n, hi, lo) = reduce(a);
         (s[i], c[i]) = lane(x[i], n, hi, lo);
     }
-    for i in 0..K {
-        if f32::from_bits(x[i].to_bits() & !SIGN) >= FAST || x[i].is_nan() {
+    // |x| ≥ FAST, ±∞ and NaN all have larger bits, without the sign, than FAST.
+    if x.iter().map(|v| v.to_bits() & !SIGN).max().unwrap_or(0) >= FAST.to_bits() {
+        for i in (0..K).filter(|&i| x[i].to_bits() & !SIGN >= FAST.to_bits()) {
             (s[i], c[i]) = large(x[i]);
         }
     }
@@ -46,10 +47,11 @@ pub(super) fn sin_cos_all<const K: usize>(x: [f32; K]) -> ([f32; K], [f32; K]) {
 fn reduce(a: f32) -> (u32, f32, f32) {
     let k = a * INV_PIO2 + SHIFT;
     let n = k - SHIFT;
-    // a − n·P1 is exact (Sterbenz); the other parts through exact sums.
-    let (h, e1) = (a - n * P1).two_sum(-(n * P2));
-    let (h, e2) = h.two_sum(-(n * P3));
-    let (hi, lo) = h.two_sum((e1 + e2) - n * P4);
+    // a − n·P1 is exact (Sterbenz), the products too; each Fast2Sum is exact, as in
+    // the f64 lanes (|r| > 1e-9 for every f32 below 256, the final |lo| < 1e-14).
+    let (h, e1) = (a - n * P1).fast_two_sum(-(n * P2));
+    let (h, e2) = h.fast_two_sum(-(n * P3));
+    let (hi, lo) = h.fast_two_sum((e1 + e2) - n * P4);
     (k.to_bits(), hi, lo)
 }
 
@@ -115,7 +117,7 @@ fn large(x: f32) -> (f32, f32) {
     let f = frac as f32;
     let t = (frac - f as i64) as f32;
     let (p, e) = two_product(f, PIO2_M62_HI);
-    let (hi, lo) = fast_two_sum(p, e + f * PIO2_M62_LO + t * (PIO2_M62_HI + PIO2_M62_LO));
+    let (hi, lo) = p.fast_two_sum(e + f * PIO2_M62_LO + t * (PIO2_M62_HI + PIO2_M62_LO));
     lane(x, n, hi, lo)
 }
 
@@ -127,10 +129,4 @@ fn two_product(a: f32, b: f32) -> (f32, f32) {
     let a_hi = big - (big - a);
     let a_lo = a - a_hi;
     (p, ((a_hi * b - p) + a_lo * b))
-}
-
-/// `(s, e)` with s = fl(a + b) and s + e = a + b, for |a| ≥ |b|.
-fn fast_two_sum(a: f32, b: f32) -> (f32, f32) {
-    let s = a + b;
-    (s, b - (s - a))
 }

@@ -46,8 +46,9 @@ pub(super) fn sin_cos_all<const K: usize>(x: [f64; K]) -> ([f64; K], [f64; K]) {
     for i in 0..K {
         (s[i], c[i]) = lane(x[i]);
     }
-    for i in 0..K {
-        if f64::from_bits(x[i].to_bits() & !SIGN) >= FAST || x[i].is_nan() {
+    // |x| ≥ FAST, ±∞ and NaN all have larger bits, without the sign, than FAST.
+    if x.iter().map(|v| v.to_bits() & !SIGN).max().unwrap_or(0) >= FAST.to_bits() {
+        for i in (0..K).filter(|&i| x[i].to_bits() & !SIGN >= FAST.to_bits()) {
             (s[i], c[i]) = ComplexField::sin_cos(x[i]);
         }
     }
@@ -60,10 +61,13 @@ fn lane(x: f64) -> (f64, f64) {
     let a = f64::from_bits(x.to_bits() & !SIGN);
     let k = a * INV_PIO2 + SHIFT;
     let n = k - SHIFT;
-    // |x| − n·P1 is exact (Sterbenz); the other parts through exact sums.
-    let (h, e1) = (a - n * P1).two_sum(-(n * P2));
-    let (h, e2) = h.two_sum(-(n * P3));
-    let (hi, lo) = h.two_sum((e1 + e2) - n * P3T);
+    // |x| − n·P1 is exact (Sterbenz), the products too. Each Fast2Sum is exact: either
+    // its first operand is the larger, or the difference is small enough to be exact
+    // (both operands are multiples of the ulp of the smaller part); |r| > 1e-19 for
+    // every double, far above the final |lo| < 1e-25.
+    let (h, e1) = (a - n * P1).fast_two_sum(-(n * P2));
+    let (h, e2) = h.fast_two_sum(-(n * P3));
+    let (hi, lo) = h.fast_two_sum((e1 + e2) - n * P3T);
     let (s, c) = quadrant(k.to_bits(), x.to_bits() & SIGN, sin(hi, lo).to_bits(), cos(hi, lo).to_bits());
     (f64::from_bits(s), f64::from_bits(c))
 }

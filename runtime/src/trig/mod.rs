@@ -70,12 +70,12 @@ fn scalar<T: RealField + Copy, const K: usize>(x: [T; K]) -> ([T; K], [T; K]) {
 
 /// The float operations the lanes of both widths share.
 trait Lane: Copy + core::ops::Add<Output = Self> + core::ops::Sub<Output = Self> {
-    /// `(s, e)` with s = fl(a + b) and s + e = a + b exactly (Knuth's TwoSum).
+    /// `(s, e)` with s = fl(a + b) and s + e = a + b exactly, when |a| ≥ |b| or a + b
+    /// is exact (Dekker's Fast2Sum).
     #[inline(always)]
-    fn two_sum(self, b: Self) -> (Self, Self) {
+    fn fast_two_sum(self, b: Self) -> (Self, Self) {
         let s = self + b;
-        let bb = s - self;
-        (s, (self - (s - bb)) + (b - bb))
+        (s, b - (s - self))
     }
 }
 

@@ -70,7 +70,7 @@ fn uniform(n: usize, lo: f64, hi: f64, seed: u64) -> Vec<f64> {
     (0..n).map(|_| rng.uniform(lo, hi)).collect()
 }
 
-/// The doubles next to k π/2 (rounded), k = 1, 2, … with ±4 ulps around each.
+/// The doubles next to k π/2 (rounded) for each k, ±4 ulps around it, and their negatives.
 fn near_multiples(ks: impl Iterator<Item = u64>) -> Vec<f64> {
     ks.flat_map(|k| {
         let m = (k as f64 * core::f64::consts::FRAC_PI_2).to_bits();
@@ -104,7 +104,7 @@ fn f64_is_within_one_ulp_of_libm_for_large_angles() {
 
 #[test]
 fn f64_is_within_one_ulp_of_libm_next_to_multiples_of_half_pi() {
-    let ks = (1..64).chain((1..2_000).map(|k| k * 997)).chain([1 << 19, 954_929, 954_930, 1 << 20, 1 << 30]);
+    let ks = (1..1 << 16).chain((1..2_000).map(|k| k * 997)).chain([1 << 19, 954_929, 954_930, 1 << 20, 1 << 30]);
     let xs = near_multiples(ks);
     assert!(worst64(&xs) <= 1, "{}", worst64(&xs));
 }
