@@ -29,12 +29,15 @@ fn scara_fk_comments_rotation_then_position() {
     let fk = function(&text, "fk");
     let (rot, pos) = (fk.find("// K(q): rotation").unwrap(), fk.find("// K(q): position").unwrap());
     assert!(rot < pos, "{fk}");
-    // The rotation Rz(q1 + q2 + q4) comes first; the position a₁ c₁ + a₂ c₁₂ starts at
-    // the sine and cosine of q1, which only it needs, and is all below its comment.
-    assert_eq!(line_after(fk, "K(q): rotation"), "let q12 = q[0] + q[1];");
-    assert_eq!(line_after(fk, "K(q): position"), "let (s1, c1) = q[0].sin_cos();");
-    assert!(fk[rot..pos].contains("let (s124, c124) = q124.sin_cos();"), "{fk}");
-    assert!(fk[pos..].contains("let (s12, c12) = q12.sin_cos();"), "{fk}");
+    // The sines and cosines of every angle come first, in one call after the angle
+    // sums; then the rotation Rz(q1 + q2 + q4), then the position a₁ c₁ + a₂ c₁₂.
+    let trig = fk.find("// sin and cos of the joint angles").unwrap();
+    assert!(trig < rot, "{fk}");
+    assert_eq!(line_after(fk, "sin and cos of the joint angles"), "let q12 = q[0] + q[1];");
+    assert!(fk[trig..rot].contains("let ([s124, s1, s12], [c124, c1, c12]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all(["), "{fk}");
+    assert_eq!(line_after(fk, "K(q): rotation"), "let r12 = -s124;");
+    assert_eq!(line_after(fk, "K(q): position"), "let px = a1 * c1 + a2 * c12;");
+    assert!(!fk.contains(".sin_cos()"), "{fk}");
 }
 
 #[test]
@@ -67,7 +70,7 @@ fn every_quantity_of_the_puma_is_marked_once_in_its_function() {
 fn angle_sums_are_named_as_in_the_lecture() {
     let text = expansion("scara");
     assert!(text.contains("let q12 = q[0] + q[1];"), "{text}");
-    assert!(text.contains("let (s12, c12) = q12.sin_cos();"), "{text}");
+    assert!(text.contains("let ([s1, s12], [c1, c12]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all(["), "{text}");
     assert!(text.contains("let q124 = q12 + q[3];"), "{text}");
 }
 
