@@ -721,15 +721,21 @@ impl<
         let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
         let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
         let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
-        // K(q): rotation
-        let (s1, c1) = q[0].sin_cos();
+        // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let (s23, c23) = q23.sin_cos();
+        let ([s1, s23, s4, s5, s6, s2], [c1, c23, c4, c5, c6, c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[0],
+            q23,
+            q[3],
+            q[4],
+            q[5],
+            q[1],
+        ]);
+        // K(q): rotation
         let t1 = c1 * c23;
         let t2 = s1 * c23;
         let t3 = c1 * s23;
         let t4 = s1 * s23;
-        let (s4, c4) = q[3].sin_cos();
         let t5 = t1 * c4 - s1 * s4;
         let t6 = t2 * c4 + c1 * s4;
         let t7 = s23 * c4;
@@ -738,7 +744,6 @@ impl<
         let t10 = c1 * c4;
         let t11 = t10 - t2 * s4;
         let t12 = s23 * s4;
-        let (s5, c5) = q[4].sin_cos();
         let t13 = t5 * c5 - t3 * s5;
         let t14 = t6 * c5 - t4 * s5;
         let t15 = t7 * c5 + c23 * s5;
@@ -746,7 +751,6 @@ impl<
         let r23 = -(t4 * c5 + t6 * s5);
         let t16 = c23 * c5;
         let r33 = t16 - t7 * s5;
-        let (s6, c6) = q[5].sin_cos();
         let r11 = t13 * c6 - t9 * s6;
         let r21 = t14 * c6 + t11 * s6;
         let r31 = t15 * c6 - t12 * s6;
@@ -754,7 +758,6 @@ impl<
         let r22 = t11 * c6 - t14 * s6;
         let r32 = -(t12 * c6 + t15 * s6);
         // K(q): position
-        let (s2, c2) = q[1].sin_cos();
         let t17 = a3 * c23 + k1 * s23;
         let t18 = a3 * s23 + a2_d4 * c23;
         let t19 = a2_d4 * c2 + t17;
@@ -862,13 +865,16 @@ impl<
         let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
         let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
         let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
-        // J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i]
-        let (s1, c1) = q[0].sin_cos();
-        let (s2, c2) = q[1].sin_cos();
+        // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let (s23, c23) = q23.sin_cos();
-        let (s4, c4) = q[3].sin_cos();
-        let (s5, c5) = q[4].sin_cos();
+        let ([s1, s2, s23, s4, s5], [c1, c2, c23, c4, c5]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[0],
+            q[1],
+            q23,
+            q[3],
+            q[4],
+        ]);
+        // J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i]
         let t1 = a3 * c23 + k1 * s23;
         let t2 = a3 * s23 + a2_d4 * c23;
         let t3 = a2_d4 * c2 + t1;
@@ -1879,12 +1885,15 @@ impl<
         let k32: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.023751);
         let k33: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0070992);
         let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
+        // sin and cos of the joint angles
+        let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+        ]);
         // b = C q̇ + G = τ(q, q̇, 0), by Newton–Euler
-        let (s2, c2) = q[1].sin_cos();
-        let (s3, c3) = q[2].sin_cos();
-        let (s4, c4) = q[3].sin_cos();
-        let (s5, c5) = q[4].sin_cos();
-        let (s6, c6) = q[5].sin_cos();
         let t1 = k1 * s2;
         let t2 = k1 * c2;
         let t3 = s2 * qd[0];
@@ -2474,14 +2483,12 @@ impl<
         >(12.39348022276573);
         let k16: T = ::denavit::__private::nalgebra::convert::<f64, T>(2.0);
         let k17: T = ::denavit::__private::nalgebra::convert::<f64, T>(-2.0);
-        // every candidate of the 6-DoF with a spherical wrist (task: the full pose) solver
-        let t1 = k1 * eps;
+        // sin and cos of the joint angles
         let t2 = target[(2, 3)] * target[(2, 3)];
         let t3 = target[(0, 3)] * target[(0, 3)] + target[(1, 3)] * target[(1, 3)];
         let t4 = t2 + t3;
         let t5 = k3 * (k2 - t4);
         let t6 = k4 - t5 * t5;
-        let t7 = t6 + k4 * eps;
         let t8 = t6.max(T::zero()).sqrt();
         let t9 = k5 * t5;
         let t10 = k6 * t5;
@@ -2489,22 +2496,10 @@ impl<
         let t12 = k6 * t8;
         let t13 = t9 - t12;
         let t14 = t10 + t11;
-        let t15 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t14,
-            t13,
-            T::one(),
-            T::one(),
-        );
         let t16 = k7 * t13;
         let t17 = k7 * t14;
         let t18 = t9 + t12;
         let t19 = t10 - t11;
-        let t20 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t19,
-            t18,
-            T::one(),
-            T::one(),
-        );
         let t21 = k7 * t18;
         let t22 = k7 * t19;
         let t23 = k8 * t17 + k9 * t16;
@@ -2514,7 +2509,6 @@ impl<
         let t27 = t26 + (k11 + t25);
         let t28 = t2 + k11;
         let t29 = t27 - t28;
-        let t30 = t1 + t29;
         let t31 = t29.max(T::zero()).sqrt();
         let t32 = eps * eps;
         let t33 = t3 - t4 * t32;
@@ -2540,12 +2534,6 @@ impl<
         let t45 = t42 + t44;
         let t46 = t32 * (t43 + t45);
         let t47 = t42 + t43 - t46;
-        let t48 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t39,
-            t41,
-            t34,
-            t47,
-        );
         let t49 = T::one() / (t41 * t41 + t39 * t39).sqrt();
         let t50 = if t34 > T::zero() {
             if t47 > T::zero() { t41 * t49 } else { T::one() }
@@ -2562,12 +2550,6 @@ impl<
         let t54 = target[(1, 3)] * t36;
         let t55 = target[(0, 3)] * t35 + t54;
         let t56 = t45 - t46;
-        let t57 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t53,
-            t55,
-            t56,
-            t33,
-        );
         let t58 = T::one() / (t55 * t55 + t53 * t53).sqrt();
         let t59 = if t56 > T::zero() {
             if t33 > T::zero() { t55 * t58 } else { T::one() }
@@ -2590,12 +2572,6 @@ impl<
         let t65 = t44 + t64;
         let t66 = t32 * (t43 + t65);
         let t67 = t43 + t64 - t66;
-        let t68 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t62,
-            t63,
-            t34,
-            t67,
-        );
         let t69 = T::one() / (t63 * t63 + t62 * t62).sqrt();
         let t70 = if t34 > T::zero() {
             if t67 > T::zero() { t63 * t69 } else { T::one() }
@@ -2610,12 +2586,6 @@ impl<
         let t72 = target[(1, 3)] * t61 - t52;
         let t73 = t54 + target[(0, 3)] * t61;
         let t74 = t65 - t66;
-        let t75 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t72,
-            t73,
-            t74,
-            t33,
-        );
         let t76 = T::one() / (t73 * t73 + t72 * t72).sqrt();
         let t77 = if t74 > T::zero() {
             if t33 > T::zero() { t73 * t76 } else { T::one() }
@@ -2634,7 +2604,6 @@ impl<
         let t83 = t80 * t80;
         let t84 = t83 + (k11 + t82);
         let t85 = t84 - t28;
-        let t86 = t1 + t85;
         let t87 = t85.max(T::zero()).sqrt();
         let t88 = t82 + t83 - t32 * t84;
         let t89 = if t33 > T::zero() {
@@ -2656,12 +2625,6 @@ impl<
         let t97 = t44 + t95;
         let t98 = t32 * (t96 + t97);
         let t99 = t95 + t96 - t98;
-        let t100 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t92,
-            t94,
-            t88,
-            t99,
-        );
         let t101 = T::one() / (t94 * t94 + t92 * t92).sqrt();
         let t102 = if t88 > T::zero() {
             if t99 > T::zero() { t94 * t101 } else { T::one() }
@@ -2676,12 +2639,6 @@ impl<
         let t104 = target[(1, 3)] * t89 - t52;
         let t105 = t54 + target[(0, 3)] * t89;
         let t106 = t97 - t98;
-        let t107 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t104,
-            t105,
-            t106,
-            t33,
-        );
         let t108 = T::one() / (t105 * t105 + t104 * t104).sqrt();
         let t109 = if t106 > T::zero() {
             if t33 > T::zero() { t105 * t108 } else { T::one() }
@@ -2704,12 +2661,6 @@ impl<
         let t115 = t44 + t114;
         let t116 = t32 * (t96 + t115);
         let t117 = t96 + t114 - t116;
-        let t118 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t112,
-            t113,
-            t88,
-            t117,
-        );
         let t119 = T::one() / (t113 * t113 + t112 * t112).sqrt();
         let t120 = if t88 > T::zero() {
             if t117 > T::zero() { t113 * t119 } else { T::one() }
@@ -2724,12 +2675,6 @@ impl<
         let t122 = target[(1, 3)] * t111 - t52;
         let t123 = t54 + target[(0, 3)] * t111;
         let t124 = t115 - t116;
-        let t125 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t122,
-            t123,
-            t124,
-            t33,
-        );
         let t126 = T::one() / (t123 * t123 + t122 * t122).sqrt();
         let t127 = if t124 > T::zero() {
             if t33 > T::zero() { t123 * t126 } else { T::one() }
@@ -2751,8 +2696,6 @@ impl<
         let t136 = t17 * t131 + t16 * t132;
         let t137 = t16 * t51 + t17 * t50;
         let t138 = t16 * t50 - t17 * t51;
-        let t139 = target[(2, 1)] * t137
-            + (target[(0, 1)] * t133 + target[(1, 1)] * t135);
         let t140 = target[(2, 2)] * t137
             + (target[(0, 2)] * t133 + target[(1, 2)] * t135);
         let t141 = target[(0, 2)] * t60;
@@ -2760,8 +2703,6 @@ impl<
         let t143 = t142 - t141;
         let t144 = target[(2, 2)] * t138
             - (target[(0, 2)] * t134 + target[(1, 2)] * t136);
-        let t145 = target[(0, 1)] * t60 - target[(1, 1)] * t59;
-        let t146 = target[(0, 1)] * t134 + target[(1, 1)] * t136 - target[(2, 1)] * t138;
         let t147 = t141 - t142;
         let t148 = T::one() - t144;
         let t149 = T::one() + t144;
@@ -2774,9 +2715,195 @@ impl<
                 T::one(),
                 T::one(),
             );
-        let (st152, ct152) = t152.sin_cos();
         let t153 = -t152;
-        let (st153, ct153) = t153.sin_cos();
+        let t182 = t70 * t77;
+        let t183 = t71 * t77;
+        let t184 = t70 * t78;
+        let t185 = t71 * t78;
+        let t186 = t16 * t182 - t17 * t183;
+        let t187 = t17 * t182 + t16 * t183;
+        let t188 = t16 * t184 - t17 * t185;
+        let t189 = t17 * t184 + t16 * t185;
+        let t190 = t16 * t71 + t17 * t70;
+        let t191 = t16 * t70 - t17 * t71;
+        let t193 = target[(2, 2)] * t190
+            + (target[(0, 2)] * t186 + target[(1, 2)] * t188);
+        let t194 = target[(0, 2)] * t78;
+        let t195 = target[(1, 2)] * t77;
+        let t196 = t195 - t194;
+        let t197 = target[(2, 2)] * t191
+            - (target[(0, 2)] * t187 + target[(1, 2)] * t189);
+        let t200 = t194 - t195;
+        let t201 = T::one() - t197;
+        let t202 = T::one() + t197;
+        let t203 = t193 * t193;
+        let t204 = t203 + t196 * t196;
+        let t205 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            (t201 * t201 + (t203 + t200 * t200)).sqrt(),
+            (t202 * t202 + t204).sqrt(),
+            T::one(),
+            T::one(),
+        );
+        let t206 = k16 * t205;
+        let t207 = k17 * t205;
+        let t235 = t102 * t109;
+        let t236 = t103 * t109;
+        let t237 = t102 * t110;
+        let t238 = t103 * t110;
+        let t239 = t21 * t235 - t22 * t236;
+        let t240 = t79 * t235 - t21 * t236;
+        let t241 = t21 * t237 - t22 * t238;
+        let t242 = t79 * t237 - t21 * t238;
+        let t243 = t21 * t103 + t22 * t102;
+        let t244 = t79 * t103 + t21 * t102;
+        let t246 = target[(2, 2)] * t243
+            + (target[(0, 2)] * t239 + target[(1, 2)] * t241);
+        let t247 = target[(0, 2)] * t110;
+        let t248 = target[(1, 2)] * t109;
+        let t249 = t248 - t247;
+        let t251 = target[(2, 2)] * t244
+            + (target[(0, 2)] * t240 + target[(1, 2)] * t242);
+        let t253 = t247 - t248;
+        let t254 = T::one() - t251;
+        let t255 = T::one() + t251;
+        let t256 = t246 * t246;
+        let t257 = t256 + t249 * t249;
+        let t258 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            (t254 * t254 + (t256 + t253 * t253)).sqrt(),
+            (t255 * t255 + t257).sqrt(),
+            T::one(),
+            T::one(),
+        );
+        let t259 = k16 * t258;
+        let t260 = k17 * t258;
+        let t288 = t120 * t127;
+        let t289 = t121 * t127;
+        let t290 = t120 * t128;
+        let t291 = t121 * t128;
+        let t292 = t21 * t288 - t22 * t289;
+        let t293 = t79 * t288 - t21 * t289;
+        let t294 = t21 * t290 - t22 * t291;
+        let t295 = t79 * t290 - t21 * t291;
+        let t296 = t21 * t121 + t22 * t120;
+        let t297 = t79 * t121 + t21 * t120;
+        let t299 = target[(2, 2)] * t296
+            + (target[(0, 2)] * t292 + target[(1, 2)] * t294);
+        let t300 = target[(0, 2)] * t128;
+        let t301 = target[(1, 2)] * t127;
+        let t302 = t301 - t300;
+        let t304 = target[(2, 2)] * t297
+            + (target[(0, 2)] * t293 + target[(1, 2)] * t295);
+        let t306 = t300 - t301;
+        let t307 = T::one() - t304;
+        let t308 = T::one() + t304;
+        let t309 = t299 * t299;
+        let t310 = t309 + t302 * t302;
+        let t311 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            (t307 * t307 + (t309 + t306 * t306)).sqrt(),
+            (t308 * t308 + t310).sqrt(),
+            T::one(),
+            T::one(),
+        );
+        let t312 = k16 * t311;
+        let t313 = k17 * t311;
+        let (
+            [st152,
+            st153,
+            st206,
+            st207,
+            st259,
+            st260,
+            st312,
+            st313,
+            ],
+            [ct152,
+            ct153,
+            ct206,
+            ct207,
+            ct259,
+            ct260,
+            ct312,
+            ct313,
+            ],
+        ) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            t152,
+            t153,
+            t206,
+            t207,
+            t259,
+            t260,
+            t312,
+            t313,
+        ]);
+        // every candidate of the 6-DoF with a spherical wrist (task: the full pose) solver
+        let t1 = k1 * eps;
+        let t7 = t6 + k4 * eps;
+        let t15 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t14,
+            t13,
+            T::one(),
+            T::one(),
+        );
+        let t20 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t19,
+            t18,
+            T::one(),
+            T::one(),
+        );
+        let t30 = t1 + t29;
+        let t48 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t39,
+            t41,
+            t34,
+            t47,
+        );
+        let t57 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t53,
+            t55,
+            t56,
+            t33,
+        );
+        let t68 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t62,
+            t63,
+            t34,
+            t67,
+        );
+        let t75 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t72,
+            t73,
+            t74,
+            t33,
+        );
+        let t86 = t1 + t85;
+        let t100 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t92,
+            t94,
+            t88,
+            t99,
+        );
+        let t107 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t104,
+            t105,
+            t106,
+            t33,
+        );
+        let t118 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t112,
+            t113,
+            t88,
+            t117,
+        );
+        let t125 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            t122,
+            t123,
+            t124,
+            t33,
+        );
+        let t139 = target[(2, 1)] * t137
+            + (target[(0, 1)] * t133 + target[(1, 1)] * t135);
+        let t145 = target[(0, 1)] * t60 - target[(1, 1)] * t59;
+        let t146 = target[(0, 1)] * t134 + target[(1, 1)] * t136 - target[(2, 1)] * t138;
         let t154 = t143 * st152;
         let t155 = t140 * st152;
         let t156 = st152 * st152;
@@ -2841,42 +2968,10 @@ impl<
             t166,
             t180 - t32 * (t180 + t179 * t179),
         );
-        let t182 = t70 * t77;
-        let t183 = t71 * t77;
-        let t184 = t70 * t78;
-        let t185 = t71 * t78;
-        let t186 = t16 * t182 - t17 * t183;
-        let t187 = t17 * t182 + t16 * t183;
-        let t188 = t16 * t184 - t17 * t185;
-        let t189 = t17 * t184 + t16 * t185;
-        let t190 = t16 * t71 + t17 * t70;
-        let t191 = t16 * t70 - t17 * t71;
         let t192 = target[(2, 1)] * t190
             + (target[(0, 1)] * t186 + target[(1, 1)] * t188);
-        let t193 = target[(2, 2)] * t190
-            + (target[(0, 2)] * t186 + target[(1, 2)] * t188);
-        let t194 = target[(0, 2)] * t78;
-        let t195 = target[(1, 2)] * t77;
-        let t196 = t195 - t194;
-        let t197 = target[(2, 2)] * t191
-            - (target[(0, 2)] * t187 + target[(1, 2)] * t189);
         let t198 = target[(0, 1)] * t78 - target[(1, 1)] * t77;
         let t199 = target[(0, 1)] * t187 + target[(1, 1)] * t189 - target[(2, 1)] * t191;
-        let t200 = t194 - t195;
-        let t201 = T::one() - t197;
-        let t202 = T::one() + t197;
-        let t203 = t193 * t193;
-        let t204 = t203 + t196 * t196;
-        let t205 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            (t201 * t201 + (t203 + t200 * t200)).sqrt(),
-            (t202 * t202 + t204).sqrt(),
-            T::one(),
-            T::one(),
-        );
-        let t206 = k16 * t205;
-        let (st206, ct206) = t206.sin_cos();
-        let t207 = k17 * t205;
-        let (st207, ct207) = t207.sin_cos();
         let t208 = t196 * st206;
         let t209 = t193 * st206;
         let t210 = st206 * st206;
@@ -2940,43 +3035,11 @@ impl<
             t166,
             t233 - t32 * (t233 + t232 * t232),
         );
-        let t235 = t102 * t109;
-        let t236 = t103 * t109;
-        let t237 = t102 * t110;
-        let t238 = t103 * t110;
-        let t239 = t21 * t235 - t22 * t236;
-        let t240 = t79 * t235 - t21 * t236;
-        let t241 = t21 * t237 - t22 * t238;
-        let t242 = t79 * t237 - t21 * t238;
-        let t243 = t21 * t103 + t22 * t102;
-        let t244 = t79 * t103 + t21 * t102;
         let t245 = target[(2, 1)] * t243
             + (target[(0, 1)] * t239 + target[(1, 1)] * t241);
-        let t246 = target[(2, 2)] * t243
-            + (target[(0, 2)] * t239 + target[(1, 2)] * t241);
-        let t247 = target[(0, 2)] * t110;
-        let t248 = target[(1, 2)] * t109;
-        let t249 = t248 - t247;
         let t250 = target[(2, 1)] * t244
             + (target[(0, 1)] * t240 + target[(1, 1)] * t242);
-        let t251 = target[(2, 2)] * t244
-            + (target[(0, 2)] * t240 + target[(1, 2)] * t242);
         let t252 = target[(0, 1)] * t110 - target[(1, 1)] * t109;
-        let t253 = t247 - t248;
-        let t254 = T::one() - t251;
-        let t255 = T::one() + t251;
-        let t256 = t246 * t246;
-        let t257 = t256 + t249 * t249;
-        let t258 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            (t254 * t254 + (t256 + t253 * t253)).sqrt(),
-            (t255 * t255 + t257).sqrt(),
-            T::one(),
-            T::one(),
-        );
-        let t259 = k16 * t258;
-        let (st259, ct259) = t259.sin_cos();
-        let t260 = k17 * t258;
-        let (st260, ct260) = t260.sin_cos();
         let t261 = t249 * st259;
         let t262 = t246 * st259;
         let t263 = st259 * st259;
@@ -3040,43 +3103,11 @@ impl<
             t166,
             t286 - t32 * (t286 + t285 * t285),
         );
-        let t288 = t120 * t127;
-        let t289 = t121 * t127;
-        let t290 = t120 * t128;
-        let t291 = t121 * t128;
-        let t292 = t21 * t288 - t22 * t289;
-        let t293 = t79 * t288 - t21 * t289;
-        let t294 = t21 * t290 - t22 * t291;
-        let t295 = t79 * t290 - t21 * t291;
-        let t296 = t21 * t121 + t22 * t120;
-        let t297 = t79 * t121 + t21 * t120;
         let t298 = target[(2, 1)] * t296
             + (target[(0, 1)] * t292 + target[(1, 1)] * t294);
-        let t299 = target[(2, 2)] * t296
-            + (target[(0, 2)] * t292 + target[(1, 2)] * t294);
-        let t300 = target[(0, 2)] * t128;
-        let t301 = target[(1, 2)] * t127;
-        let t302 = t301 - t300;
         let t303 = target[(2, 1)] * t297
             + (target[(0, 1)] * t293 + target[(1, 1)] * t295);
-        let t304 = target[(2, 2)] * t297
-            + (target[(0, 2)] * t293 + target[(1, 2)] * t295);
         let t305 = target[(0, 1)] * t128 - target[(1, 1)] * t127;
-        let t306 = t300 - t301;
-        let t307 = T::one() - t304;
-        let t308 = T::one() + t304;
-        let t309 = t299 * t299;
-        let t310 = t309 + t302 * t302;
-        let t311 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            (t307 * t307 + (t309 + t306 * t306)).sqrt(),
-            (t308 * t308 + t310).sqrt(),
-            T::one(),
-            T::one(),
-        );
-        let t312 = k16 * t311;
-        let (st312, ct312) = t312.sin_cos();
-        let t313 = k17 * t311;
-        let (st313, ct313) = t313.sin_cos();
         let t314 = t302 * st312;
         let t315 = t299 * st312;
         let t316 = st312 * st312;

@@ -485,14 +485,17 @@ impl<
         let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
         let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
         let d1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.246);
-        // K(q): rotation
+        // sin and cos of the joint angles
         let q12 = q[0] + q[1];
         let q124 = q12 + q[3];
-        let (s124, c124) = q124.sin_cos();
+        let ([s124, s1, s12], [c124, c1, c12]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q124,
+            q[0],
+            q12,
+        ]);
+        // K(q): rotation
         let r12 = -s124;
         // K(q): position
-        let (s1, c1) = q[0].sin_cos();
-        let (s12, c12) = q12.sin_cos();
         let t1 = a2 * c12;
         let t2 = a2 * s12;
         let px = a1 * c1 + t1;
@@ -566,10 +569,13 @@ impl<
     ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
         let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
         let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        // J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i]
-        let (s1, c1) = q[0].sin_cos();
+        // sin and cos of the joint angles
         let q12 = q[0] + q[1];
-        let (s12, c12) = q12.sin_cos();
+        let ([s1, s12], [c1, c12]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[0],
+            q12,
+        ]);
+        // J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i]
         let t1 = a2 * c12;
         let t2 = a2 * s12;
         let t3 = qd[0] + (qd[0] + qd[1]);
@@ -799,8 +805,11 @@ impl<
         let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.225);
         let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
         let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
+        // sin and cos of the joint angles
+        let ([s2], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[1],
+        ]);
         // b = C q̇ + G = τ(q, q̇, 0), by Newton–Euler
-        let (s2, c2) = q[1].sin_cos();
         let t1 = k1 * (qd[0] * qd[0]);
         let t2 = s2 * t1;
         let t3 = qd[0] + qd[1];

@@ -5,7 +5,8 @@
 //!   ones `k1`, `k2`, … in order of first use.
 //! - Sine and cosine of every angle computed from the inputs alone in one call,
 //!   `let ([s1, s12], [c1, c12]) = trig::sin_cos_all([q[0], q12]);` (`q12` the sum
-//!   q1 + q2), before the rest; `let (sa, ca) = a.sin_cos();` for another angle.
+//!   q1 + q2), before the rest; `let ([sa], [ca]) = trig::sin_cos_all([a]);` for
+//!   another angle (one that depends on a sine or cosine, in inverse kinematics).
 //! - A node used once, by an arithmetic node of the same part, is written inside that
 //!   node's expression (parenthesised as the DAG nests it, so the arithmetic is the
 //!   same): the SCARA's position reads `let px = a1 * c1 + a2 * c12;`.
@@ -22,7 +23,7 @@ use crate::expr::{Dag, Id, Node, Var};
 use crate::functions::{Function, Part};
 
 /// Where a lecture quantity starts in a generated function: a `// label` line goes
-/// before the statement that contains `binding` (`let t17 =`, `= q[0].sin_cos();`).
+/// before the statement that contains `binding` (`let t17 =`, `sin_cos_all([t3]);`).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Section {
     /// The generated method (`fk`, `jacobian`, `try_forward_dynamics`, …).
@@ -335,7 +336,9 @@ impl<'a> Body<'a> {
             Node::Sin(a) | Node::Cos(a) => {
                 let used = |node| self.dag.find(node).and_then(|x| self.names.get(&x)).map_or(quote!(_), ToTokens::to_token_stream);
                 let (s, c, angle) = (used(Node::Sin(a)), used(Node::Cos(a)), self.operand(a));
-                (quote!((#s, #c)), quote!(#angle.sin_cos()), format!("= {}.sin_cos();", self.printed(a)))
+                // One angle through the same `sin_cos_all`, so that f32 stays in f32.
+                let call = quote!(::denavit::__private::denavit_runtime::trig::sin_cos_all([#angle]));
+                (quote!(([#s], [#c])), call, format!("sin_cos_all([{}]);", self.printed(a)))
             }
             node => {
                 let name = self.operand(id);

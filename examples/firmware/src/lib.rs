@@ -5,7 +5,8 @@
 //!     cargo build --release --manifest-path examples/firmware/Cargo.toml
 #![no_std]
 
-use denavit::nalgebra::{SMatrix, SVector};
+use denavit::closed_form::ClosedFormIk;
+use denavit::nalgebra::{Matrix4, SMatrix, SVector};
 use denavit::{robot, Dynamics, Kinematics};
 
 /// The lecture's SCARA, generated from its table.
@@ -24,7 +25,19 @@ fn store<const R: usize, const C: usize>(m: &SMatrix<f32, R, C>, out: &mut [f32]
 }
 
 macro_rules! exports {
-    ($robot:ident, $n:literal, $fk:ident, $jac:ident, $id:ident) => {
+    ($robot:ident, $n:literal, $fk:ident, $jac:ident, $id:ident, $ik:ident) => {
+        /// Every closed-form solution of K(q) = `target` (column-major 4×4), at most 8,
+        /// written to `out` one after the other; their number.
+        #[no_mangle]
+        pub extern "C" fn $ik(target: &[f32; 16], out: &mut [[f32; $n]; 8]) -> u32 {
+            let all = $robot.ik_all(&Matrix4::from_column_slice(target));
+            let mut count = 0;
+            for (o, s) in out.iter_mut().zip(all.iter()) {
+                store(s, o);
+                count += 1;
+            }
+            count
+        }
         /// K(q), column-major 4×4.
         #[no_mangle]
         pub extern "C" fn $fk(q: &[f32; $n], out: &mut [f32; 16]) {
@@ -44,8 +57,8 @@ macro_rules! exports {
     };
 }
 
-exports!(Scara, 4, scara_fk, scara_jacobian, scara_inverse_dynamics);
-exports!(Puma560, 6, puma560_fk, puma560_jacobian, puma560_inverse_dynamics);
+exports!(Scara, 4, scara_fk, scara_jacobian, scara_inverse_dynamics, scara_ik_all);
+exports!(Puma560, 6, puma560_fk, puma560_jacobian, puma560_inverse_dynamics, puma560_ik_all);
 
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo<'_>) -> ! {
