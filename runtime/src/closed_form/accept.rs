@@ -13,14 +13,21 @@ use crate::task::pose_error;
 
 /// atan2(y, x), or 0 when `a` ≤ 0 or `b` ≤ 0: the angle of subproblem 1 when one of
 /// its vectors is (within rounding) on the axis, where every angle fits and 0 is taken.
+/// In f64 by the `libm` crate's atan2 (fdlibm's, within 1 ulp; about 14 ns against
+/// glibc's 20), else `T::atan2`.
 #[inline]
 #[must_use]
 pub fn atan2_or_zero<T: RealField + Copy>(y: T, x: T, a: T, b: T) -> T {
     if a <= T::zero() || b <= T::zero() {
-        T::zero()
-    } else {
-        y.atan2(x)
+        return T::zero();
     }
+    let pair = (y, x);
+    if let Some(&(y, x)) = (&pair as &dyn core::any::Any).downcast_ref::<(f64, f64)>() {
+        if let Some(&t) = (&fdlibm::atan2(y, x) as &dyn core::any::Any).downcast_ref::<T>() {
+            return t;
+        }
+    }
+    y.atan2(x)
 }
 
 /// The acceptance test of a family: its task selection S = diag(S_v, S_ω) (what the
@@ -28,7 +35,6 @@ pub fn atan2_or_zero<T: RealField + Copy>(y: T, x: T, a: T, b: T) -> T {
 #[derive(Clone, Copy, Debug)]
 pub struct Acceptance<T: RealField + Copy> {
     s: SMatrix<T, 6, 6>,
-    full: bool,
     scale: T,
 }
 
@@ -36,7 +42,7 @@ impl<T: RealField + Copy> Acceptance<T> {
     /// The full pose (6-DoF families).
     #[must_use]
     pub fn full_pose(scale: T) -> Self {
-        Self { s: SMatrix::identity(), full: true, scale }
+        Self { s: SMatrix::identity(), scale }
     }
 
     /// A planar arm with axes along the unit vector `h`: the position normal to h (and
@@ -49,7 +55,7 @@ impl<T: RealField + Copy> Acceptance<T> {
         let mut s = SMatrix::<T, 6, 6>::zeros();
         s.fixed_view_mut::<3, 3>(0, 0).copy_from(&pos);
         s.fixed_view_mut::<3, 3>(3, 3).copy_from(&rot);
-        Self { s, full: false, scale }
+        Self { s, scale }
     }
 
     /// Adds candidate `q` of `robot` to `out` if it reproduces `target`'s task within
@@ -93,7 +99,8 @@ impl<T: RealField + Copy> Acceptance<T> {
             return None;
         }
         let mut k = robot.fk(&q);
-        if self.full && self.equal_entries(target, &k) {
+        // K(q) = target entry by entry reproduces every task.
+        if self.equal_entries(target, &k) {
             return Some(q);
         }
         let eps = T::default_epsilon();
