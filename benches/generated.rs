@@ -70,16 +70,17 @@ fn to_f32<const N: usize>(x: &Inputs<f64, N>) -> Inputs<f32, N> {
     }
 }
 
-/// Each quantity of `robot` at `x`, by name, as f64 entries. For `ik` that is K(q) of
-/// the solution q by `chain` (every q that reaches the target agrees: a redundant arm
-/// has many), empty where the IK did not converge.
+/// Each quantity of `robot` at `x`, by name, as f64 entries. For `ik` that is K(q) − the
+/// target for the solution q, K by `chain` (0 for every q that reaches the target: a
+/// redundant arm has many), empty where the IK did not converge.
 fn quantities<T: RealField + Copy + Into<f64>, R: Dynamics<T, N>, const N: usize>(
     robot: &R,
     chain: &DhChain<f64, N>,
     x: &Inputs<T, N>,
 ) -> Vec<(&'static str, Vec<f64>)> {
     let f = |m: &[T]| m.iter().map(|&v| v.into()).collect::<Vec<f64>>();
-    let reached = |q: &SVector<T, N>| chain.fk(&SVector::from_fn(|i, _| q[i].into())).as_slice().to_vec();
+    let target = x.target.map(Into::into);
+    let reached = |q: &SVector<T, N>| (chain.fk(&SVector::from_fn(|i, _| q[i].into())) - target).as_slice().to_vec();
     let ik = robot.ik(&x.target, &x.q0, &IkOptions::default()).map_or_else(|_| Vec::new(), |s| reached(&s.q));
     vec![
         ("fk", f(robot.fk(&x.q).as_slice())),
@@ -93,11 +94,16 @@ fn quantities<T: RealField + Copy + Into<f64>, R: Dynamics<T, N>, const N: usize
     ]
 }
 
-/// Panics unless `got` (of `implementation`) matches the runtime's `want` within `tol`
-/// (an IK that converges for one and not the other does not match).
+/// Panics unless `got` (of `implementation`) matches the runtime's `want` within `tol`;
+/// for `ik`, unless what converged reaches the target (on an ill-conditioned start one
+/// of two numeric IKs an ulp apart may converge and the other not).
 fn check(robot: &str, implementation: &str, got: &[(&str, Vec<f64>)], want: &[(&str, Vec<f64>)], tol: f64, k: usize) {
     for ((function, a), (_, b)) in got.iter().zip(want) {
-        let e = if a.len() == b.len() { apart(a, b) } else { f64::INFINITY };
+        let e = match (a.len() == b.len(), *function == "ik") {
+            (true, _) => apart(a, b),
+            (false, true) => a.iter().chain(b).fold(0.0_f64, |m, x| m.max(x.abs())),
+            (false, false) => f64::INFINITY,
+        };
         if e.is_nan() || e > tol {
             panic!("{robot} at configuration {k} of the cycle: {function}/{implementation} is {e:e} from the runtime (tolerance {tol:e}), so its timings would mean nothing");
         }
