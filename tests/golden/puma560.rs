@@ -32,17 +32,17 @@
 /// | function | add | mul | neg | div | sqrt | sin_cos | atan2 |
 /// |---|---:|---:|---:|---:|---:|---:|---:|
 /// | `fk` | 23 | 48 | 4 | 0 | 0 | 6 | 0 |
-/// | `frames` | 26 | 55 | 12 | 0 | 0 | 6 | 0 |
+/// | `frames` | 25 | 55 | 13 | 0 | 0 | 6 | 0 |
 /// | `jacobian` | 13 | 32 | 9 | 0 | 0 | 5 | 0 |
 /// | `fk_jacobian` | 29 | 64 | 13 | 0 | 0 | 6 | 0 |
 /// | `jacobian_dot_qd` | 59 | 85 | 3 | 0 | 0 | 5 | 0 |
-/// | `mass_matrix` | 90 | 112 | 6 | 0 | 0 | 5 | 0 |
-/// | `coriolis` | 255 | 312 | 2 | 0 | 0 | 7 | 0 |
+/// | `mass_matrix` | 86 | 109 | 7 | 0 | 0 | 5 | 0 |
+/// | `coriolis` | 240 | 307 | 3 | 0 | 0 | 7 | 0 |
 /// | `gravity` | 8 | 12 | 3 | 0 | 0 | 4 | 0 |
 /// | `inverse_dynamics` | 145 | 194 | 0 | 0 | 0 | 5 | 0 |
 /// | `bias` | 123 | 183 | 0 | 0 | 0 | 5 | 0 |
-/// | `forward_dynamics` | 282 | 381 | 0 | 6 | 0 | 6 | 0 |
-/// | `ik_all` | 262 | 460 | 43 | 16 | 27 | 8 | 30 |
+/// | `forward_dynamics` | 278 | 378 | 0 | 6 | 0 | 6 | 0 |
+/// | `ik_all` | 254 | 456 | 59 | 16 | 27 | 8 | 30 |
 pub struct Puma560;
 #[allow(clippy::approx_constant, clippy::unreadable_literal)]
 impl Puma560 {
@@ -424,7 +424,7 @@ impl<
     }
     /// The link frames base · A_1 ⋯ A_i, i = 1..N (without the tool), in the world frame, positions in metres.
     ///
-    /// Straight-line code: 55 mul, 26 add, 12 neg, 0 div, 0 sqrt, 6 sin_cos.
+    /// Straight-line code: 55 mul, 25 add, 13 neg, 0 div, 0 sqrt, 6 sin_cos.
     #[inline]
     fn frames(
         &self,
@@ -475,31 +475,29 @@ impl<
         let t22 = t12 * c4 + c1 * s4;
         let t23 = s23 * c4;
         let t24 = s1 * c4 + t11 * s4;
-        let t25 = c1 * c4;
-        let t26 = t12 * s4;
-        let t27 = s23 * s4;
-        let t28 = t26 - t25;
+        let t25 = c1 * c4 - t12 * s4;
+        let t26 = s23 * s4;
+        let t27 = -t25;
         // ⁰T_4: position
-        let t29 = t18 + k2 * t13;
-        let t30 = t19 + k2 * t15;
-        let t31 = t20 + a2_d4 * c23;
+        let t28 = t18 + k2 * t13;
+        let t29 = t19 + k2 * t15;
+        let t30 = t20 + a2_d4 * c23;
         // ⁰T_5: rotation
-        let t32 = -t24;
-        let t33 = t25 - t26;
-        let t34 = -t27;
-        let t35 = t21 * c5 - t13 * s5;
-        let t36 = t22 * c5 - t15 * s5;
-        let t37 = t23 * c5 + c23 * s5;
-        let t38 = -(t13 * c5 + t21 * s5);
-        let t39 = -(t15 * c5 + t22 * s5);
-        let t40 = c23 * c5 - t23 * s5;
+        let t31 = -t24;
+        let t32 = -t26;
+        let t33 = t21 * c5 - t13 * s5;
+        let t34 = t22 * c5 - t15 * s5;
+        let t35 = t23 * c5 + c23 * s5;
+        let t36 = -(t13 * c5 + t21 * s5);
+        let t37 = -(t15 * c5 + t22 * s5);
+        let t38 = c23 * c5 - t23 * s5;
         // ⁰T_6: rotation
-        let t41 = t35 * c6 - t24 * s6;
-        let t42 = t36 * c6 + t33 * s6;
-        let t43 = t37 * c6 - t27 * s6;
-        let t44 = -(t24 * c6 + t35 * s6);
-        let t45 = t33 * c6 - t36 * s6;
-        let t46 = -(t27 * c6 + t37 * s6);
+        let t39 = t33 * c6 - t24 * s6;
+        let t40 = t34 * c6 + t25 * s6;
+        let t41 = t35 * c6 - t26 * s6;
+        let t42 = -(t24 * c6 + t33 * s6);
+        let t43 = t25 * c6 - t34 * s6;
+        let t44 = -(t26 * c6 + t35 * s6);
         [
             ::denavit::__private::nalgebra::Matrix4::new(
                 c1,
@@ -559,51 +557,51 @@ impl<
                 t21,
                 t14,
                 t24,
-                t29,
+                t28,
                 t22,
                 t16,
-                t28,
-                t30,
+                t27,
+                t29,
                 t23,
                 c23,
-                t27,
-                t31,
+                t26,
+                t30,
                 T::zero(),
                 T::zero(),
                 T::zero(),
                 T::one(),
             ),
             ::denavit::__private::nalgebra::Matrix4::new(
+                t33,
+                t31,
+                t36,
+                t28,
+                t34,
+                t25,
+                t37,
+                t29,
                 t35,
                 t32,
                 t38,
-                t29,
-                t36,
-                t33,
-                t39,
                 t30,
-                t37,
-                t34,
-                t40,
-                t31,
                 T::zero(),
                 T::zero(),
                 T::zero(),
                 T::one(),
             ),
             ::denavit::__private::nalgebra::Matrix4::new(
+                t39,
+                t42,
+                t36,
+                t28,
+                t40,
+                t43,
+                t37,
+                t29,
                 t41,
                 t44,
                 t38,
-                t29,
-                t42,
-                t45,
-                t39,
                 t30,
-                t43,
-                t46,
-                t40,
-                t31,
                 T::zero(),
                 T::zero(),
                 T::zero(),
@@ -977,38 +975,38 @@ impl<
 > ::denavit::__private::denavit_runtime::Dynamics<T, 6> for Puma560 {
     /// D(q), the symmetric positive definite mass matrix of D q̈ + C q̇ + G = τ (kg·m² between revolute joints, kg between prismatic ones).
     ///
-    /// Straight-line code: 112 mul, 90 add, 6 neg, 0 div, 0 sqrt, 5 sin_cos.
+    /// Straight-line code: 109 mul, 86 add, 7 neg, 0 div, 0 sqrt, 5 sin_cos.
     #[inline]
     fn mass_matrix(
         &self,
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 6> {
         let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00004);
-        let k2: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.00011692799999999998);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00020216);
-        let k4: T = ::denavit::__private::nalgebra::convert::<
+        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00020216);
+        let k3: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.0012435839999999998);
-        let k5: T = ::denavit::__private::nalgebra::convert::<
+        let k4: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.00005846399999999999);
-        let k6: T = ::denavit::__private::nalgebra::convert::<
+        let k5: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.0003021600000000001);
-        let k7: T = ::denavit::__private::nalgebra::convert::<
+        let k6: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.13848166650000002);
-        let k8: T = ::denavit::__private::nalgebra::convert::<
+        let k7: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.0004321439999999999);
+        let k8: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0038075187499999994);
         let k9: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
@@ -1027,57 +1025,57 @@ impl<
         let k15: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.004974335999999999);
+        >(0.00011692799999999998);
         let k16: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.00023385599999999995);
+        >(0.004974335999999999);
         let k17: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.008347998000000002);
+        >(0.00023385599999999995);
         let k18: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(1.9257810475000001);
+        >(0.008347998000000002);
         let k19: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.7697525880000002);
-        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.02191385);
-        let k21: T = ::denavit::__private::nalgebra::convert::<
+        >(1.9257810475000001);
+        let k20: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.045092796000000004);
+        >(0.7697525880000002);
+        let k21: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.02191385);
         let k22: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.6478396910000002);
-        let k23: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00080864);
-        let k24: T = ::denavit::__private::nalgebra::convert::<
+        >(0.045092796000000004);
+        let k23: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0006043200000000002);
+        >(0.6478396910000002);
+        let k24: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00080864);
         let k25: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0008642879999999998);
+        >(0.0006043200000000002);
         let k26: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(1.5535232436250004);
+        >(0.0008642879999999998);
         let k27: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.3239198455000001);
+        >(1.5535232436250004);
         let k28: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.022546398000000002);
+        >(0.3239198455000001);
         let k29: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0038075187499999994);
+        >(0.022546398000000002);
         let k30: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
@@ -1109,62 +1107,59 @@ impl<
         // D(q)
         let t1 = c4 * s5;
         let t2 = k1 * c5;
-        let t3 = k2 * s5;
-        let t4 = c5 * c5;
-        let t5 = k3 * t4;
-        let t6 = k3 * c5;
-        let t7 = k4 + t6;
-        let t8 = c23 * t7;
-        let t9 = k5 * s23;
-        let t10 = k6 - t5;
-        let t11 = c4 * t10;
-        let t12 = c23 * (k7 + k8 * c5);
-        let t13 = k8 * t1;
-        let t14 = k4 * c2;
-        let t15 = k5 * c23;
-        let t16 = k9 - t5;
-        let t17 = -(s5 * (c4 * (t14 + t15 - s23 * t7) + k10 * (s4 * c23))
-            + c23 * (t5 - k9));
-        let t18 = k11 * (s23 * t1 - c5 * c23);
-        let t19 = k4 * s3;
-        let t20 = k4 * c3;
-        let t21 = c4 * (k12 + c5 * (k4 * (T::one() - s3))) - s5 * (k5 + t20);
-        let t22 = k1 * (s4 * s5);
-        let t23 = c4 * (k12 + k4 * c5) - k5 * s5;
-        let t24 = k13 * c5;
-        let t25 = k14 + t24;
-        let t26 = k14 + t6;
-        let t27 = c5 * t26;
+        let t3 = c5 * c5;
+        let t4 = k2 * t3;
+        let t5 = k2 * c5;
+        let t6 = k3 + t5;
+        let t7 = c23 * t6;
+        let t8 = k4 * s23;
+        let t9 = k5 - t4;
+        let t10 = c4 * t9;
+        let t11 = c23 * (k6 + k7 * c5);
+        let t12 = s23 * (k8 - k7 * t1);
+        let t13 = k3 * c2;
+        let t14 = k4 * c23;
+        let t15 = k9 - t4;
+        let t16 = -(s5 * (c4 * (t13 + t14 - s23 * t6) + k10 * (s4 * c23)) - c23 * t15);
+        let t17 = k11 * (s23 * t1 - c5 * c23);
+        let t18 = k3 * s3;
+        let t19 = k3 * c3;
+        let t20 = -(s5 * (k4 + t19) - c4 * (k12 + c5 * (k3 * (T::one() - s3))));
+        let t21 = k1 * (s4 * s5);
+        let t22 = c4 * (k12 + k3 * c5) - k4 * s5;
+        let t23 = k13 * c5;
+        let t24 = k14 + t23;
+        let t25 = k14 + t5;
+        let t26 = c4 * (t10 - k15 * s5);
+        let t27 = c5 * t25;
         let t28 = c2
             * (c5
-                * (c2 * t26 + (k2 * s2 - k14 * s23)
-                    - c3 * (c23 * (k15 + t24) + k16 * s23))
-                + (k17 * s2 + k18 * c2 - k19 * s23 + k20 * c23
-                    - c3 * (k21 * s23 + k22 * c23))
+                * (c2 * t25 + (k15 * s2 - k14 * s23)
+                    - c3 * (c23 * (k16 + t23) + k17 * s23))
+                + (k18 * s2 + k19 * c2 - k20 * s23 + k21 * c23
+                    - c3 * (k22 * s23 + k23 * c23))
                 - c4
                     * (s5
-                        * (c3 * (k16 * c23 - s23 * (k15 + k23 * c5))
-                            + (s2 * t25 + (k14 * c23 - k2 * c2)))
-                        + c4 * (c2 * t10 + c3 * (c23 * (k13 * t4 - k24)))))
-            + (s5 * (k25 * s4 - k2 * c4) + (k26 - t5)
+                        * (s2 * t24 - (k15 * c2 - k14 * c23)
+                            - c3 * (s23 * (k16 + k24 * c5) - k17 * c23))
+                        + c4 * (c2 * t9 - c3 * (c23 * (k25 - k13 * t3)))))
+            + (s5 * (k26 * s4 - k15 * c4) + (k27 - t4)
                 + c3
-                    * (c3 * (c4 * (t3 - t11) + (k27 + t27))
-                        + s3 * (k28 + k2 * c5 - c4 * (s5 * t25))));
-        let t29 = t5 - k6;
-        let t30 = c4 * (s23 * t29);
-        let t31 = -(s4 * (s5 * (t8 + (k4 * s2 + t9)) + t30)
-            + (s23 * (k29 - t13) + (t12 + (k30 * s2 + k31 * c2))));
-        let t32 = -(s4 * (t30 + s5 * (t8 + t9)) + (t12 - s23 * (t13 - k29)));
-        let t33 = -(s4 * (c5 * (t15 + (t14 - k4 * s23)) + k32 * s23)
-            + k8 * (c23 * (c4 * c5) - s5 * s23));
-        let t34 = c4 * t29;
-        let t35 = k33 - k19 * s3 + k20 * c3 + c5 * (t6 + (k14 - k14 * s3))
-            - c4 * (s5 * (k2 + k14 * c3) + t34);
-        let t36 = k34 - k35 * s3 + k36 * c3 + c5 * (t6 + (k14 - t19))
-            - c4 * (s5 * (k2 + t20) + t34);
-        let t37 = -(s4 * (s5 * (t6 + (k4 - t19))));
-        let t38 = c4 * (t11 - t3) + (k34 + t27);
-        let t39 = -(s4 * (s5 * t7));
+                    * (c3 * (k28 + t27 - t26)
+                        + s3 * (k29 + k15 * c5 - c4 * (s5 * t24))));
+        let t29 = c4 * (s23 * t9);
+        let t30 = -(s4 * (s5 * (t7 + (k3 * s2 + t8)) - t29)
+            + (t12 + (t11 + (k30 * s2 + k31 * c2))));
+        let t31 = -(s4 * (s5 * (t7 + t8) - t29) + (t11 + t12));
+        let t32 = -(s4 * (c5 * (t14 + (t13 - k3 * s23)) + k32 * s23)
+            + k7 * (c23 * (c4 * c5) - s5 * s23));
+        let t33 = k33 - k20 * s3 + k21 * c3 + c5 * (t5 + (k14 - k14 * s3))
+            - c4 * (s5 * (k15 + k14 * c3) - t10);
+        let t34 = k34 - k35 * s3 + k36 * c3 + c5 * (t5 + (k14 - t18))
+            - c4 * (s5 * (k15 + t19) - t10);
+        let t35 = -(s4 * (s5 * (t5 + (k3 - t18))));
+        let t36 = t26 + (k34 + t27);
+        let t37 = -(s4 * (s5 * t6));
         ::denavit::__private::nalgebra::SMatrix::<
             T,
             6,
@@ -1172,38 +1167,38 @@ impl<
         >::from_row_slice(
             &[
                 t28,
+                t30,
                 t31,
-                t32,
-                t17,
-                t33,
-                t18,
-                t31,
-                t35,
-                t36,
-                t37,
-                t21,
-                t22,
-                t32,
-                t36,
-                t38,
-                t39,
-                t23,
-                t22,
-                t17,
-                t37,
-                t39,
                 t16,
+                t32,
+                t17,
+                t30,
+                t33,
+                t34,
+                t35,
+                t20,
+                t21,
+                t31,
+                t34,
+                t36,
+                t37,
+                t22,
+                t21,
+                t16,
+                t35,
+                t37,
+                t15,
                 T::zero(),
                 t2,
-                t33,
-                t21,
-                t23,
+                t32,
+                t20,
+                t22,
                 T::zero(),
                 k12,
                 T::zero(),
-                t18,
-                t22,
-                t22,
+                t17,
+                t21,
+                t21,
                 t2,
                 T::zero(),
                 k1,
@@ -1212,7 +1207,7 @@ impl<
     }
     /// C(q, q̇) in the Christoffel form, C_ij = Σ_k c_ijk q̇_k with c_ijk = ½ (∂D_ij/∂q_k + ∂D_ik/∂q_j − ∂D_jk/∂q_i), so that Ḋ − 2C is skew-symmetric; C q̇ in N·m (N at prismatic joints).
     ///
-    /// Straight-line code: 312 mul, 255 add, 2 neg, 0 div, 0 sqrt, 7 sin_cos.
+    /// Straight-line code: 307 mul, 240 add, 3 neg, 0 div, 0 sqrt, 7 sin_cos.
     #[inline]
     fn coriolis(
         &self,
@@ -1244,19 +1239,19 @@ impl<
         let k8: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.13848166650000002);
+        >(0.0038075187499999994);
         let k9: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0038075187499999994);
+        >(0.13848166650000002);
         let k10: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00002);
         let k11: T = ::denavit::__private::nalgebra::convert::<f64, T>(2.0);
         let k12: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00042216);
-        let k13: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00022);
-        let k14: T = ::denavit::__private::nalgebra::convert::<
+        let k13: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.0007699999999999999);
+        let k14: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00022);
         let k15: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
@@ -1274,11 +1269,11 @@ impl<
         let k20: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(1.9257810475000001);
+        >(0.004173999000000001);
         let k21: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.008347998000000002);
+        >(0.3239198455000001);
         let k22: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
@@ -1286,11 +1281,11 @@ impl<
         let k23: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.3239198455000001);
+        >(0.008347998000000002);
         let k24: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.004173999000000001);
+        >(1.9257810475000001);
         let k25: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
@@ -1299,28 +1294,28 @@ impl<
             f64,
             T,
         >(0.0006043200000000002);
-        let k27: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00080864);
-        let k28: T = ::denavit::__private::nalgebra::convert::<
+        let k27: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(-0.0012435839999999998);
-        let k29: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.023751);
-        let k30: T = ::denavit::__private::nalgebra::convert::<
+        let k28: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00080864);
+        let k29: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.6903913435000002);
+        let k30: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.023751);
         let k31: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00107216);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let t48 = q[2] + k11 * q[1];
+        let t45 = q[2] + k11 * q[1];
         let q233 = q[2] + q23;
-        let ([s2, s3, s4, s5, s23, st48, s233], [c2, c3, c4, c5, c23, ct48, c233]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s2, s3, s4, s5, s23, st45, s233], [c2, c3, c4, c5, c23, ct45, c233]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[1],
             q[2],
             q[3],
             q[4],
             q23,
-            t48,
+            t45,
             q233,
         ]);
         // Christoffel symbols c_ijk
@@ -1346,213 +1341,207 @@ impl<
         let t20 = k3 * s23;
         let t21 = k5 * (c4 * c23);
         let t22 = c5 * (k2 * (T::one() - c4 * c4));
-        let t23 = k1 + k3 * c3;
-        let t24 = k1 * s5;
-        let t25 = k6 * c5;
-        let t26 = k7 + t25;
-        let t27 = c2 * t13;
-        let t28 = k7 + t8;
-        let t29 = t7 - k4;
-        let t30 = c4 * (s23 * t29);
+        let t23 = T::one() - s3;
+        let t24 = k1 + k3 * c3;
+        let t25 = k1 * s5;
+        let t26 = k6 * c5;
+        let t27 = k7 + t26;
+        let t28 = c2 * t13;
+        let t29 = k7 + t8;
+        let t30 = c4 * (s23 * t13);
         let t31 = s5 * t9;
         let t32 = s5 * c5;
-        let t33 = c4 * (c23 * t29);
-        let t34 = s23 * (k8 + k5 * c5);
-        let t35 = c4 * (s5 * (t10 + (t11 + t12)) + t30);
-        let t36 = c23 * (t15 - k9);
-        let t37 = t34 + t36 - s4 * (t33 + s5 * (t18 - t16));
-        let t38 = c4 * (t30 + s5 * (t10 + t12));
-        let t39 = k3 * c23;
-        let t40 = c5 * s23;
-        let t41 = c5 * t23;
-        let t42 = c4 * t31;
-        let t43 = k10 * (s23 * t2);
-        let t44 = k10 * (c23 * t1 + t40);
-        let t45 = k10 * t1;
-        let t46 = k10 * (s4 * c5);
-        let t47 = k10 * t4;
-        let t49 = k3 * t1;
-        let t50 = k2 * t1;
-        let t51 = k1 - t50;
-        let t52 = k3 + t25;
-        let t53 = k5 * s4;
-        let t54 = s4 * (k12 - t7);
-        let t55 = s5 * (t21 + s4 * t19);
-        let t56 = k13 * (c4 * s23) - c5 * (c4 * t19 - c23 * (k2 * s5 + t53));
-        let t57 = s5 * (s4 * (t18 + (t17 - t20)) + t21) + k5 * t40;
-        let t58 = k14 * s23;
-        let t59 = k13 * c23;
-        let t60 = c3 * (k15 + k3 * c5) + s3 * (k16 - t49);
-        let t61 = t14 - t24;
-        let t62 = s4 * (c5 * (s23 * (t50 - k1) - t10) - t59);
-        let t63 = s4 * t61;
-        let t64 = k2 * t32;
-        let t65 = k10 * s5;
-        let t66 = k17 * t32;
-        let t67 = c4
-            * (s5
-                * (c3 * (t26 * ct48 + k18 * st48) + (t9 + k3 * st48)
-                    - c2 * (k18 * s2 + c2 * t26)) + c4 * (s2 * t27 + c3 * (t29 * st48)));
-        let t68 = c5
-            * (c2 * (s2 * t28 - k18 * c2)
-                + (k1 + k3 * ct48 - c3 * (t28 * st48 + k19 * ct48)))
-            + (c2 * (k20 * s2 - k21 * c2)
-                + (c3 * (k22 * ct48 - k23 * st48) + (k24 + k16 * st48 + k15 * ct48)));
-        let t69 = t68 - t67;
-        let t70 = t67 - t68;
-        let t71 = c2
-            * (c5 * (t39 + k18 * c233 - t28 * s233)
-                + (k16 * s23 + k15 * c23 - k23 * s233 + k22 * c233)
-                - c4 * (s5 * (t26 * c233 + (t20 + k18 * s233)) + c4 * (t29 * s233)))
-            + (c3
-                * (s3 * (c4 * (k18 * s5 - t14) + (k23 + c5 * t28))
-                    - c3 * (k22 + k18 * c5 - c4 * (s5 * t26))) + (k25 + t5 - t42));
-        let t72 = t15
+        let t33 = c4 * (c23 * t13);
+        let t34 = c23 * (k8 - t15);
+        let t35 = s23 * (k9 + k5 * c5);
+        let t36 = k3 * c23;
+        let t37 = c5 * s23;
+        let t38 = c5 * t24;
+        let t39 = c4 * t31;
+        let t40 = k10 * (s23 * t2);
+        let t41 = k10 * (c23 * t1 + t37);
+        let t42 = k10 * t1;
+        let t43 = k10 * (s4 * c5);
+        let t44 = k10 * t4;
+        let t46 = k3 * t1;
+        let t47 = k1 - k2 * t1;
+        let t48 = k3 + t26;
+        let t49 = k5 * s4;
+        let t50 = k12 - t7;
+        let t51 = s4 * t50;
+        let t52 = s5 * (t21 + s4 * t19);
+        let t53 = s5 * (s4 * (t18 + (t17 - t20)) + t21) + k5 * t37;
+        let t54 = k13 * s23;
+        let t55 = s23 * t47;
+        let t56 = k14 * c23;
+        let t57 = c3 * (k15 + k3 * c5) + s3 * (k16 - t46);
+        let t58 = s4 * (s5 * t24 - t14);
+        let t59 = t14 - t25;
+        let t60 = s4 * (t56 + c5 * (t10 + t55));
+        let t61 = s4 * t59;
+        let t62 = k2 * t32;
+        let t63 = k10 * s5;
+        let t64 = k17 * t32;
+        let t65 = c5
+            * (c2 * (s2 * t29 - k18 * c2)
+                + (k1 + k3 * ct45 - c3 * (t29 * st45 + k19 * ct45)))
+            + (k20 + k16 * st45 + k15 * ct45 - c3 * (k21 * st45 - k22 * ct45)
+                - c2 * (k23 * c2 - k24 * s2))
+            - c4
+                * (s5
+                    * (c3 * (t27 * ct45 + k18 * st45) + (t9 + k3 * st45)
+                        - c2 * (k18 * s2 + c2 * t27))
+                    + c4 * (s2 * t28 - c3 * (t13 * st45)));
+        let t66 = k25 + t5 - t39
+            - c3
+                * (c3 * (k22 + k18 * c5 - c4 * (s5 * t27))
+                    - s3 * (k21 + c5 * t29 - c4 * (t14 - k18 * s5)))
+            - c2
+                * (c4 * (s5 * (t27 * c233 + (t20 + k18 * s233)) - c4 * (t13 * s233))
+                    - (k16 * s23 + k15 * c23 - k21 * s233 + k22 * c233
+                        - c5 * (t29 * s233 - (t36 + k18 * c233))));
+        let t67 = t15
             + s4
                 * (c2
-                    * (c4 * (t27 + c3 * (c23 * (k6 * t6 - k26)))
+                    * (c4 * (t28 - c3 * (c23 * (k26 - k6 * t6)))
                         + s5
-                            * (c3 * (k18 * c23 - s23 * t26)
-                                + (s2 * t9 + (t39 - k1 * c2))))
-                    + (t24 + c3 * (c3 * t61 + s3 * t31)));
-        let t73 = c5
-            * (t53 + s5 * (c2 * (k6 * (c3 * c23) - k2 * c2) + k2 * (T::one() - c3 * c3))
-                - c4
-                    * (c2
-                        * (s2 * t52 + (t39 - c2 * t51)
-                            - c3 * (c23 * (k6 * t1 - k18) + s23 * (k7 + k27 * c5)))
-                        + (k1 + c3 * (s3 * t52 - c3 * t51))))
-            + (c2
-                * (s5 * (c3 * (k7 * c23 + k18 * s23) - (t17 + k1 * s2 - t20))
-                    + c4 * (k2 * s2 - k6 * (c3 * s23)))
-                + c3 * (s3 * (k2 * c4 - t24) + k28 * (c3 * s5)));
-        let t74 = t34 + (t36 + (k29 * s2 - k30 * c2)) - s4 * (s5 * t19 + t33);
-        let t75 = k5 * t4 + s4 * (c5 * (k2 * (s23 * t1 - c5 * c23)) + k12 * c23);
-        let t76 = t35 - t58;
-        let t77 = t58 - t35;
-        let t78 = s4 * (t59 + c5 * (s23 * t51 + (t10 + t11)));
-        let t79 = s4 * (s5 * t23 + c4 * t29);
-        let t80 = s5 * (t22 + k3 * (T::one() - s3)) + c4 * t41;
-        let t81 = c4 * (k3 * (s5 * (s3 - T::one()))) - t41;
-        let t82 = t38 - t58;
-        let t83 = t58 - t38;
-        let t84 = s5 * (k3 + t22) + k1 * t3;
-        let t85 = k2 * (c23 * t32) + c4 * (s23 * (t7 - k12));
+                            * (s2 * t9 - (k1 * c2 - t36) - c3 * (s23 * t27 - k18 * c23)))
+                    + (t25 + c3 * (c3 * t59 + s3 * t31)));
+        let t68 = c2
+            * (c4 * (k2 * s2 - k6 * (c3 * s23))
+                - s5 * (t17 + k1 * s2 - t20 - c3 * (k7 * c23 + k18 * s23)))
+            + c3 * (s3 * (k2 * c4 - t25) + k27 * (c3 * s5))
+            - c5
+                * (c4
+                    * (k1 + c3 * (s3 * t48 - c3 * t47)
+                        + c2
+                            * (s2 * t48 - (c2 * t47 - t36)
+                                - c3 * (s23 * (k7 + k28 * c5) - c23 * (k18 - k6 * t1))))
+                    - (t49
+                        + s5
+                            * (k2 * (T::one() - c3 * c3)
+                                - c2 * (k2 * c2 - k6 * (c3 * c23)))));
+        let t69 = t35 - (t34 + (k29 * c2 - k30 * s2)) - s4 * (s5 * t19 - t33);
+        let t70 = k5 * t4 + s4 * (c5 * (k2 * (s23 * t1 - c5 * c23)) + k12 * c23);
+        let t71 = c4 * (s5 * (t10 + (t11 + t12)) - t30) - t54;
+        let t72 = s4 * (t56 + c5 * (t55 + (t10 + t11)));
+        let t73 = s5 * (t22 + k3 * t23) + c4 * t38;
+        let t74 = c4 * (k27 * (s5 * t23)) - t38;
+        let t75 = c4 * (s5 * (t10 + t12) - t30) - t54;
+        let t76 = s5 * (k3 + t22) + k1 * t3;
+        let t77 = k2 * (c23 * t32) - c4 * (s23 * t50);
         // C(q, q̇): C_ij = Σ_k c_ijk q̇_k
-        let t86 = t8 + (k3 - k3 * s3);
-        let t87 = s4 * (c5 * t86 + k13);
-        let t88 = s4 * (c5 * t9 + k13);
-        let t89 = s23 * (k5 * t2 + k31 - t7 - c4 * t14);
-        let t90 = qd[1] * t70 - qd[2] * t71 + qd[3] * t72 + qd[4] * t73;
-        let t91 = qd[2] * t37;
-        let t92 = qd[3] * t89;
-        let t93 = qd[4] * t75;
-        let t94 = qd[5] * t44;
-        let t95 = qd[0] * t70 + qd[1] * t74 + t91 - t92 + t93 - t94;
-        let t96 = qd[0] * t71;
-        let t97 = t93 + (t91 + (qd[1] * t37 - t96) - t92) - t94;
-        let t98 = qd[0] * t72;
-        let t99 = qd[5] * t43;
-        let t100 = t98 - qd[1] * t89 - qd[2] * t89 + qd[3] * t55 + qd[4] * t56 + t99;
-        let t101 = qd[0] * t73;
-        let t102 = qd[5] * t47;
-        let t103 = t101 + qd[1] * t75 + qd[2] * t75 + qd[3] * t56 + qd[4] * t57 - t102;
-        let t104 = qd[3] * t43 - (qd[1] * t44 + qd[2] * t44) - qd[4] * t47;
-        let t105 = t94 + (qd[0] * t69 + qd[3] * t77 - qd[4] * t78);
-        let t106 = qd[2] * t60;
-        let t107 = qd[3] * t79;
-        let t108 = qd[4] * t80;
-        let t109 = t107 - t106 - t108;
-        let t110 = qd[1] * t60;
-        let t111 = t107 - (t106 + t110) - t108;
-        let t112 = qd[1] * t79;
-        let t113 = qd[5] * t45;
-        let t114 = qd[0] * t77 + t112 + qd[2] * t79 - qd[3] * (c4 * (s5 * t86))
-            - qd[4] * t87 + t113;
-        let t115 = qd[0] * t78 + qd[1] * t80;
-        let t116 = qd[5] * t46;
-        let t117 = qd[4] * t81 - (t115 + qd[2] * t80 + qd[3] * t87) + t116;
-        let t118 = qd[0] * t44;
-        let t119 = qd[3] * t45;
-        let t120 = qd[4] * t46;
-        let t121 = t118 + t119 + t120;
-        let t122 = t94 + (t96 + qd[3] * t83 + qd[4] * t62);
-        let t123 = qd[3] * t63;
-        let t124 = qd[4] * t84;
-        let t125 = t110 - t123 - t124;
-        let t126 = -(t123 + t124);
-        let t127 = qd[1] * t63;
-        let t128 = qd[2] * t63;
-        let t129 = t113 + (qd[0] * t83 - t127 - t128 - qd[3] * t42 - qd[4] * t88);
-        let t130 = qd[0] * t62;
-        let t131 = qd[1] * t84;
-        let t132 = qd[2] * t84;
-        let t133 = t116 + (t130 - t131 - t132 - qd[3] * t88 - qd[4] * (t5 + t49));
-        let t134 = qd[1] * t76 - t98 + qd[2] * t82 + qd[4] * t85 - t99;
-        let t135 = qd[4] * t54;
-        let t136 = t128 + (qd[0] * t76 - t112) + t135 - t113;
-        let t137 = t135 + (t128 + (t127 + qd[0] * t82)) - t113;
-        let t138 = qd[4] * t64;
-        let t139 = qd[0] * t85 + qd[1] * t54 + qd[2] * t54;
-        let t140 = qd[5] * t65;
-        let t141 = t139 + qd[3] * t64 - t140;
-        let t142 = qd[0] * t43 + qd[1] * t45 + qd[2] * t45;
-        let t143 = qd[4] * t65;
-        let t144 = -(t142 + t143);
-        let t145 = t102 + (qd[1] * t78 - t101 - qd[2] * t62 - qd[3] * t85);
-        let t146 = qd[3] * t54;
-        let t147 = t115 + t132 - t146 - t116;
-        let t148 = t132 + (t131 - t130) - t146 - t116;
-        let t149 = t140 + (qd[3] * t66 - t139);
-        let t150 = qd[0] * t47;
-        let t151 = qd[1] * t46;
-        let t152 = qd[2] * t46;
-        let t153 = qd[3] * t65;
-        let t154 = t150 - t151 - t152 + t153;
-        let t155 = t120 + (t119 - t118);
-        let t156 = t142 - t143;
-        let t157 = t152 + (t151 - t150) - t153;
+        let t78 = t8 + (k3 - k3 * s3);
+        let t79 = s4 * (s5 * (t18 - t16) - t33) + (t34 - t35);
+        let t80 = c5 * (c4 * t19 - c23 * (k2 * s5 + t49)) - k14 * (c4 * s23);
+        let t81 = s4 * (c5 * t78 + k14);
+        let t82 = s4 * (c5 * t9 + k14);
+        let t83 = s23 * (k5 * t2 + k31 - t7 - c4 * t14);
+        let t84 = qd[3] * t67 - (qd[1] * t65 + qd[2] * t66) + qd[4] * t68;
+        let t85 = qd[0] * t65;
+        let t86 = qd[2] * t79;
+        let t87 = qd[3] * t83;
+        let t88 = qd[4] * t70;
+        let t89 = qd[5] * t41;
+        let t90 = qd[1] * t69 - t85 - t86 - t87 + t88 - t89;
+        let t91 = qd[0] * t66;
+        let t92 = t88 - (t87 + (t86 + (t91 + qd[1] * t79))) - t89;
+        let t93 = qd[0] * t67;
+        let t94 = qd[5] * t40;
+        let t95 = t93 - qd[1] * t83 - qd[2] * t83 + qd[3] * t52 - qd[4] * t80 + t94;
+        let t96 = qd[0] * t68;
+        let t97 = qd[5] * t44;
+        let t98 = t96 + qd[1] * t70 + qd[2] * t70 - qd[3] * t80 + qd[4] * t53 - t97;
+        let t99 = qd[3] * t40 - (qd[1] * t41 + qd[2] * t41) - qd[4] * t44;
+        let t100 = t89 + (t85 - qd[3] * t71 - qd[4] * t72);
+        let t101 = qd[2] * t57;
+        let t102 = qd[3] * t58;
+        let t103 = qd[4] * t73;
+        let t104 = t102 - t101 - t103;
+        let t105 = qd[1] * t57;
+        let t106 = t102 - (t101 + t105) - t103;
+        let t107 = qd[1] * t58 - qd[0] * t71;
+        let t108 = qd[5] * t42;
+        let t109 = t107 + qd[2] * t58 - qd[3] * (c4 * (s5 * t78)) - qd[4] * t81 + t108;
+        let t110 = qd[0] * t72 + qd[1] * t73;
+        let t111 = qd[5] * t43;
+        let t112 = qd[4] * t74 - (t110 + qd[2] * t73 + qd[3] * t81) + t111;
+        let t113 = qd[0] * t41;
+        let t114 = qd[3] * t42;
+        let t115 = qd[4] * t43;
+        let t116 = t113 + t114 + t115;
+        let t117 = t89 + (t91 - qd[3] * t75 - qd[4] * t60);
+        let t118 = qd[3] * t61;
+        let t119 = qd[4] * t76;
+        let t120 = t105 - t118 - t119;
+        let t121 = -(t118 + t119);
+        let t122 = qd[2] * t61;
+        let t123 = qd[0] * t75 + qd[1] * t61 + t122;
+        let t124 = t108 - (t123 + qd[3] * t39 + qd[4] * t82);
+        let t125 = qd[2] * t76;
+        let t126 = qd[0] * t60 + qd[1] * t76 + t125;
+        let t127 = t111 - (t126 + qd[3] * t82 + qd[4] * (t5 + t46));
+        let t128 = qd[1] * t71 - t93 + qd[2] * t75 + qd[4] * t77 - t94;
+        let t129 = qd[4] * t51;
+        let t130 = t122 - t107 + t129 - t108;
+        let t131 = t123 + t129 - t108;
+        let t132 = qd[4] * t62;
+        let t133 = qd[0] * t77 + qd[1] * t51 + qd[2] * t51;
+        let t134 = qd[5] * t63;
+        let t135 = t133 + qd[3] * t62 - t134;
+        let t136 = qd[0] * t40 + qd[1] * t42 + qd[2] * t42;
+        let t137 = qd[4] * t63;
+        let t138 = -(t136 + t137);
+        let t139 = t97 + (qd[1] * t72 - t96 + qd[2] * t60 - qd[3] * t77);
+        let t140 = qd[3] * t51;
+        let t141 = t110 + t125 - t140 - t111;
+        let t142 = t126 - t140 - t111;
+        let t143 = t134 + (qd[3] * t64 - t133);
+        let t144 = qd[0] * t44 - qd[1] * t43 - qd[2] * t43 + qd[3] * t63;
+        let t145 = t115 + (t114 - t113);
+        let t146 = t136 - t137;
+        let t147 = -t144;
         ::denavit::__private::nalgebra::SMatrix::<
             T,
             6,
             6,
         >::from_row_slice(
             &[
+                t84,
                 t90,
+                t92,
                 t95,
-                t97,
+                t98,
+                t99,
                 t100,
-                t103,
                 t104,
-                t105,
+                t106,
                 t109,
-                t111,
-                t114,
+                t112,
+                t116,
                 t117,
+                t120,
                 t121,
-                t122,
-                t125,
-                t126,
-                t129,
-                t133,
-                t121,
-                t134,
-                t136,
-                t137,
+                t124,
+                t127,
+                t116,
+                t128,
+                t130,
+                t131,
+                t132,
+                t135,
                 t138,
+                t139,
                 t141,
-                t144,
-                t145,
-                t147,
-                t148,
-                t149,
+                t142,
+                t143,
                 T::zero(),
-                t154,
-                t104,
-                t155,
-                t155,
-                t156,
-                t157,
+                t144,
+                t99,
+                t145,
+                t145,
+                t146,
+                t147,
                 T::zero(),
             ],
         )
@@ -1585,9 +1574,9 @@ impl<
         let t1 = k1 * s5;
         let t2 = k1 * c5;
         let t3 = s23 * (t2 + k2);
-        let t4 = c23 * (c4 * t1 - k3);
-        let t5 = -(t3 + (k4 * s2 - k5 * c2) + t4);
-        let t6 = -(t3 + t4);
+        let t4 = c23 * (k3 - c4 * t1);
+        let t5 = -(t3 + (k4 * s2 - k5 * c2) - t4);
+        let t6 = -(t3 - t4);
         let t7 = t1 * (s4 * s23);
         let t8 = -(t2 * (c4 * s23) + c23 * t1);
         ::denavit::__private::nalgebra::SVector::<
@@ -1983,7 +1972,7 @@ impl<
     }
     /// q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)) in rad/s² (m/s² at prismatic joints), by an unrolled D = L diag(p) Lᵀ solve; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.
     ///
-    /// Straight-line code: 381 mul, 282 add, 0 neg, 6 div, 0 sqrt, 6 sin_cos.
+    /// Straight-line code: 378 mul, 278 add, 0 neg, 6 div, 0 sqrt, 6 sin_cos.
     #[inline]
     fn try_forward_dynamics(
         &self,
@@ -1995,34 +1984,34 @@ impl<
         ::denavit::__private::denavit_runtime::DynamicsError,
     > {
         let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00004);
-        let k2: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.00011692799999999998);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00020216);
-        let k4: T = ::denavit::__private::nalgebra::convert::<
+        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00020216);
+        let k3: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.0003021600000000001);
-        let k5: T = ::denavit::__private::nalgebra::convert::<
+        let k4: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.0018421599999999998);
-        let k6: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.00004);
-        let k7: T = ::denavit::__private::nalgebra::convert::<
+        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.00004);
+        let k6: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.0012435839999999998);
-        let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
-        let k9: T = ::denavit::__private::nalgebra::convert::<
+        let k7: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
+        let k8: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.00005846399999999999);
-        let k10: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00040432);
-        let k11: T = ::denavit::__private::nalgebra::convert::<
+        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00040432);
+        let k10: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.0024871679999999997);
+        let k11: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.00011692799999999998);
         let k12: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
@@ -2181,11 +2170,11 @@ impl<
         let k62: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-0.0004321439999999999);
+        >(0.0038075187499999994);
         let k63: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0038075187499999994);
+        >(-0.0004321439999999999);
         let k64: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
@@ -2204,201 +2193,198 @@ impl<
         // D(q)
         let t1 = c4 * s5;
         let t2 = k1 * c5;
-        let t3 = k2 * s5;
-        let t4 = c5 * c5;
-        let t5 = k3 * t4;
-        let t6 = k3 * c5;
-        let t7 = k4 - t5;
-        let t8 = c4 * t7;
-        let t9 = k5 - t5;
-        let t10 = k6 * (s23 * t1 - c5 * c23);
-        let t11 = k7 * s3;
-        let t12 = k7 * c3;
-        let t13 = c4 * (k8 + c5 * (k7 * (T::one() - s3))) - s5 * (k9 + t12);
-        let t14 = k1 * (s4 * s5);
-        let t15 = c4 * (k8 + k7 * c5) - k9 * s5;
-        let t16 = k10 * c5;
-        let t17 = k11 + t16;
-        let t18 = k11 + t6;
-        let t19 = c5 * t18;
+        let t3 = c5 * c5;
+        let t4 = k2 * t3;
+        let t5 = k2 * c5;
+        let t6 = k3 - t4;
+        let t7 = c4 * t6;
+        let t8 = k4 - t4;
+        let t9 = k5 * (s23 * t1 - c5 * c23);
+        let t10 = k6 * s3;
+        let t11 = k6 * c3;
+        let t12 = k1 * (s4 * s5);
+        let t13 = c4 * (k7 + k6 * c5) - k8 * s5;
+        let t14 = k9 * c5;
+        let t15 = k10 + t14;
+        let t16 = k10 + t5;
+        let t17 = c4 * (t7 - k11 * s5);
+        let t18 = c5 * t16;
         let piv1 = c2
             * (c5
-                * (c2 * t18 + (k2 * s2 - k11 * s23)
-                    - c3 * (c23 * (k12 + t16) + k13 * s23))
+                * (c2 * t16 + (k11 * s2 - k10 * s23)
+                    - c3 * (c23 * (k12 + t14) + k13 * s23))
                 + (k14 * s2 + k15 * c2 - k16 * s23 + k17 * c23
                     - c3 * (k18 * s23 + k19 * c23))
                 - c4
                     * (s5
-                        * (c3 * (k13 * c23 - s23 * (k12 + k20 * c5))
-                            + (s2 * t17 + (k11 * c23 - k2 * c2)))
-                        + c4 * (c2 * t7 + c3 * (c23 * (k10 * t4 - k21)))))
-            + (s5 * (k22 * s4 - k2 * c4) + (k23 - t5)
+                        * (s2 * t15 - (k11 * c2 - k10 * c23)
+                            - c3 * (s23 * (k12 + k20 * c5) - k13 * c23))
+                        + c4 * (c2 * t6 - c3 * (c23 * (k21 - k9 * t3)))))
+            + (s5 * (k22 * s4 - k11 * c4) + (k23 - t4)
                 + c3
-                    * (c3 * (c4 * (t3 - t8) + (k24 + t19))
-                        + s3 * (k25 + k2 * c5 - c4 * (s5 * t17))));
-        let t20 = t5 - k4;
-        let t21 = c4 * t20;
-        let t22 = k26 - k16 * s3 + k17 * c3 + c5 * (t6 + (k11 - k11 * s3))
-            - c4 * (s5 * (k2 + k11 * c3) + t21);
-        let t23 = k27 - k28 * s3 + k29 * c3 + c5 * (t6 + (k11 - t11))
-            - c4 * (s5 * (k2 + t12) + t21);
-        let t24 = c4 * (t8 - t3) + (k27 + t19);
+                    * (c3 * (k24 + t18 - t17)
+                        + s3 * (k25 + k11 * c5 - c4 * (s5 * t15))));
+        let t19 = k26 - k16 * s3 + k17 * c3 + c5 * (t5 + (k10 - k10 * s3))
+            - c4 * (s5 * (k11 + k10 * c3) - t7);
+        let t20 = k27 - k28 * s3 + k29 * c3 + c5 * (t5 + (k10 - t10))
+            - c4 * (s5 * (k11 + t11) - t7);
+        let t21 = t17 + (k27 + t18);
         // C q̇ + G
-        let t25 = k30 * s2;
-        let t26 = k30 * c2;
-        let t27 = s2 * qd[0];
-        let t28 = c2 * qd[0];
-        let t29 = qd[1] * t28;
-        let t30 = qd[1] * t27;
-        let t31 = t28 * t28;
-        let t32 = k31 * qd[1] + (k32 * t27 + k33 * t28);
-        let t33 = k33 * t27 + k34 * qd[1];
-        let t34 = k35 * qd[1] + (k31 * t27 + k34 * t28);
-        let t35 = c3 * t27 + s3 * t28;
-        let t36 = c3 * t28 - s3 * t27;
-        let t37 = qd[1] + qd[2];
-        let t38 = t37 * t37;
-        let t39 = t36 * t36 + t38;
-        let t40 = t35 * t36;
-        let t41 = t35 * t35 + t38;
-        let t42 = k36 * t35 + k37 * t36;
-        let t43 = k37 * t35 + k38 * t37;
-        let t44 = k38 * t36 + k39 * t37;
-        let t45 = c4 * t35 - s4 * t37;
-        let t46 = s4 * t35 + c4 * t37;
-        let t47 = qd[3] + t36;
-        let t48 = k40 * t45;
-        let t49 = k41 * t47;
-        let t50 = c5 * t45 + s5 * t47;
-        let t51 = c5 * t47 - s5 * t45;
-        let t52 = qd[4] + t46;
-        let t53 = k42 * (t50 * t50 + t52 * t52);
-        let t54 = k43 * t50;
-        let t55 = k8 * t52;
-        let t56 = k1 * (qd[5] + t51);
-        let t57 = (s6 * t50 + c6 * t52) * t56;
-        let t58 = (c6 * t50 - s6 * t52) * t56;
-        let t59 = k44 * (t27 * t27 + t31) + a2_d4 * (k45 * t30);
-        let t60 = t25 + k46 * (t31 + qd[1] * qd[1]);
-        let t61 = t26 + a2_d4 * (t27 * t28);
-        let t62 = c3 * t60 + s3 * t61;
-        let t63 = c3 * t61 - s3 * t60;
-        let t64 = qd[2] * t36 + (c3 * t29 - s3 * t30);
-        let t65 = qd[2] * t35 + (s3 * t29 + c3 * t30);
-        let t66 = t35 * t37 + t65;
-        let t67 = t36 * t37 + t64;
-        let t68 = t62 + (k47 * t39 + a2_d4 * t40);
-        let t69 = t59 + (a3 * t66 + a2_d4 * t67);
-        let t70 = c4 * t64 - qd[3] * t46;
-        let t71 = qd[3] * t45 + s4 * t64;
-        let t72 = qd[4] * t51 + (c5 * t70 - s5 * t65);
-        let t73 = k48 * (t50 * t51 - t71);
-        let t74 = k6 * (qd[4] * t50 + (s5 * t70 + c5 * t65));
-        let t75 = s6 * t58 - c6 * t57
-            + (k48 * (s4 * t68 + c4 * t69) + (t51 * t55 + k43 * t72));
-        let t76 = t52 * t54 - t50 * t55 + t74;
-        let t77 = s6 * t57 + c6 * t58
-            + (k42 * (c5 * (c4 * t68 - s4 * t69) + s5 * (t63 + (k46 * t41 + a3 * t40)))
-                + (k8 * t71 - t51 * t54));
-        let t78 = c5 * t73 - s5 * t53;
-        let t79 = k42 * (t51 * t52 + t72);
-        let t80 = c5 * t53 + s5 * t73;
-        let t81 = k40 * t70 - t46 * t49 + (c5 * t75 - s5 * t76);
-        let t82 = t47 * t48 - t45 * t49 - t77;
-        let t83 = t46 * t48 + k49 * t65 + (s5 * t75 + c5 * t76);
-        let t84 = c4 * t78 - s4 * t79;
-        let t85 = s4 * t78 + c4 * t79;
-        let t86 = k46 * t85
-            + (k50 * t59 + (t36 * t44 - t37 * t43 + (k36 * t64 + k51 * t65))
-                + (c4 * t81 - s4 * t82));
-        let t87 = a3 * t85 + (k52 * t59 + (t37 * t42 - t35 * t44 + k37 * t64) + t83);
-        let t88 = a3 * t80 - a2_d4 * t84
-            + (k53 * t63 - k50 * t62 + (t35 * t43 - t36 * t42 + k54 * t65)
-                - (s4 * t81 + c4 * t82));
-        let t89 = k52 * t39 + k50 * t40 + t84;
-        let t90 = k55 * t41 + k53 * t40 + t80;
-        let t91 = s3 * t89 + c3 * t90;
-        let t92 = a2_d4 * t91
-            + (k56 * t26 - k57 * t25 + (t27 * t33 - t28 * t32 + (k31 * t29 + k58 * t30))
-                + t88);
-        let t93 = s2
-            * (k44 * t91
-                + (t28 * t34 - qd[1] * t33 + (k32 * t29 + k59 * t30)
-                    + (c3 * t86 - s3 * t87)))
+        let t22 = k30 * s2;
+        let t23 = k30 * c2;
+        let t24 = s2 * qd[0];
+        let t25 = c2 * qd[0];
+        let t26 = qd[1] * t25;
+        let t27 = qd[1] * t24;
+        let t28 = t25 * t25;
+        let t29 = k31 * qd[1] + (k32 * t24 + k33 * t25);
+        let t30 = k33 * t24 + k34 * qd[1];
+        let t31 = k35 * qd[1] + (k31 * t24 + k34 * t25);
+        let t32 = c3 * t24 + s3 * t25;
+        let t33 = c3 * t25 - s3 * t24;
+        let t34 = qd[1] + qd[2];
+        let t35 = t34 * t34;
+        let t36 = t33 * t33 + t35;
+        let t37 = t32 * t33;
+        let t38 = t32 * t32 + t35;
+        let t39 = k36 * t32 + k37 * t33;
+        let t40 = k37 * t32 + k38 * t34;
+        let t41 = k38 * t33 + k39 * t34;
+        let t42 = c4 * t32 - s4 * t34;
+        let t43 = s4 * t32 + c4 * t34;
+        let t44 = qd[3] + t33;
+        let t45 = k40 * t42;
+        let t46 = k41 * t44;
+        let t47 = c5 * t42 + s5 * t44;
+        let t48 = c5 * t44 - s5 * t42;
+        let t49 = qd[4] + t43;
+        let t50 = k42 * (t47 * t47 + t49 * t49);
+        let t51 = k43 * t47;
+        let t52 = k7 * t49;
+        let t53 = k1 * (qd[5] + t48);
+        let t54 = (s6 * t47 + c6 * t49) * t53;
+        let t55 = (c6 * t47 - s6 * t49) * t53;
+        let t56 = k44 * (t24 * t24 + t28) + a2_d4 * (k45 * t27);
+        let t57 = t22 + k46 * (t28 + qd[1] * qd[1]);
+        let t58 = t23 + a2_d4 * (t24 * t25);
+        let t59 = c3 * t57 + s3 * t58;
+        let t60 = c3 * t58 - s3 * t57;
+        let t61 = qd[2] * t33 + (c3 * t26 - s3 * t27);
+        let t62 = qd[2] * t32 + (s3 * t26 + c3 * t27);
+        let t63 = t32 * t34 + t62;
+        let t64 = t33 * t34 + t61;
+        let t65 = t59 + (k47 * t36 + a2_d4 * t37);
+        let t66 = t56 + (a3 * t63 + a2_d4 * t64);
+        let t67 = c4 * t61 - qd[3] * t43;
+        let t68 = qd[3] * t42 + s4 * t61;
+        let t69 = qd[4] * t48 + (c5 * t67 - s5 * t62);
+        let t70 = k48 * (t47 * t48 - t68);
+        let t71 = k5 * (qd[4] * t47 + (s5 * t67 + c5 * t62));
+        let t72 = s6 * t55 - c6 * t54
+            + (k48 * (s4 * t65 + c4 * t66) + (t48 * t52 + k43 * t69));
+        let t73 = t49 * t51 - t47 * t52 + t71;
+        let t74 = s6 * t54 + c6 * t55
+            + (k42 * (c5 * (c4 * t65 - s4 * t66) + s5 * (t60 + (k46 * t38 + a3 * t37)))
+                + (k7 * t68 - t48 * t51));
+        let t75 = c5 * t70 - s5 * t50;
+        let t76 = k42 * (t48 * t49 + t69);
+        let t77 = c5 * t50 + s5 * t70;
+        let t78 = k40 * t67 - t43 * t46 + (c5 * t72 - s5 * t73);
+        let t79 = t44 * t45 - t42 * t46 - t74;
+        let t80 = t43 * t45 + k49 * t62 + (s5 * t72 + c5 * t73);
+        let t81 = c4 * t75 - s4 * t76;
+        let t82 = s4 * t75 + c4 * t76;
+        let t83 = k46 * t82
+            + (k50 * t56 + (t33 * t41 - t34 * t40 + (k36 * t61 + k51 * t62))
+                + (c4 * t78 - s4 * t79));
+        let t84 = a3 * t82 + (k52 * t56 + (t34 * t39 - t32 * t41 + k37 * t61) + t80);
+        let t85 = a3 * t77 - a2_d4 * t81
+            + (k53 * t60 - k50 * t59 + (t32 * t40 - t33 * t39 + k54 * t62)
+                - (s4 * t78 + c4 * t79));
+        let t86 = k52 * t36 + k50 * t37 + t81;
+        let t87 = k55 * t38 + k53 * t37 + t77;
+        let t88 = s3 * t86 + c3 * t87;
+        let t89 = a2_d4 * t88
+            + (k56 * t23 - k57 * t22 + (t24 * t30 - t25 * t29 + (k31 * t26 + k58 * t27))
+                + t85);
+        let t90 = s2
+            * (k44 * t88
+                + (t25 * t31 - qd[1] * t30 + (k32 * t26 + k59 * t27)
+                    + (c3 * t83 - s3 * t84)))
             + c2
-                * (d3 * (c3 * t89 - s3 * t90) - a2_d4 * (k53 * t66 + k50 * t67 - t85)
-                    + (qd[1] * t32 - t27 * t34 + k33 * t29 + (s3 * t86 + c3 * t87)));
+                * (d3 * (c3 * t86 - s3 * t87) - a2_d4 * (k53 * t63 + k50 * t64 - t82)
+                    + (qd[1] * t29 - t24 * t31 + k33 * t26 + (s3 * t83 + c3 * t84)));
         // q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ
-        let t94 = k7 + t6;
-        let t95 = c23 * t94;
-        let t96 = k9 * s23;
-        let t97 = c23 * (k60 + k61 * c5);
-        let t98 = k61 * t1;
-        let t99 = k7 * c2;
-        let t100 = k9 * c23;
-        let t101 = s5 * (c4 * (t99 + t100 - s23 * t94) + k62 * (s4 * c23))
-            + c23 * (t5 - k5);
-        let t102 = c4 * (s23 * t20);
-        let t103 = s4 * (s5 * (t95 + (k7 * s2 + t96)) + t102)
-            + (s23 * (k63 - t98) + (t97 + (k64 * s2 + k58 * c2)));
-        let t104 = s4 * (t102 + s5 * (t95 + t96)) + (t97 - s23 * (t98 - k63));
-        let t105 = s4 * (c5 * (t100 + (t99 - k7 * s23)) + k65 * s23)
+        let t91 = k6 + t5;
+        let t92 = c23 * t91;
+        let t93 = k8 * s23;
+        let t94 = c23 * (k60 + k61 * c5);
+        let t95 = s23 * (k62 - k61 * t1);
+        let t96 = k6 * c2;
+        let t97 = k8 * c23;
+        let t98 = s5 * (c4 * (t96 + t97 - s23 * t91) + k63 * (s4 * c23)) - c23 * t8;
+        let t99 = c4 * (s23 * t6);
+        let t100 = s4 * (s5 * (t92 + (k6 * s2 + t93)) - t99)
+            + (t95 + (t94 + (k64 * s2 + k58 * c2)));
+        let t101 = s4 * (s5 * (t92 + t93) - t99) + (t94 + t95);
+        let t102 = s4 * (c5 * (t97 + (t96 - k6 * s23)) + k65 * s23)
             + k61 * (c23 * (c4 * c5) - s5 * s23);
-        let t106 = T::one() / piv1;
-        let t107 = t103 * t106;
-        let t108 = t104 * t106;
-        let t109 = t101 * t106;
-        let t110 = t105 * t106;
-        let t111 = t10 * t106;
-        let piv2 = t22 - t103 * t107;
-        let t112 = T::one() / piv2;
-        let t113 = t23 - t104 * t107;
-        let t114 = t112 * t113;
-        let t115 = s4 * (s5 * (t6 + (k7 - t11))) + t101 * t107;
-        let t116 = t112 * t115;
-        let t117 = t13 - t105 * t107;
-        let t118 = t112 * t117;
-        let t119 = t14 + t10 * t107;
-        let t120 = t112 * t119;
-        let piv3 = t24 - t104 * t108 - t113 * t114;
-        let t121 = T::one() / piv3;
-        let t122 = t114 * t115 - (s4 * (s5 * t94) + t101 * t108);
-        let t123 = t121 * t122;
-        let t124 = t15 - t105 * t108 - t114 * t117;
-        let t125 = t121 * t124;
-        let t126 = t14 + t10 * t108 - t114 * t119;
-        let t127 = t121 * t126;
-        let piv4 = t9 - t101 * t109 - t115 * t116 - t122 * t123;
-        let t128 = T::one() / piv4;
-        let t129 = t116 * t117 - t105 * t109 - t123 * t124;
-        let t130 = t128 * t129;
-        let t131 = t2 + t10 * t109 + t116 * t119 - t123 * t126;
-        let t132 = t128 * t131;
-        let piv5 = k8 - t105 * t110 - t117 * t118 - t124 * t125 - t129 * t130;
-        let t133 = T::one() / piv5;
-        let t134 = t10 * t110 - t118 * t119 - t125 * t126 - t130 * t131;
-        let t135 = t133 * t134;
-        let piv6 = k1 - t10 * t111 - t119 * t120 - t126 * t127 - t131 * t132
-            - t134 * t135;
-        let t136 = tau[0] - t93;
-        let t137 = tau[1] - t92 + t107 * t136;
-        let t138 = tau[2] - t88 + t108 * t136 - t114 * t137;
-        let t139 = tau[3] - t83 + t109 * t136 + t116 * t137 - t123 * t138;
-        let t140 = tau[4] - t77 + t110 * t136 - t118 * t137 - t125 * t138 - t130 * t139;
+        let t103 = T::one() / piv1;
+        let t104 = t100 * t103;
+        let t105 = t101 * t103;
+        let t106 = t98 * t103;
+        let t107 = t102 * t103;
+        let t108 = t9 * t103;
+        let piv2 = t19 - t100 * t104;
+        let t109 = T::one() / piv2;
+        let t110 = t20 - t101 * t104;
+        let t111 = t109 * t110;
+        let t112 = s4 * (s5 * (t5 + (k6 - t10))) + t98 * t104;
+        let t113 = t109 * t112;
+        let t114 = s5 * (k8 + t11) - c4 * (k7 + c5 * (k6 * (T::one() - s3)))
+            + t102 * t104;
+        let t115 = t109 * t114;
+        let t116 = t12 + t9 * t104;
+        let t117 = t109 * t116;
+        let piv3 = t21 - t101 * t105 - t110 * t111;
+        let t118 = T::one() / piv3;
+        let t119 = t111 * t112 - (s4 * (s5 * t91) + t98 * t105);
+        let t120 = t118 * t119;
+        let t121 = t13 - t102 * t105 + t111 * t114;
+        let t122 = t118 * t121;
+        let t123 = t12 + t9 * t105 - t111 * t116;
+        let t124 = t118 * t123;
+        let piv4 = t8 - t98 * t106 - t112 * t113 - t119 * t120;
+        let t125 = T::one() / piv4;
+        let t126 = t102 * t106 + t113 * t114 + t120 * t121;
+        let t127 = t125 * t126;
+        let t128 = t2 + t9 * t106 + t113 * t116 - t120 * t123;
+        let t129 = t125 * t128;
+        let piv5 = k7 - t102 * t107 - t114 * t115 - t121 * t122 - t126 * t127;
+        let t130 = T::one() / piv5;
+        let t131 = t9 * t107 + t115 * t116 - t122 * t123 + t127 * t128;
+        let t132 = t130 * t131;
+        let piv6 = k1 - t9 * t108 - t116 * t117 - t123 * t124 - t128 * t129
+            - t131 * t132;
+        let t133 = tau[0] - t90;
+        let t134 = tau[1] - t89 + t104 * t133;
+        let t135 = tau[2] - t85 + t105 * t133 - t111 * t134;
+        let t136 = tau[3] - t80 + t106 * t133 + t113 * t134 - t120 * t135;
+        let t137 = tau[4] - t74 + t107 * t133 + t115 * t134 - t122 * t135 + t127 * t136;
         let qdd6 = T::one() / piv6
-            * (tau[5] - t74 - t111 * t136 - t120 * t137 - t127 * t138 - t132 * t139
-                - t135 * t140);
-        let qdd5 = t133 * t140 - t135 * qdd6;
-        let qdd4 = t128 * t139 - t130 * qdd5 - t132 * qdd6;
-        let qdd3 = t121 * t138 - t123 * qdd4 - t125 * qdd5 - t127 * qdd6;
-        let qdd2 = t112 * t137 - t114 * qdd3 + t116 * qdd4 - t118 * qdd5 - t120 * qdd6;
-        let qdd1 = t106 * t136 + t107 * qdd2 + t108 * qdd3 + t109 * qdd4 + t110 * qdd5
-            - t111 * qdd6;
+            * (tau[5] - t71 - t108 * t133 - t117 * t134 - t124 * t135 - t129 * t136
+                - t132 * t137);
+        let qdd5 = t130 * t137 - t132 * qdd6;
+        let qdd4 = t125 * t136 + t127 * qdd5 - t129 * qdd6;
+        let qdd3 = t118 * t135 - t120 * qdd4 - t122 * qdd5 - t124 * qdd6;
+        let qdd2 = t109 * t134 - t111 * qdd3 + t113 * qdd4 + t115 * qdd5 - t117 * qdd6;
+        let qdd1 = t103 * t133 + t104 * qdd2 + t105 * qdd3 + t106 * qdd4 + t107 * qdd5
+            - t108 * qdd6;
         let positive = ::denavit::__private::denavit_runtime::dynamics::pivot_is_positive::<
             T,
         >;
-        if !(positive(6, piv1, piv1) && positive(6, piv2, t22) && positive(6, piv3, t24)
-            && positive(6, piv4, t9) && positive(6, piv5, k8) && positive(6, piv6, k1))
+        if !(positive(6, piv1, piv1) && positive(6, piv2, t19) && positive(6, piv3, t21)
+            && positive(6, piv4, t8) && positive(6, piv5, k7) && positive(6, piv6, k1))
         {
             return ::core::result::Result::Err(
                 ::denavit::__private::denavit_runtime::DynamicsError::SingularMassMatrix,
@@ -2418,7 +2404,7 @@ impl<
 > ::denavit::__private::denavit_runtime::closed_form::ClosedFormIk<T, 6> for Puma560 {
     /// Every solution q of K(q) = `target` in closed form (6-DoF with a spherical wrist (task: the full pose)), within the joint limits (revolute angles in (−π, π], or ± 2π to fit the limits), duplicates merged, each reproducing the target's task to 1e4 ε; empty when the pose is out of reach or `target` is no rigid transform.
     ///
-    /// Straight-line code of the 8 candidates: 460 mul, 262 add, 43 neg, 16 div, 27 sqrt, 8 sin_cos, 30 atan2; then K(q) of each candidate that exists.
+    /// Straight-line code of the 8 candidates: 456 mul, 254 add, 59 neg, 16 div, 27 sqrt, 8 sin_cos, 30 atan2; then K(q) of each candidate that exists.
     fn ik_all(
         &self,
         target: &::denavit::__private::nalgebra::Matrix4<T>,
@@ -2525,7 +2511,7 @@ impl<
             target[(2, 3)]
         };
         let t38 = t24 * t37;
-        let t39 = t38 - t23 * t35;
+        let t39 = t23 * t35 - t38;
         let t40 = t23 * t37;
         let t41 = t24 * t35 + t40;
         let t42 = t35 * t35;
@@ -2541,7 +2527,7 @@ impl<
             T::one()
         };
         let t51 = if t34 > T::zero() {
-            if t47 > T::zero() { t39 * t49 } else { T::zero() }
+            if t47 > T::zero() { -(t39 * t49) } else { T::zero() }
         } else {
             T::zero()
         };
@@ -2566,7 +2552,7 @@ impl<
         } else {
             target[(0, 3)]
         };
-        let t62 = t38 - t23 * t61;
+        let t62 = t23 * t61 - t38;
         let t63 = t40 + t24 * t61;
         let t64 = t61 * t61;
         let t65 = t44 + t64;
@@ -2579,7 +2565,7 @@ impl<
             T::one()
         };
         let t71 = if t34 > T::zero() {
-            if t67 > T::zero() { t62 * t69 } else { T::zero() }
+            if t67 > T::zero() { -(t62 * t69) } else { T::zero() }
         } else {
             T::zero()
         };
@@ -2617,7 +2603,7 @@ impl<
             target[(2, 3)]
         };
         let t91 = t81 * t90;
-        let t92 = t91 - t80 * t89;
+        let t92 = t80 * t89 - t91;
         let t93 = t80 * t90;
         let t94 = t81 * t89 + t93;
         let t95 = t89 * t89;
@@ -2632,7 +2618,7 @@ impl<
             T::one()
         };
         let t103 = if t88 > T::zero() {
-            if t99 > T::zero() { t92 * t101 } else { T::zero() }
+            if t99 > T::zero() { -(t92 * t101) } else { T::zero() }
         } else {
             T::zero()
         };
@@ -2655,7 +2641,7 @@ impl<
         } else {
             target[(0, 3)]
         };
-        let t112 = t91 - t80 * t111;
+        let t112 = t80 * t111 - t91;
         let t113 = t93 + t81 * t111;
         let t114 = t111 * t111;
         let t115 = t44 + t114;
@@ -2668,7 +2654,7 @@ impl<
             T::one()
         };
         let t121 = if t88 > T::zero() {
-            if t117 > T::zero() { t112 * t119 } else { T::zero() }
+            if t117 > T::zero() { -(t112 * t119) } else { T::zero() }
         } else {
             T::zero()
         };
@@ -2698,142 +2684,126 @@ impl<
         let t138 = t16 * t50 - t17 * t51;
         let t140 = target[(2, 2)] * t137
             + (target[(0, 2)] * t133 + target[(1, 2)] * t135);
-        let t141 = target[(0, 2)] * t60;
-        let t142 = target[(1, 2)] * t59;
-        let t143 = t142 - t141;
+        let t142 = target[(1, 2)] * t59 - target[(0, 2)] * t60;
         let t144 = target[(2, 2)] * t138
             - (target[(0, 2)] * t134 + target[(1, 2)] * t136);
-        let t147 = t141 - t142;
-        let t148 = T::one() - t144;
-        let t149 = T::one() + t144;
-        let t150 = t140 * t140;
-        let t151 = t150 + t143 * t143;
-        let t152 = k16
+        let t145 = T::one() - t144;
+        let t146 = T::one() + t144;
+        let t147 = t140 * t140 + t142 * t142;
+        let t148 = k16
             * ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-                (t148 * t148 + (t150 + t147 * t147)).sqrt(),
-                (t149 * t149 + t151).sqrt(),
+                (t145 * t145 + t147).sqrt(),
+                (t147 + t146 * t146).sqrt(),
                 T::one(),
                 T::one(),
             );
-        let t153 = -t152;
-        let t182 = t70 * t77;
-        let t183 = t71 * t77;
-        let t184 = t70 * t78;
-        let t185 = t71 * t78;
-        let t186 = t16 * t182 - t17 * t183;
-        let t187 = t17 * t182 + t16 * t183;
-        let t188 = t16 * t184 - t17 * t185;
-        let t189 = t17 * t184 + t16 * t185;
-        let t190 = t16 * t71 + t17 * t70;
-        let t191 = t16 * t70 - t17 * t71;
-        let t193 = target[(2, 2)] * t190
-            + (target[(0, 2)] * t186 + target[(1, 2)] * t188);
-        let t194 = target[(0, 2)] * t78;
-        let t195 = target[(1, 2)] * t77;
-        let t196 = t195 - t194;
-        let t197 = target[(2, 2)] * t191
-            - (target[(0, 2)] * t187 + target[(1, 2)] * t189);
-        let t200 = t194 - t195;
-        let t201 = T::one() - t197;
-        let t202 = T::one() + t197;
-        let t203 = t193 * t193;
-        let t204 = t203 + t196 * t196;
-        let t205 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            (t201 * t201 + (t203 + t200 * t200)).sqrt(),
-            (t202 * t202 + t204).sqrt(),
+        let t149 = -t148;
+        let t178 = t70 * t77;
+        let t179 = t71 * t77;
+        let t180 = t70 * t78;
+        let t181 = t71 * t78;
+        let t182 = t16 * t178 - t17 * t179;
+        let t183 = t17 * t178 + t16 * t179;
+        let t184 = t16 * t180 - t17 * t181;
+        let t185 = t17 * t180 + t16 * t181;
+        let t186 = t16 * t71 + t17 * t70;
+        let t187 = t16 * t70 - t17 * t71;
+        let t189 = target[(2, 2)] * t186
+            + (target[(0, 2)] * t182 + target[(1, 2)] * t184);
+        let t191 = target[(1, 2)] * t77 - target[(0, 2)] * t78;
+        let t193 = target[(2, 2)] * t187
+            - (target[(0, 2)] * t183 + target[(1, 2)] * t185);
+        let t194 = T::one() - t193;
+        let t195 = T::one() + t193;
+        let t196 = t189 * t189 + t191 * t191;
+        let t197 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            (t194 * t194 + t196).sqrt(),
+            (t196 + t195 * t195).sqrt(),
             T::one(),
             T::one(),
         );
-        let t206 = k16 * t205;
-        let t207 = k17 * t205;
-        let t235 = t102 * t109;
-        let t236 = t103 * t109;
-        let t237 = t102 * t110;
-        let t238 = t103 * t110;
-        let t239 = t21 * t235 - t22 * t236;
-        let t240 = t79 * t235 - t21 * t236;
-        let t241 = t21 * t237 - t22 * t238;
-        let t242 = t79 * t237 - t21 * t238;
-        let t243 = t21 * t103 + t22 * t102;
-        let t244 = t79 * t103 + t21 * t102;
-        let t246 = target[(2, 2)] * t243
-            + (target[(0, 2)] * t239 + target[(1, 2)] * t241);
-        let t247 = target[(0, 2)] * t110;
-        let t248 = target[(1, 2)] * t109;
-        let t249 = t248 - t247;
-        let t251 = target[(2, 2)] * t244
-            + (target[(0, 2)] * t240 + target[(1, 2)] * t242);
-        let t253 = t247 - t248;
-        let t254 = T::one() - t251;
-        let t255 = T::one() + t251;
-        let t256 = t246 * t246;
-        let t257 = t256 + t249 * t249;
-        let t258 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            (t254 * t254 + (t256 + t253 * t253)).sqrt(),
-            (t255 * t255 + t257).sqrt(),
+        let t198 = k16 * t197;
+        let t199 = k17 * t197;
+        let t227 = t102 * t109;
+        let t228 = t103 * t109;
+        let t229 = t102 * t110;
+        let t230 = t103 * t110;
+        let t231 = t21 * t227 - t22 * t228;
+        let t232 = t79 * t227 - t21 * t228;
+        let t233 = t21 * t229 - t22 * t230;
+        let t234 = t79 * t229 - t21 * t230;
+        let t235 = t21 * t103 + t22 * t102;
+        let t236 = t79 * t103 + t21 * t102;
+        let t238 = target[(2, 2)] * t235
+            + (target[(0, 2)] * t231 + target[(1, 2)] * t233);
+        let t240 = target[(1, 2)] * t109 - target[(0, 2)] * t110;
+        let t242 = target[(2, 2)] * t236
+            + (target[(0, 2)] * t232 + target[(1, 2)] * t234);
+        let t243 = T::one() - t242;
+        let t244 = T::one() + t242;
+        let t245 = t238 * t238 + t240 * t240;
+        let t246 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            (t243 * t243 + t245).sqrt(),
+            (t245 + t244 * t244).sqrt(),
             T::one(),
             T::one(),
         );
-        let t259 = k16 * t258;
-        let t260 = k17 * t258;
-        let t288 = t120 * t127;
-        let t289 = t121 * t127;
-        let t290 = t120 * t128;
-        let t291 = t121 * t128;
-        let t292 = t21 * t288 - t22 * t289;
-        let t293 = t79 * t288 - t21 * t289;
-        let t294 = t21 * t290 - t22 * t291;
-        let t295 = t79 * t290 - t21 * t291;
-        let t296 = t21 * t121 + t22 * t120;
-        let t297 = t79 * t121 + t21 * t120;
-        let t299 = target[(2, 2)] * t296
-            + (target[(0, 2)] * t292 + target[(1, 2)] * t294);
-        let t300 = target[(0, 2)] * t128;
-        let t301 = target[(1, 2)] * t127;
-        let t302 = t301 - t300;
-        let t304 = target[(2, 2)] * t297
-            + (target[(0, 2)] * t293 + target[(1, 2)] * t295);
-        let t306 = t300 - t301;
-        let t307 = T::one() - t304;
-        let t308 = T::one() + t304;
-        let t309 = t299 * t299;
-        let t310 = t309 + t302 * t302;
-        let t311 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            (t307 * t307 + (t309 + t306 * t306)).sqrt(),
-            (t308 * t308 + t310).sqrt(),
+        let t247 = k16 * t246;
+        let t248 = k17 * t246;
+        let t276 = t120 * t127;
+        let t277 = t121 * t127;
+        let t278 = t120 * t128;
+        let t279 = t121 * t128;
+        let t280 = t21 * t276 - t22 * t277;
+        let t281 = t79 * t276 - t21 * t277;
+        let t282 = t21 * t278 - t22 * t279;
+        let t283 = t79 * t278 - t21 * t279;
+        let t284 = t21 * t121 + t22 * t120;
+        let t285 = t79 * t121 + t21 * t120;
+        let t287 = target[(2, 2)] * t284
+            + (target[(0, 2)] * t280 + target[(1, 2)] * t282);
+        let t289 = target[(1, 2)] * t127 - target[(0, 2)] * t128;
+        let t291 = target[(2, 2)] * t285
+            + (target[(0, 2)] * t281 + target[(1, 2)] * t283);
+        let t292 = T::one() - t291;
+        let t293 = T::one() + t291;
+        let t294 = t287 * t287 + t289 * t289;
+        let t295 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            (t292 * t292 + t294).sqrt(),
+            (t294 + t293 * t293).sqrt(),
             T::one(),
             T::one(),
         );
-        let t312 = k16 * t311;
-        let t313 = k17 * t311;
+        let t296 = k16 * t295;
+        let t297 = k17 * t295;
         let (
-            [st152,
-            st153,
-            st206,
-            st207,
-            st259,
-            st260,
-            st312,
-            st313,
+            [st148,
+            st149,
+            st198,
+            st199,
+            st247,
+            st248,
+            st296,
+            st297,
             ],
-            [ct152,
-            ct153,
-            ct206,
-            ct207,
-            ct259,
-            ct260,
-            ct312,
-            ct313,
+            [ct148,
+            ct149,
+            ct198,
+            ct199,
+            ct247,
+            ct248,
+            ct296,
+            ct297,
             ],
         ) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            t152,
-            t153,
-            t206,
-            t207,
-            t259,
-            t260,
-            t312,
-            t313,
+            t148,
+            t149,
+            t198,
+            t199,
+            t247,
+            t248,
+            t296,
+            t297,
         ]);
         // every candidate of the 6-DoF with a spherical wrist (task: the full pose) solver
         let t1 = k1 * eps;
@@ -2852,7 +2822,7 @@ impl<
         );
         let t30 = t1 + t29;
         let t48 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t39,
+            -t39,
             t41,
             t34,
             t47,
@@ -2864,7 +2834,7 @@ impl<
             t33,
         );
         let t68 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t62,
+            -t62,
             t63,
             t34,
             t67,
@@ -2877,7 +2847,7 @@ impl<
         );
         let t86 = t1 + t85;
         let t100 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t92,
+            -t92,
             t94,
             t88,
             t99,
@@ -2889,7 +2859,7 @@ impl<
             t33,
         );
         let t118 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t112,
+            -t112,
             t113,
             t88,
             t117,
@@ -2902,274 +2872,276 @@ impl<
         );
         let t139 = target[(2, 1)] * t137
             + (target[(0, 1)] * t133 + target[(1, 1)] * t135);
-        let t145 = target[(0, 1)] * t60 - target[(1, 1)] * t59;
-        let t146 = target[(0, 1)] * t134 + target[(1, 1)] * t136 - target[(2, 1)] * t138;
-        let t154 = t143 * st152;
-        let t155 = t140 * st152;
-        let t156 = st152 * st152;
-        let t157 = t156 - t32 * (t156 + ct152 * ct152);
-        let t158 = t151 - t32 * (t151 + t144 * t144);
-        let t159 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t154,
-            -t155,
-            t157,
-            t158,
+        let t141 = target[(1, 1)] * t59 - target[(0, 1)] * t60;
+        let t143 = target[(2, 1)] * t138
+            - (target[(0, 1)] * t134 + target[(1, 1)] * t136);
+        let t150 = t142 * st148;
+        let t151 = t140 * st148;
+        let t152 = st148 * st148;
+        let t153 = t152 - t32 * (t152 + ct148 * ct148);
+        let t154 = t147 - t32 * (t147 + t144 * t144);
+        let t155 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t150,
+            -t151,
+            t153,
+            t154,
         );
-        let t160 = T::one() / (t155 * t155 + t154 * t154).sqrt();
-        let t161 = if t157 > T::zero() {
-            if t158 > T::zero() { -(t155 * t160) } else { T::one() }
+        let t156 = T::one() / (t151 * t151 + t150 * t150).sqrt();
+        let t157 = if t153 > T::zero() {
+            if t154 > T::zero() { -(t151 * t156) } else { T::one() }
         } else {
             T::one()
         };
-        let t162 = if t157 > T::zero() {
-            if t158 > T::zero() { -(t154 * t160) } else { T::zero() }
+        let t158 = if t153 > T::zero() {
+            if t154 > T::zero() { -(t150 * t156) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t163 = t146 * st152 + (t145 * (ct152 * t162) - t139 * (ct152 * t161));
-        let t164 = t139 * t162 + t145 * t161;
-        let t165 = t146 * ct152 + (t139 * (st152 * t161) - t145 * (st152 * t162));
-        let t166 = T::one() - t32;
-        let t167 = t163 * t163 + t164 * t164;
-        let t168 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t163,
-            -t164,
-            t166,
-            t167 - t32 * (t167 + t165 * t165),
+        let t159 = t143 * st148 + (t139 * (ct148 * t157) + t141 * (ct148 * t158));
+        let t160 = t139 * t158 - t141 * t157;
+        let t161 = t139 * (st148 * t157) + t141 * (st148 * t158) - t143 * ct148;
+        let t162 = T::one() - t32;
+        let t163 = t159 * t159 + t160 * t160;
+        let t164 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t159,
+            -t160,
+            t162,
+            t163 - t32 * (t163 + t161 * t161),
         );
-        let t169 = t143 * st153;
-        let t170 = t140 * st153;
-        let t171 = st153 * st153;
-        let t172 = t171 - t32 * (t171 + ct153 * ct153);
-        let t173 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t169,
-            -t170,
-            t172,
-            t158,
+        let t165 = t142 * st149;
+        let t166 = t140 * st149;
+        let t167 = st149 * st149;
+        let t168 = t167 - t32 * (t167 + ct149 * ct149);
+        let t169 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t165,
+            -t166,
+            t168,
+            t154,
         );
-        let t174 = T::one() / (t170 * t170 + t169 * t169).sqrt();
-        let t175 = if t172 > T::zero() {
-            if t158 > T::zero() { -(t170 * t174) } else { T::one() }
+        let t170 = T::one() / (t166 * t166 + t165 * t165).sqrt();
+        let t171 = if t168 > T::zero() {
+            if t154 > T::zero() { -(t166 * t170) } else { T::one() }
         } else {
             T::one()
         };
-        let t176 = if t172 > T::zero() {
-            if t158 > T::zero() { -(t169 * t174) } else { T::zero() }
+        let t172 = if t168 > T::zero() {
+            if t154 > T::zero() { -(t165 * t170) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t177 = t146 * st153 + (t145 * (ct153 * t176) - t139 * (ct153 * t175));
-        let t178 = t139 * t176 + t145 * t175;
-        let t179 = t146 * ct153 + (t139 * (st153 * t175) - t145 * (st153 * t176));
-        let t180 = t177 * t177 + t178 * t178;
-        let t181 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t177,
-            -t178,
-            t166,
-            t180 - t32 * (t180 + t179 * t179),
+        let t173 = t143 * st149 + (t139 * (ct149 * t171) + t141 * (ct149 * t172));
+        let t174 = t139 * t172 - t141 * t171;
+        let t175 = t139 * (st149 * t171) + t141 * (st149 * t172) - t143 * ct149;
+        let t176 = t173 * t173 + t174 * t174;
+        let t177 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t173,
+            -t174,
+            t162,
+            t176 - t32 * (t176 + t175 * t175),
         );
-        let t192 = target[(2, 1)] * t190
-            + (target[(0, 1)] * t186 + target[(1, 1)] * t188);
-        let t198 = target[(0, 1)] * t78 - target[(1, 1)] * t77;
-        let t199 = target[(0, 1)] * t187 + target[(1, 1)] * t189 - target[(2, 1)] * t191;
-        let t208 = t196 * st206;
-        let t209 = t193 * st206;
-        let t210 = st206 * st206;
-        let t211 = t210 - t32 * (t210 + ct206 * ct206);
-        let t212 = t204 - t32 * (t204 + t197 * t197);
+        let t188 = target[(2, 1)] * t186
+            + (target[(0, 1)] * t182 + target[(1, 1)] * t184);
+        let t190 = target[(1, 1)] * t77 - target[(0, 1)] * t78;
+        let t192 = target[(2, 1)] * t187
+            - (target[(0, 1)] * t183 + target[(1, 1)] * t185);
+        let t200 = t191 * st198;
+        let t201 = t189 * st198;
+        let t202 = st198 * st198;
+        let t203 = t202 - t32 * (t202 + ct198 * ct198);
+        let t204 = t196 - t32 * (t196 + t193 * t193);
+        let t205 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t200,
+            -t201,
+            t203,
+            t204,
+        );
+        let t206 = T::one() / (t201 * t201 + t200 * t200).sqrt();
+        let t207 = if t203 > T::zero() {
+            if t204 > T::zero() { -(t201 * t206) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t208 = if t203 > T::zero() {
+            if t204 > T::zero() { -(t200 * t206) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t209 = t192 * st198 + (t188 * (ct198 * t207) + t190 * (ct198 * t208));
+        let t210 = t188 * t208 - t190 * t207;
+        let t211 = t188 * (st198 * t207) + t190 * (st198 * t208) - t192 * ct198;
+        let t212 = t209 * t209 + t210 * t210;
         let t213 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t208,
             -t209,
-            t211,
-            t212,
+            -t210,
+            t162,
+            t212 - t32 * (t212 + t211 * t211),
         );
-        let t214 = T::one() / (t209 * t209 + t208 * t208).sqrt();
-        let t215 = if t211 > T::zero() {
-            if t212 > T::zero() { -(t209 * t214) } else { T::one() }
+        let t214 = t191 * st199;
+        let t215 = t189 * st199;
+        let t216 = st199 * st199;
+        let t217 = t216 - t32 * (t216 + ct199 * ct199);
+        let t218 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t214,
+            -t215,
+            t217,
+            t204,
+        );
+        let t219 = T::one() / (t215 * t215 + t214 * t214).sqrt();
+        let t220 = if t217 > T::zero() {
+            if t204 > T::zero() { -(t215 * t219) } else { T::one() }
         } else {
             T::one()
         };
-        let t216 = if t211 > T::zero() {
-            if t212 > T::zero() { -(t208 * t214) } else { T::zero() }
+        let t221 = if t217 > T::zero() {
+            if t204 > T::zero() { -(t214 * t219) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t217 = t199 * st206 + (t198 * (ct206 * t216) - t192 * (ct206 * t215));
-        let t218 = t192 * t216 + t198 * t215;
-        let t219 = t199 * ct206 + (t192 * (st206 * t215) - t198 * (st206 * t216));
-        let t220 = t217 * t217 + t218 * t218;
-        let t221 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t217,
-            -t218,
-            t166,
-            t220 - t32 * (t220 + t219 * t219),
-        );
-        let t222 = t196 * st207;
-        let t223 = t193 * st207;
-        let t224 = st207 * st207;
-        let t225 = t224 - t32 * (t224 + ct207 * ct207);
+        let t222 = t192 * st199 + (t188 * (ct199 * t220) + t190 * (ct199 * t221));
+        let t223 = t188 * t221 - t190 * t220;
+        let t224 = t188 * (st199 * t220) + t190 * (st199 * t221) - t192 * ct199;
+        let t225 = t222 * t222 + t223 * t223;
         let t226 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
             -t222,
             -t223,
-            t225,
-            t212,
+            t162,
+            t225 - t32 * (t225 + t224 * t224),
         );
-        let t227 = T::one() / (t223 * t223 + t222 * t222).sqrt();
-        let t228 = if t225 > T::zero() {
-            if t212 > T::zero() { -(t223 * t227) } else { T::one() }
+        let t237 = target[(2, 1)] * t235
+            + (target[(0, 1)] * t231 + target[(1, 1)] * t233);
+        let t239 = target[(1, 1)] * t109 - target[(0, 1)] * t110;
+        let t241 = target[(2, 1)] * t236
+            + (target[(0, 1)] * t232 + target[(1, 1)] * t234);
+        let t249 = t240 * st247;
+        let t250 = t238 * st247;
+        let t251 = st247 * st247;
+        let t252 = t251 - t32 * (t251 + ct247 * ct247);
+        let t253 = t245 - t32 * (t245 + t242 * t242);
+        let t254 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t249,
+            -t250,
+            t252,
+            t253,
+        );
+        let t255 = T::one() / (t250 * t250 + t249 * t249).sqrt();
+        let t256 = if t252 > T::zero() {
+            if t253 > T::zero() { -(t250 * t255) } else { T::one() }
         } else {
             T::one()
         };
-        let t229 = if t225 > T::zero() {
-            if t212 > T::zero() { -(t222 * t227) } else { T::zero() }
+        let t257 = if t252 > T::zero() {
+            if t253 > T::zero() { -(t249 * t255) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t230 = t199 * st207 + (t198 * (ct207 * t229) - t192 * (ct207 * t228));
-        let t231 = t192 * t229 + t198 * t228;
-        let t232 = t199 * ct207 + (t192 * (st207 * t228) - t198 * (st207 * t229));
-        let t233 = t230 * t230 + t231 * t231;
-        let t234 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t230,
-            -t231,
-            t166,
-            t233 - t32 * (t233 + t232 * t232),
+        let t258 = t241 * st247 + (t237 * (ct247 * t256) + t239 * (ct247 * t257));
+        let t259 = t237 * t257 - t239 * t256;
+        let t260 = t237 * (st247 * t256) + t239 * (st247 * t257) - t241 * ct247;
+        let t261 = t258 * t258 + t259 * t259;
+        let t262 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t258,
+            -t259,
+            t162,
+            t261 - t32 * (t261 + t260 * t260),
         );
-        let t245 = target[(2, 1)] * t243
-            + (target[(0, 1)] * t239 + target[(1, 1)] * t241);
-        let t250 = target[(2, 1)] * t244
-            + (target[(0, 1)] * t240 + target[(1, 1)] * t242);
-        let t252 = target[(0, 1)] * t110 - target[(1, 1)] * t109;
-        let t261 = t249 * st259;
-        let t262 = t246 * st259;
-        let t263 = st259 * st259;
-        let t264 = t263 - t32 * (t263 + ct259 * ct259);
-        let t265 = t257 - t32 * (t257 + t251 * t251);
-        let t266 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t261,
-            -t262,
-            t264,
-            t265,
+        let t263 = t240 * st248;
+        let t264 = t238 * st248;
+        let t265 = st248 * st248;
+        let t266 = t265 - t32 * (t265 + ct248 * ct248);
+        let t267 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t263,
+            -t264,
+            t266,
+            t253,
         );
-        let t267 = T::one() / (t262 * t262 + t261 * t261).sqrt();
-        let t268 = if t264 > T::zero() {
-            if t265 > T::zero() { -(t262 * t267) } else { T::one() }
+        let t268 = T::one() / (t264 * t264 + t263 * t263).sqrt();
+        let t269 = if t266 > T::zero() {
+            if t253 > T::zero() { -(t264 * t268) } else { T::one() }
         } else {
             T::one()
         };
-        let t269 = if t264 > T::zero() {
-            if t265 > T::zero() { -(t261 * t267) } else { T::zero() }
+        let t270 = if t266 > T::zero() {
+            if t253 > T::zero() { -(t263 * t268) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t270 = t252 * (ct259 * t269) - t245 * (ct259 * t268) - t250 * st259;
-        let t271 = t245 * t269 + t252 * t268;
-        let t272 = t245 * (st259 * t268) - t252 * (st259 * t269) - t250 * ct259;
-        let t273 = t270 * t270 + t271 * t271;
-        let t274 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t270,
+        let t271 = t241 * st248 + (t237 * (ct248 * t269) + t239 * (ct248 * t270));
+        let t272 = t237 * t270 - t239 * t269;
+        let t273 = t237 * (st248 * t269) + t239 * (st248 * t270) - t241 * ct248;
+        let t274 = t271 * t271 + t272 * t272;
+        let t275 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
             -t271,
-            t166,
-            t273 - t32 * (t273 + t272 * t272),
+            -t272,
+            t162,
+            t274 - t32 * (t274 + t273 * t273),
         );
-        let t275 = t249 * st260;
-        let t276 = t246 * st260;
-        let t277 = st260 * st260;
-        let t278 = t277 - t32 * (t277 + ct260 * ct260);
-        let t279 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t275,
-            -t276,
-            t278,
-            t265,
+        let t286 = target[(2, 1)] * t284
+            + (target[(0, 1)] * t280 + target[(1, 1)] * t282);
+        let t288 = target[(1, 1)] * t127 - target[(0, 1)] * t128;
+        let t290 = target[(2, 1)] * t285
+            + (target[(0, 1)] * t281 + target[(1, 1)] * t283);
+        let t298 = t289 * st296;
+        let t299 = t287 * st296;
+        let t300 = st296 * st296;
+        let t301 = t300 - t32 * (t300 + ct296 * ct296);
+        let t302 = t294 - t32 * (t294 + t291 * t291);
+        let t303 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t298,
+            -t299,
+            t301,
+            t302,
         );
-        let t280 = T::one() / (t276 * t276 + t275 * t275).sqrt();
-        let t281 = if t278 > T::zero() {
-            if t265 > T::zero() { -(t276 * t280) } else { T::one() }
+        let t304 = T::one() / (t299 * t299 + t298 * t298).sqrt();
+        let t305 = if t301 > T::zero() {
+            if t302 > T::zero() { -(t299 * t304) } else { T::one() }
         } else {
             T::one()
         };
-        let t282 = if t278 > T::zero() {
-            if t265 > T::zero() { -(t275 * t280) } else { T::zero() }
+        let t306 = if t301 > T::zero() {
+            if t302 > T::zero() { -(t298 * t304) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t283 = t252 * (ct260 * t282) - t245 * (ct260 * t281) - t250 * st260;
-        let t284 = t245 * t282 + t252 * t281;
-        let t285 = t245 * (st260 * t281) - t252 * (st260 * t282) - t250 * ct260;
-        let t286 = t283 * t283 + t284 * t284;
-        let t287 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t283,
-            -t284,
-            t166,
-            t286 - t32 * (t286 + t285 * t285),
+        let t307 = t290 * st296 + (t286 * (ct296 * t305) + t288 * (ct296 * t306));
+        let t308 = t286 * t306 - t288 * t305;
+        let t309 = t286 * (st296 * t305) + t288 * (st296 * t306) - t290 * ct296;
+        let t310 = t307 * t307 + t308 * t308;
+        let t311 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t307,
+            -t308,
+            t162,
+            t310 - t32 * (t310 + t309 * t309),
         );
-        let t298 = target[(2, 1)] * t296
-            + (target[(0, 1)] * t292 + target[(1, 1)] * t294);
-        let t303 = target[(2, 1)] * t297
-            + (target[(0, 1)] * t293 + target[(1, 1)] * t295);
-        let t305 = target[(0, 1)] * t128 - target[(1, 1)] * t127;
-        let t314 = t302 * st312;
-        let t315 = t299 * st312;
-        let t316 = st312 * st312;
-        let t317 = t316 - t32 * (t316 + ct312 * ct312);
-        let t318 = t310 - t32 * (t310 + t304 * t304);
-        let t319 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t314,
-            -t315,
-            t317,
-            t318,
+        let t312 = t289 * st297;
+        let t313 = t287 * st297;
+        let t314 = st297 * st297;
+        let t315 = t314 - t32 * (t314 + ct297 * ct297);
+        let t316 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t312,
+            -t313,
+            t315,
+            t302,
         );
-        let t320 = T::one() / (t315 * t315 + t314 * t314).sqrt();
-        let t321 = if t317 > T::zero() {
-            if t318 > T::zero() { -(t315 * t320) } else { T::one() }
+        let t317 = T::one() / (t313 * t313 + t312 * t312).sqrt();
+        let t318 = if t315 > T::zero() {
+            if t302 > T::zero() { -(t313 * t317) } else { T::one() }
         } else {
             T::one()
         };
-        let t322 = if t317 > T::zero() {
-            if t318 > T::zero() { -(t314 * t320) } else { T::zero() }
+        let t319 = if t315 > T::zero() {
+            if t302 > T::zero() { -(t312 * t317) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t323 = t305 * (ct312 * t322) - t298 * (ct312 * t321) - t303 * st312;
-        let t324 = t298 * t322 + t305 * t321;
-        let t325 = t298 * (st312 * t321) - t305 * (st312 * t322) - t303 * ct312;
-        let t326 = t323 * t323 + t324 * t324;
-        let t327 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t323,
-            -t324,
-            t166,
-            t326 - t32 * (t326 + t325 * t325),
-        );
-        let t328 = t302 * st313;
-        let t329 = t299 * st313;
-        let t330 = st313 * st313;
-        let t331 = t330 - t32 * (t330 + ct313 * ct313);
-        let t332 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t328,
-            -t329,
-            t331,
-            t318,
-        );
-        let t333 = T::one() / (t329 * t329 + t328 * t328).sqrt();
-        let t334 = if t331 > T::zero() {
-            if t318 > T::zero() { -(t329 * t333) } else { T::one() }
-        } else {
-            T::one()
-        };
-        let t335 = if t331 > T::zero() {
-            if t318 > T::zero() { -(t328 * t333) } else { T::zero() }
-        } else {
-            T::zero()
-        };
-        let t336 = t305 * (ct313 * t335) - t298 * (ct313 * t334) - t303 * st313;
-        let t337 = t298 * t335 + t305 * t334;
-        let t338 = t298 * (st313 * t334) - t305 * (st313 * t335) - t303 * ct313;
-        let t339 = t336 * t336 + t337 * t337;
-        let t340 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t336,
-            -t337,
-            t166,
-            t339 - t32 * (t339 + t338 * t338),
+        let t320 = t290 * st297 + (t286 * (ct297 * t318) + t288 * (ct297 * t319));
+        let t321 = t286 * t319 - t288 * t318;
+        let t322 = t286 * (st297 * t318) + t288 * (st297 * t319) - t290 * ct297;
+        let t323 = t320 * t320 + t321 * t321;
+        let t324 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+            -t320,
+            -t321,
+            t162,
+            t323 - t32 * (t323 + t322 * t322),
         );
         let accept = ::denavit::__private::denavit_runtime::closed_form::Acceptance::full_pose(
             ::denavit::__private::nalgebra::convert::<f64, T>(1.03395),
@@ -3182,7 +3154,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t57, t48, t15, t159, t152, t168]),
+                    >::from_column_slice(&[t57, t48, t15, t155, t148, t164]),
                     &mut out,
                 );
         }
@@ -3194,7 +3166,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t57, t48, t15, t173, t153, t181]),
+                    >::from_column_slice(&[t57, t48, t15, t169, t149, t177]),
                     &mut out,
                 );
         }
@@ -3206,7 +3178,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t75, t68, t15, t213, t206, t221]),
+                    >::from_column_slice(&[t75, t68, t15, t205, t198, t213]),
                     &mut out,
                 );
         }
@@ -3218,7 +3190,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t75, t68, t15, t226, t207, t234]),
+                    >::from_column_slice(&[t75, t68, t15, t218, t199, t226]),
                     &mut out,
                 );
         }
@@ -3230,7 +3202,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t107, t100, t20, t266, t259, t274]),
+                    >::from_column_slice(&[t107, t100, t20, t254, t247, t262]),
                     &mut out,
                 );
         }
@@ -3242,7 +3214,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t107, t100, t20, t279, t260, t287]),
+                    >::from_column_slice(&[t107, t100, t20, t267, t248, t275]),
                     &mut out,
                 );
         }
@@ -3254,7 +3226,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t125, t118, t20, t319, t312, t327]),
+                    >::from_column_slice(&[t125, t118, t20, t303, t296, t311]),
                     &mut out,
                 );
         }
@@ -3266,7 +3238,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t125, t118, t20, t332, t313, t340]),
+                    >::from_column_slice(&[t125, t118, t20, t316, t297, t324]),
                     &mut out,
                 );
         }

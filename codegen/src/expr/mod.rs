@@ -308,6 +308,12 @@ impl Dag {
             let s = self.add(x, b);
             return self.neg(s);
         }
+        // b − a exists: a − b is its negation (interned as is: `neg` would turn it
+        // back into a subtraction), which the users' rules fold into theirs.
+        if let Some(ba) = self.find(Node::Sub(b, a)) {
+            self.rule("sub-is-neg-of-reversed");
+            return self.intern(Node::Neg(ba));
+        }
         self.intern(Node::Sub(a, b))
     }
 
