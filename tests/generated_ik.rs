@@ -8,7 +8,7 @@
 
 mod common;
 
-use common::{chain, config};
+use common::{chain, config, task};
 use denavit::closed_form::{wrap_angle, ClosedFormIk, IkSolutions};
 use denavit::nalgebra::{Matrix4, SVector, Vector3};
 use denavit::task::pose_error;
@@ -20,15 +20,6 @@ fn samples() -> usize {
     std::env::var("DENAVIT_IK_SAMPLES").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000)
 }
 
-/// The task a robot solves: the SCARA x, y, z and yaw; planar arms their plane.
-fn task(name: &str) -> Task {
-    match name {
-        "scara" => Task::position() | Task::RZ,
-        "planar2r" => Task::X | Task::Y,
-        "planar3r" => Task::X | Task::Y | Task::RZ,
-        _ => Task::full(),
-    }
-}
 
 /// The largest of the position (m) and rotation (rad) error of `q` on `task`.
 fn residual<const N: usize>(arm: &DhChain<f64, N>, target: &Matrix4<f64>, q: &SVector<f64, N>, task: Task) -> f64 {

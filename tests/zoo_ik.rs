@@ -3,19 +3,10 @@
 
 mod common;
 
-use common::{chain, config};
+use common::{chain, config, task};
 use denavit::nalgebra::{Matrix4, SVector};
-use denavit::{IkOptions, Kinematics, SplitMix64, Task};
+use denavit::{IkOptions, Kinematics, SplitMix64};
 
-/// The task a robot can perform: the SCARA x, y, z and yaw; planar arms their plane.
-fn task(name: &str) -> Task {
-    match name {
-        "scara" => Task::position() | Task::RZ,
-        "planar2r" => Task::X | Task::Y,
-        "planar3r" => Task::X | Task::Y | Task::RZ,
-        _ => Task::full(),
-    }
-}
 
 fn within_limits<const N: usize>(limits: &[Option<[f64; 2]>; N], q: &SVector<f64, N>) -> bool {
     limits.iter().zip(q.iter()).all(|(l, x)| l.map_or(true, |[lo, hi]| lo <= *x && *x <= hi))

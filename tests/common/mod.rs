@@ -20,6 +20,18 @@ macro_rules! for_each_robot {
     }};
 }
 
+/// The task a robot of `robots/` solves: the SCARA x, y, z and yaw; planar arms their
+/// plane.
+pub fn task(name: &str) -> denavit::Task {
+    use denavit::Task;
+    match name {
+        "scara" => Task::position() | Task::RZ,
+        "planar2r" => Task::X | Task::Y,
+        "planar3r" => Task::X | Task::Y | Task::RZ,
+        _ => Task::full(),
+    }
+}
+
 /// The table of `robots/<name>.toml`.
 pub fn table(name: &str) -> DhTable {
     let path = format!("{}/robots/{name}.toml", env!("CARGO_MANIFEST_DIR"));

@@ -265,11 +265,7 @@ fn prismatic_elbow(sym: &mut Sym<'_>, h: &[f64; 3], v: &[f64; 3], delta2: Id) ->
     let x = sym.dag.add(k, delta2);
     let vk = sym.k(vv);
     let size = sym.dag.add(vk, delta2);
-    let eps = sym.dag.var(Var::Eps);
-    let slack = sym.dag.mul(eps, size);
-    let valid = sym.dag.add(x, slack);
-    let clamped = sym.dag.max0(x);
-    let root = sym.dag.sqrt(clamped);
+    let (valid, root) = sym.root(x, size);
     let mb = sym.k(-b);
     let zero = sym.k(0.0);
     [sym.dag.add(mb, root), sym.dag.sub(mb, root)]

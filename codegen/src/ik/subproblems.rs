@@ -15,6 +15,16 @@ pub(crate) struct Root {
 }
 
 impl Sym<'_> {
+    /// √max(x, 0) and the condition x + 1000 ε `size` (≥ 0 where the root exists, a
+    /// rounding error below 0 of a double root included).
+    pub(crate) fn root(&mut self, x: Id, size: Id) -> (Id, Id) {
+        let eps = self.dag.var(Var::Eps);
+        let slack = self.dag.mul(eps, size);
+        let valid = self.dag.add(x, slack);
+        let clamped = self.dag.max0(x);
+        (valid, self.dag.sqrt(clamped))
+    }
+
     /// The solver's tolerance 1000 ε times `scale`.
     pub(crate) fn tol(&mut self, scale: f64) -> Id {
         let eps = self.dag.var(Var::Eps);
@@ -72,11 +82,7 @@ impl Sym<'_> {
             return [free.clone(), free];
         }
         let x = self.dag.sub(rho2, dd);
-        let eps = self.dag.var(Var::Eps);
-        let slack = self.dag.mul(eps, rho2);
-        let valid = self.dag.add(x, slack);
-        let clamped = self.dag.max0(x);
-        let sq = self.dag.sqrt(clamped);
+        let (valid, sq) = self.root(x, rho2);
         let (ad, bd, asq, bsq) = (self.dag.mul(a, d), self.dag.mul(b, d), self.dag.mul(a, sq), self.dag.mul(b, sq));
         let one = self.k(1.0);
         let constant = self.dag.as_const(rho2).filter(|&r| r > 0.0);
