@@ -85,10 +85,13 @@ fn quantities<T: RealField + Copy + Into<f64>, R: Dynamics<T, N>, const N: usize
     vec![
         ("fk", f(robot.fk(&x.q).as_slice())),
         ("jacobian", f(robot.jacobian(&x.q).as_slice())),
+        ("fk_jacobian", [f(robot.fk_jacobian(&x.q).0.as_slice()), f(robot.fk_jacobian(&x.q).1.as_slice())].concat()),
+        ("jacobian_dot_qd", f(robot.jacobian_dot_qd(&x.q, &x.qd).as_slice())),
         ("mass_matrix", f(robot.mass_matrix(&x.q).as_slice())),
         ("coriolis", f(robot.coriolis(&x.q, &x.qd).as_slice())),
         ("gravity", f(robot.gravity(&x.q).as_slice())),
         ("inverse_dynamics", f(robot.inverse_dynamics(&x.q, &x.qd, &x.qdd).as_slice())),
+        ("bias", f(robot.bias(&x.q, &x.qd).as_slice())),
         ("forward_dynamics", f(robot.forward_dynamics(&x.q, &x.qd, &x.tau).as_slice())),
         ("ik", ik),
     ]

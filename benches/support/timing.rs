@@ -71,8 +71,8 @@ impl<const N: usize> Inputs<f64, N> {
     }
 }
 
-/// Times fk, jacobian, mass_matrix, coriolis, gravity, inverse_dynamics,
-/// forward_dynamics and ik (default options, from q0) of `robot` as
+/// Times fk, jacobian, fk_jacobian, jacobian_dot_qd, mass_matrix, coriolis, gravity,
+/// inverse_dynamics, bias, forward_dynamics and ik (default options, from q0) of `robot` as
 /// `<function>/<implementation>` in `group`, each cycled over `xs`.
 pub(crate) fn time_all<T: RealField + Copy, R: Dynamics<T, N>, const N: usize>(
     group: &mut BenchmarkGroup<'_, WallTime>,
@@ -84,10 +84,13 @@ pub(crate) fn time_all<T: RealField + Copy, R: Dynamics<T, N>, const N: usize>(
     let id = |function: &str| BenchmarkId::new(function, implementation);
     bench_cycled(group, id("fk"), xs, |x| robot.fk(&x.q));
     bench_cycled(group, id("jacobian"), xs, |x| robot.jacobian(&x.q));
+    bench_cycled(group, id("fk_jacobian"), xs, |x| robot.fk_jacobian(&x.q));
+    bench_cycled(group, id("jacobian_dot_qd"), xs, |x| robot.jacobian_dot_qd(&x.q, &x.qd));
     bench_cycled(group, id("mass_matrix"), xs, |x| robot.mass_matrix(&x.q));
     bench_cycled(group, id("coriolis"), xs, |x| robot.coriolis(&x.q, &x.qd));
     bench_cycled(group, id("gravity"), xs, |x| robot.gravity(&x.q));
     bench_cycled(group, id("inverse_dynamics"), xs, |x| robot.inverse_dynamics(&x.q, &x.qd, &x.qdd));
+    bench_cycled(group, id("bias"), xs, |x| robot.bias(&x.q, &x.qd));
     bench_cycled(group, id("forward_dynamics"), xs, |x| robot.forward_dynamics(&x.q, &x.qd, &x.tau));
     bench_cycled(group, id("ik"), xs, |x| robot.ik(&x.target, &x.q0, &options));
 }
