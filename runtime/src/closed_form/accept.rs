@@ -36,13 +36,14 @@ pub fn atan2_or_zero<T: RealField + Copy>(y: T, x: T, a: T, b: T) -> T {
 pub struct Acceptance<T: RealField + Copy> {
     s: SMatrix<T, 6, 6>,
     scale: T,
+    held: Option<usize>,
 }
 
 impl<T: RealField + Copy> Acceptance<T> {
     /// The full pose (6-DoF families).
     #[must_use]
     pub fn full_pose(scale: T) -> Self {
-        Self { s: SMatrix::identity(), scale }
+        Self { s: SMatrix::identity(), scale, held: None }
     }
 
     /// A planar arm with axes along the unit vector `h`: the position normal to h (and
@@ -55,7 +56,14 @@ impl<T: RealField + Copy> Acceptance<T> {
         let mut s = SMatrix::<T, 6, 6>::zeros();
         s.fixed_view_mut::<3, 3>(0, 0).copy_from(&pos);
         s.fixed_view_mut::<3, 3>(3, 3).copy_from(&rot);
-        Self { s, scale }
+        Self { s, scale, held: None }
+    }
+
+    /// The same test with joint `joint` (from 0) held where the candidate has it: the
+    /// polish moves the other joints only (its column of J is taken as 0).
+    #[must_use]
+    pub fn holding(self, joint: usize) -> Self {
+        Self { held: Some(joint), ..self }
     }
 
     /// Adds candidate `q` of `robot` to `out` if it reproduces `target`'s task within
@@ -122,7 +130,10 @@ impl<T: RealField + Copy> Acceptance<T> {
             }
             // Levenberg–Marquardt damping λ² = 100 ε (1 + tr JᵀJ): small beside the
             // weak singular value of an elbow near its double root, even in f32.
-            let j = self.s * robot.jacobian(&q);
+            let mut j = self.s * robot.jacobian(&q);
+            if let Some(held) = self.held.filter(|&h| h < N) {
+                j.column_mut(held).fill(T::zero());
+            }
             let jtj = j.tr_mul(&j);
             let lambda2 = eps * nalgebra::convert(100.0) * (T::one() + jtj.trace());
             let a = jtj + SMatrix::<T, N, N>::identity() * lambda2;

@@ -94,6 +94,12 @@ pub enum ClosedFormIkError {
         /// The distance of the wrist centre from axis 3, m.
         distance: f64,
     },
+    /// Axes 1, 2 and 3 (revolute) meet in one point: joints 1 to 3 keep the wrist
+    /// centre's distance from it, so the arm has fewer than 6 degrees of freedom.
+    ShoulderOnAxis3 {
+        /// The distance of the point where axes 1 and 2 meet from axis 3, m.
+        distance: f64,
+    },
     /// Neither do axes 1 and 2 intersect nor are axes 2 and 3 (revolute) parallel.
     Shoulder {
         /// The distance of axes 1 and 2, m (infinite when parallel).
@@ -113,6 +119,19 @@ pub enum ClosedFormIkError {
         axes: [usize; 2],
         /// Their distance, m.
         distance: f64,
+    },
+    /// `ik_all_free` was asked to hold a joint the arm does not have.
+    NoSuchJoint {
+        /// The joint, from 1.
+        joint: usize,
+    },
+    /// The generated solver of a 7-joint arm holds a joint before its first joint or
+    /// between the shoulder, elbow and wrist of a spherical-wrist arm whose shoulder axes
+    /// meet, with a revolute elbow, in a family that does not change with the held angle;
+    /// this joint is elsewhere (the runtime's `ik_all_free` solves it all the same).
+    HeldJointPlacement {
+        /// The held joint, from 1.
+        joint: usize,
     },
     /// The target is not a finite rigid transform (rotation block orthonormal with
     /// determinant 1 within √ε, last row 0 0 0 1).
@@ -166,6 +185,11 @@ impl fmt::Display for ClosedFormIkError {
                 "the wrist centre lies on axis 3 ({} m from it): axes 3, 4, 5, 6 meet in one point, so the arm has fewer than 6 degrees of freedom",
                 Num(distance)
             ),
+            Self::ShoulderOnAxis3 { distance } => write!(
+                f,
+                "axes 1, 2, 3 meet in one point ({} m from axis 3): joints 1 to 3 keep the wrist centre's distance from it, so the arm has fewer than 6 degrees of freedom",
+                Num(distance)
+            ),
             Self::Shoulder { distance, angle } => write!(
                 f,
                 "no closed form for joints 1 to 3: axes 1 and 2 are {} m apart and axes 2 and 3 {} rad",
@@ -178,6 +202,11 @@ impl fmt::Display for ClosedFormIkError {
             Self::AxesApart { axes: [i, j], distance } => {
                 write!(f, "axes 2, 3, 4 are parallel, but axes {i} and {j} do not meet: {} m apart", Num(distance))
             }
+            Self::NoSuchJoint { joint } => write!(f, "the arm has no joint {joint} to hold"),
+            Self::HeldJointPlacement { joint } => write!(
+                f,
+                "the generated solver holds a joint first, or between the meeting shoulder axes, a revolute elbow and the spherical wrist of the other six; joint {joint} is not there"
+            ),
             Self::InvalidTarget => f.write_str("the target is not a finite rigid transform"),
         }
     }
@@ -259,24 +288,26 @@ fn to_f64<T: RealField + Copy>(x: T) -> f64 {
     nalgebra::try_convert::<T, f64>(x).unwrap_or(f64::NAN)
 }
 
-/// The points of two non-parallel lines closest to each other, and their distance;
-/// `None` when the lines are parallel within `tol`.
+/// The points of two non-parallel lines closest to each other, and their distance
+/// |(c1 − c2) · n| / |n| with n = h1 × h2 (exact to ε / |n|, where the points are only
+/// to ε / |n|²); `None` when the lines are parallel within `tol`.
 fn closest<T: RealField + Copy>(
     (c1, h1): (&Vector3<T>, &Vector3<T>),
     (c2, h2): (&Vector3<T>, &Vector3<T>),
     tol: T,
 ) -> Option<(Vector3<T>, Vector3<T>, T)> {
-    let b = h1.dot(h2);
-    let denom = T::one() - b * b;
-    if h1.cross(h2).norm() <= tol {
+    let n = h1.cross(h2);
+    let sin = n.norm();
+    if sin <= tol {
         return None;
     }
+    let b = h1.dot(h2);
+    let denom = T::one() - b * b;
     let w = c1 - c2;
     let (d, e) = (h1.dot(&w), h2.dot(&w));
     let t1 = (b * e - d) / denom;
     let t2 = (e - b * d) / denom;
-    let (p1, p2) = (c1 + h1 * t1, c2 + h2 * t2);
-    Some((p1, p2, (p1 - p2).norm()))
+    Some((c1 + h1 * t1, c2 + h2 * t2, w.dot(&n).abs() / sin))
 }
 
 impl<T: RealField + Copy, const N: usize> Geometry<T, N> {
@@ -352,6 +383,12 @@ impl<T: RealField + Copy, const N: usize> Geometry<T, N> {
         (&self.c[i], &self.h[i])
     }
 
+    /// The distance of the point p from axis i.
+    fn off_axis(&self, i: usize, p: &Vector3<T>) -> T {
+        let v = p - self.c[i];
+        (v - self.h[i] * self.h[i].dot(&v)).norm()
+    }
+
     /// A spherical wrist, else (axes 2 ∥ 3 ∥ 4) the UR family; the wrist's reason else.
     fn six(&self) -> Result<Plan<T>, ClosedFormIkError> {
         let wrist = self.wrist();
@@ -405,14 +442,21 @@ impl<T: RealField + Copy, const N: usize> Geometry<T, N> {
         }
         let two = T::one() + T::one();
         let w = (p45 + p56) / two;
-        let off3 = (w - self.c[2] - self.h[2] * self.h[2].dot(&(w - self.c[2]))).norm();
+        let off3 = self.off_axis(2, &w);
         if self.kind[2] == JointKind::Revolute && off3 <= len {
             return Err(ClosedFormIkError::WristOnAxis3 { distance: to_f64(off3) });
         }
         let shoulder = closest(self.axis(0), self.axis(1), self.tol);
         let angle23 = self.h[1].cross(&self.h[2]).norm();
         let shoulder = match shoulder {
-            Some((p1, p2, d)) if d <= len => Shoulder::Meet((p1 + p2) / two),
+            Some((p1, p2, d)) if d <= len => {
+                let o = (p1 + p2) / two;
+                let off = self.off_axis(2, &o);
+                if self.kind[2] == JointKind::Revolute && off <= len {
+                    return Err(ClosedFormIkError::ShoulderOnAxis3 { distance: to_f64(off) });
+                }
+                Shoulder::Meet(o)
+            }
             _ if self.kind[2] == JointKind::Revolute && angle23 <= self.tol => Shoulder::Parallel,
             s => {
                 let distance = s.map_or(f64::INFINITY, |(_, _, d)| to_f64(d));

@@ -1,7 +1,6 @@
 //! Closed-form inverse kinematics of the generic chain: every solution, by the geometry
 //! of the joint axes ([`DhChain::ik_all`]). It is the runtime twin (the reference) of
-//! the solver the `#[robot]` macro is to generate; that generated solver does not exist
-//! yet.
+//! the solver the `#[robot]` macro generates ([`ClosedFormIk`], [`ClosedFormIkFree`]).
 //!
 //! The families ([`IkFamily`]) and what each solves (arms with fewer than 6 joints solve
 //! the part of the pose they control, the task of their numeric IK):
@@ -26,11 +25,18 @@
 //! dropped. Solutions closer than 10 √ε (2π-aware, per joint) are merged.
 //!
 //! The `#[robot]` macro generates the same solver as straight-line code for a table in
-//! a family (`ClosedFormIk`), and is checked against this one. Not (yet) here: 7-DoF
-//! arms with a fixed joint, general 6R arms (no wrist point, no three parallel axes).
+//! a family (`ClosedFormIk`), and is checked against this one.
+//!
+//! A 7-joint arm is solved with one joint held by the caller
+//! ([`DhChain::ik_all_free`], generated as [`ClosedFormIkFree`] with
+//! `#[robot(…, ik_free = "A3")]`): the other six joints are a 6-joint arm whose axes
+//! depend on the held angle (see `held.rs`), solved as above; the KUKA iiwa with A1 or
+//! A3 held has a spherical wrist. Not here: general 6R arms (no wrist point, no three
+//! parallel axes), and so the Franka Panda (its wrist axes 6 and 7 are 88 mm apart).
 
 mod accept;
 mod family;
+mod held;
 mod parallel;
 mod planar;
 pub mod subproblems;
@@ -189,6 +195,31 @@ pub trait ClosedFormIk<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
     }
 }
 
+/// Closed-form IK of a 7-joint robot with one joint held by the caller: every solution
+/// with q[FREE] = `q_free` (the redundancy's parameter, e.g. the iiwa's A3). The
+/// `#[robot(…, ik_free = "A3")]` macro implements it, checked against the runtime twin
+/// [`DhChain::ik_all_free`]; a table whose other six joints have no closed form there is
+/// a compile error that says why.
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` has no closed-form inverse kinematics with a held joint",
+    label = "no `denavit::closed_form::ClosedFormIkFree<{T}, {N}>` for this robot",
+    note = "`#[robot(file = …, ik_free = \"A3\")]` generates it for a 7-joint table; `DhChain::ik_all_free` is the runtime's"
+)]
+pub trait ClosedFormIkFree<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
+    /// The held joint, from 0.
+    const FREE: usize;
+
+    /// Every solution of `target` with q[FREE] = `q_free`, within the joint limits;
+    /// empty when unreachable, when `q_free` is outside its limits or when `target` is
+    /// no rigid transform.
+    fn ik_all_free(&self, target: &Matrix4<T>, q_free: T) -> IkSolutions<T, N>;
+
+    /// The solution nearest to `q_ref` ([`IkSolutions::nearest`]) with q[FREE] = `q_free`.
+    fn ik_nearest_free(&self, target: &Matrix4<T>, q_free: T, q_ref: &SVector<T, N>) -> Option<SVector<T, N>> {
+        self.ik_all_free(target, q_free).nearest(q_ref)
+    }
+}
+
 /// Whether `t` is a finite rigid transform within √ε: rotation block orthonormal with
 /// determinant 1, last row 0 0 0 1.
 #[must_use]
@@ -220,6 +251,28 @@ fn acceptance<T: RealField + Copy>(plan: &Plan<T>, scale: T) -> Acceptance<T> {
         Plan::Planar { h, count, prismatic, .. } => Acceptance::planar(h, *count == 3, prismatic.is_some(), scale),
         _ => Acceptance::full_pose(scale),
     }
+}
+
+/// The raw candidates of the solver of `plan` for `target` (a rigid transform).
+fn candidates<T: RealField + Copy, const N: usize>(g: &Geometry<T, N>, plan: &Plan<T>, target: &Matrix4<T>) -> Candidates<T, N> {
+    let eps = T::default_epsilon() * nalgebra::convert(1e3);
+    let r_t: Matrix3<T> = target.fixed_view::<3, 3>(0, 0).into_owned();
+    let p_t: Vector3<T> = target.fixed_view::<3, 1>(0, 3).into_owned();
+    let mut raw = Candidates::new();
+    match plan {
+        Plan::Planar { h, revolute, count, prismatic } => {
+            planar::solve(g, h, &revolute[..*count], *prismatic, &r_t, &p_t, eps, &mut raw);
+        }
+        Plan::Wrist { w, shoulder } => {
+            let (r_e, t_e) = pose_over_home(&g.m, &r_t, &p_t);
+            wrist::solve(g, w, shoulder, &r_e, &t_e, eps, &mut raw);
+        }
+        Plan::Parallel { p56 } => {
+            let (r_e, t_e) = pose_over_home(&g.m, &r_t, &p_t);
+            parallel::solve(g, p56, &r_e, &t_e, eps, &mut raw);
+        }
+    }
+    raw
 }
 
 impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
@@ -274,23 +327,7 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
         if !is_rigid(target) {
             return Err(ClosedFormIkError::InvalidTarget);
         }
-        let eps = T::default_epsilon() * nalgebra::convert(1e3);
-        let r_t: Matrix3<T> = target.fixed_view::<3, 3>(0, 0).into_owned();
-        let p_t: Vector3<T> = target.fixed_view::<3, 1>(0, 3).into_owned();
-        let mut raw = Candidates::new();
-        match &plan {
-            Plan::Planar { h, revolute, count, prismatic } => {
-                planar::solve(&g, h, &revolute[..*count], *prismatic, &r_t, &p_t, eps, &mut raw);
-            }
-            Plan::Wrist { w, shoulder } => {
-                let (r_e, t_e) = pose_over_home(&g.m, &r_t, &p_t);
-                wrist::solve(&g, w, shoulder, &r_e, &t_e, eps, &mut raw);
-            }
-            Plan::Parallel { p56 } => {
-                let (r_e, t_e) = pose_over_home(&g.m, &r_t, &p_t);
-                parallel::solve(&g, p56, &r_e, &t_e, eps, &mut raw);
-            }
-        }
+        let raw = candidates(&g, &plan, target);
         let accept = acceptance(&plan, g.scale);
         let mut out = IkSolutions::new(g.kind);
         for q in raw {

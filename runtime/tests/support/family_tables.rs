@@ -99,3 +99,19 @@ pub fn planar_table(c: Convention, v: &[f64], n: usize, prismatic_at: usize) -> 
     table.tool = Some(Transform { xyz: [0.2 * v[20], 0.2 * v[21], 0.2 * v[22]], rpy: [v[23], v[24], v[25]] });
     table
 }
+
+/// A random 7-joint table whose joint `at` (from 0: 0, 2 or 3) is held: a random
+/// spherical-wrist table (axes 1 ∩ 2, joint 3 revolute) with a revolute row of random
+/// d, a, α (`extra`) inserted before row `at`. Held, it lies before the shoulder, between
+/// shoulder and elbow, or between elbow and wrist, and the other six joints keep their
+/// relations: axes 1 ∩ 2 and a spherical wrist.
+pub fn held_table(c: Convention, v: &[f64], at: usize, extra: [f64; 4]) -> DhTable {
+    let six = wrist_table(c, v, false, false);
+    let mut joints = six.joints.clone();
+    let twist = (30.0 + 120.0 * extra[3].abs()).to_radians() * extra[3].signum();
+    joints.insert(at, Joint::revolute(extra[0], 0.3 * extra[1], 0.3 * extra[2], twist)).expect("room for a 7th joint");
+    let mut table = DhTable::new("random held", c).with_joints(joints).unwrap();
+    table.base = six.base;
+    table.tool = six.tool;
+    table
+}
