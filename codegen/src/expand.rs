@@ -20,7 +20,7 @@ use std::path::{Path, PathBuf};
 
 use denavit_runtime::transform::transform_matrix;
 use denavit_runtime::{Convention, DhTable, Inertial, Joint, JointKind, Transform};
-use proc_macro2::{Literal, Span, TokenStream};
+use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
 use syn::ItemStruct;
 
@@ -64,7 +64,10 @@ pub(crate) fn expand_in(args: TokenStream, item: TokenStream, manifest_dir: Opti
     let warnings = warn::tokens(&input.warnings);
     let ik = input.closed_form_ik.and_then(|span| closed_form_missing(&input.table, span));
     match expand_table(&input.table, &item) {
-        Ok(tokens) => quote!(#tokens #include #warnings #ik),
+        Ok(tokens) => {
+            let free = input.ik_free.as_ref().map(|(name, span)| held_ik(&input.table, &item.ident, name, *span));
+            quote!(#tokens #include #warnings #ik #free)
+        }
         Err(e) => {
             let e = syn::Error::new(Span::call_site(), e.to_string()).to_compile_error();
             let tokens = items(&input.table, &item, None);
@@ -89,6 +92,32 @@ fn closed_form_missing(table: &DhTable, span: Span) -> Option<TokenStream> {
     let e = crate::ik::model(table).err()?;
     let message = format!("`ik = \"closed_form\"`, but the table has no closed-form inverse kinematics: {}", crate::ik::explain(table, &e));
     Some(syn::Error::new(span, message).to_compile_error())
+}
+
+/// `impl ClosedFormIkFree<T, 7>` for `ik_free = "name"` (at `span`), self-checked, or
+/// the compile error that says why not: no joint of that name, not 7 joints, or the
+/// other six joints in no family the generator solves with this one held.
+fn held_ik(table: &DhTable, ident: &Ident, name: &str, span: Span) -> TokenStream {
+    let error = |message: String| syn::Error::new(span, message).to_compile_error();
+    if table.dof() != 7 {
+        return error(format!("`ik_free` holds one joint of a 7-joint arm; this table has {} joints", table.dof()));
+    }
+    let Some(free) = table.joints.iter().position(|j| j.name == name) else {
+        let names: Vec<&str> = table.joints.iter().map(|j| j.name.as_str()).collect();
+        return error(format!("`ik_free = {name:?}`: the table has no joint {name:?} (its joints: {})", names.join(", ")));
+    };
+    let model = match crate::ik::model_free(table, free) {
+        Ok(model) => model,
+        Err(e) => {
+            return error(format!(
+                "`ik_free = {name:?}`, but with {name} held the other six joints (numbered 1 to 6 without it) have no closed-form inverse kinematics: {e}"
+            ))
+        }
+    };
+    match crate::ik::check_free(table, &model, crate::settings::Settings::DEFAULT.self_check_configs) {
+        Ok(()) => crate::emit::ik_impl(&model, ident).items,
+        Err(e) => error(e.to_string()),
+    }
 }
 
 fn generics_error(item: &ItemStruct) -> Option<syn::Error> {

@@ -3,7 +3,7 @@
 //! at a few), and the tables in no family refused with the runtime's reason.
 
 use denavit_codegen::ik;
-use denavit_runtime::closed_form::IkFamily;
+use denavit_runtime::closed_form::{ClosedFormIkError, IkFamily};
 use denavit_runtime::DhTable;
 
 fn robot(name: &str) -> DhTable {
@@ -37,11 +37,38 @@ fn seven_joints_have_no_closed_form() {
     }
 }
 
+#[test]
+fn iiwa_with_a1_or_a3_held_agrees_with_the_runtime_twin() {
+    let table = robot("iiwa7");
+    for free in [0, 2] {
+        let model = ik::model_free(&table, free).unwrap();
+        assert_eq!((model.family, model.free), (IkFamily::SphericalWrist, Some(free)));
+        ik::check_free(&table, &model, 500).unwrap_or_else(|e| panic!("A{} held: {e}", free + 1));
+    }
+}
+
+#[test]
+fn held_joints_the_generator_does_not_solve_say_why() {
+    let iiwa = robot("iiwa7");
+    // A2 between the meeting shoulder axes (the runtime solves it), A4 with the shoulder
+    // on the elbow axis, A5–A7 inside the wrist.
+    assert_eq!(ik::model_free(&iiwa, 1).unwrap_err(), ClosedFormIkError::HeldJointPlacement { joint: 2 });
+    assert!(matches!(ik::model_free(&iiwa, 3), Err(ClosedFormIkError::ShoulderOnAxis3 { .. })));
+    for free in 4..7 {
+        assert!(ik::model_free(&iiwa, free).is_err(), "A{} held", free + 1);
+    }
+    assert_eq!(ik::model_free(&iiwa, 7).unwrap_err(), ClosedFormIkError::NoSuchJoint { joint: 8 });
+    for free in 0..7 {
+        assert!(ik::model_free(&robot("panda"), free).is_err(), "Panda, joint {} held", free + 1);
+    }
+    assert_eq!(ik::model_free(&robot("puma560"), 2).unwrap_err(), ClosedFormIkError::JointCount { dof: 6 });
+}
+
 #[path = "../../runtime/tests/support/family_tables.rs"]
 mod family_tables;
 
 use denavit_runtime::Convention;
-use family_tables::{planar_table, three_parallel_table, wrist_table};
+use family_tables::{held_table, planar_table, three_parallel_table, wrist_table};
 use proptest::prelude::*;
 
 fn convention(modified: bool) -> Convention {
@@ -80,5 +107,20 @@ proptest! {
             _ => IkFamily::Scara,
         };
         agrees(&planar_table(convention(modified), &v, n, at), family)?;
+    }
+
+    /// 7-joint tables with the held joint before the shoulder, between shoulder and
+    /// elbow or between elbow and wrist (`ik_all_free`), both conventions, base and tool.
+    #[test]
+    fn random_tables_with_a_held_joint(
+        v in proptest::collection::vec(-1.0f64..1.0, 32),
+        extra in proptest::array::uniform4(-1.0f64..1.0),
+        at in prop_oneof![Just(0usize), Just(2), Just(3)],
+        modified: bool,
+    ) {
+        let table = held_table(convention(modified), &v, at, extra);
+        let model = ik::model_free(&table, at).map_err(|e| TestCaseError::fail(format!("{e}: {table:?}")))?;
+        prop_assert_eq!(model.family, IkFamily::SphericalWrist);
+        ik::check_free(&table, &model, 20).map_err(|e| TestCaseError::fail(format!("{e}: {table:?}")))?;
     }
 }

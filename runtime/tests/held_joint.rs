@@ -25,22 +25,10 @@ fn distance(kinds: &[JointKind], a: &SVector<f64, 7>, b: &SVector<f64, 7>) -> f6
         .fold(0.0, |d, x: f64| d.max(x.abs()))
 }
 
-/// How far rounding alone moves q at a pose of the six other joints: a pose known to
-/// 1e-14 (~50 ε, the solver's chain of operations; 4e-15 m measured at the worst of
-/// 10 000 iiwa samples) determines q to 1e-14 / σ_min, σ_min the smallest singular value
-/// of J without the held joint's column (the iiwa with A2 held and A4 near 0 has A1, A3
-/// and A5 nearly coaxial: σ_min ≈ 1e-6, and solutions 2e-9 apart reproduce the pose to
-/// 4e-15).
-fn indeterminacy(arm: &DhChain<f64, 7>, q: &SVector<f64, 7>, free: usize) -> f64 {
-    let mut j = arm.jacobian(q);
-    j.column_mut(free).fill(0.0);
-    let sv = j.svd(false, false).singular_values;
-    1e-14 / sv.min()
-}
-
 /// For `samples` random q of `table`: with joint `free` held at q_free, q is among the
-/// solutions of K(q) to 1e-9 (or, where rounding alone moves q further, to its
-/// [`indeterminacy`]), and every solution keeps q_free exactly and reproduces K(q) to
+/// solutions of K(q) to 1e-9 (or, where rounding alone moves q further, to 1e-14 m, rad
+/// times its `ik_free_sensitivity`: a pose known to ~50 ε; 4e-15 m measured at the worst
+/// of 10 000 iiwa samples), and every solution keeps q_free exactly and reproduces K(q) to
 /// 1e-10 (m, rad). Returns (poses, solutions).
 fn completeness(table: &DhTable, free: usize, samples: usize, seed: u64, ranges: Ranges) -> (usize, usize) {
     let arm = DhChain::<f64, 7>::from_table(table).unwrap();
@@ -52,7 +40,7 @@ fn completeness(table: &DhTable, free: usize, samples: usize, seed: u64, ranges:
         let target = arm.fk(&q);
         let all = arm.ik_all_free(&target, free, q[free]).unwrap();
         let nearest = all.iter().map(|s| distance(&kinds, s, &q)).fold(f64::INFINITY, f64::min);
-        let found = 1e-9f64.max(indeterminacy(&arm, &q, free));
+        let found = 1e-9f64.max(1e-14 * arm.ik_free_sensitivity(&q, free));
         assert!(nearest <= found, "{}: q = {q:?} not found ({nearest:e}) in {:?}", table.name, &all[..]);
         for s in &all {
             assert_eq!(s[free], q[free], "{}: the held joint moved", table.name);

@@ -472,6 +472,7 @@ fn var_name(v: Var) -> &'static str {
         Var::Param(_) => "p",
         Var::Target(_) => "target",
         Var::Eps => "eps",
+        Var::Free => "q_free",
     }
 }
 
@@ -483,6 +484,7 @@ fn variable(v: Var) -> TokenStream {
             return quote!(target[(#r, #c)]);
         }
         Var::Eps => return quote!(eps),
+        Var::Free => return quote!(q_free),
         Var::Q(i) | Var::Qd(i) | Var::Qdd(i) | Var::Tau(i) | Var::Param(i) => i,
     };
     let (name, i) = (Ident::new(var_name(v), Span::call_site()), Literal::usize_unsuffixed(usize::from(i)));

@@ -65,6 +65,8 @@ pub enum Var {
     /// The closed-form solver's tolerance, 1000 ε of the scalar type (ε = 2.2e-16 for
     /// f64, 1.2e-7 for f32).
     Eps,
+    /// The held joint's value q_free of `ik_all_free` (a 7-joint arm with one joint held).
+    Free,
 }
 
 /// One node of the DAG; children are [`Id`]s of earlier nodes, sorted for the

@@ -5,16 +5,43 @@
 use denavit_runtime::closed_form::Shoulder;
 use denavit_runtime::JointKind;
 
+use super::held::Slot;
 use super::subproblems::Root;
 use super::sym::{Angle, Sym, M3, V3};
 use super::{Axes, Candidate};
 use crate::expr::{Id, Var};
 
-/// The target's rotation R_T and position p_T as variables.
-fn target(sym: &mut Sym<'_>) -> (M3, V3) {
+/// The target's rotation R_T and position p_T as variables; with a joint held before
+/// the first, those of F⁻¹ T: R_Fᵀ R_T and F⁻¹ p_T.
+fn target(sym: &mut Sym<'_>, axes: &Axes) -> (M3, V3) {
     let r = [0, 1, 2].map(|row| [0, 1, 2].map(|col| sym.dag.var(Var::Target(row * 4 + col))));
     let p = [0, 1, 2].map(|row| sym.dag.var(Var::Target(row * 4 + 3)));
-    (r, p)
+    match &axes.held {
+        Some(f) if f.slot == Slot::First => {
+            let r_f = f.rotation(sym);
+            (sym.mat_mul(&super::sym::transpose(&r_f), &r), f.apply(sym, &p, true))
+        }
+        _ => (r, p),
+    }
+}
+
+/// m R_F for the held joint at `slot`, else m.
+fn held_rotation(sym: &mut Sym<'_>, axes: &Axes, slot: Slot, m: M3) -> M3 {
+    match &axes.held {
+        Some(f) if f.slot == slot => {
+            let r_f = f.rotation(sym);
+            sym.mat_mul(&m, &r_f)
+        }
+        _ => m,
+    }
+}
+
+/// F x for the held joint at `slot` (F⁻¹ x when `inverse`), else x.
+fn held_at(sym: &mut Sym<'_>, axes: &Axes, slot: Slot, x: V3, inverse: bool) -> V3 {
+    match &axes.held {
+        Some(f) if f.slot == slot => f.apply(sym, &x, inverse),
+        _ => x,
+    }
 }
 
 /// E = T K(0)⁻¹ = (R_E, t_E) with R_E = R_T R_0ᵀ, t_E = p_T − R_E p_0: R_E and the map
@@ -27,7 +54,7 @@ struct Pose {
 
 impl Pose {
     fn new(sym: &mut Sym<'_>, axes: &Axes) -> Self {
-        let (r_t, p_t) = target(sym);
+        let (r_t, p_t) = target(sym, axes);
         let r0t = axes.home_r.map(|row| row.map(|x| sym.k(x)));
         let r0t = super::sym::transpose(&r0t);
         Self { r_e: sym.mat_mul(&r_t, &r0t), p_t, p0: axes.home_p }
@@ -78,7 +105,7 @@ fn sub3(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
 /// Planar 2R/3R and the SCARA: φ about h, then the 2R problem in the plane normal to h
 /// (the lecture's geometric method).
 pub(crate) fn planar(sym: &mut Sym<'_>, axes: &Axes, h: &[f64; 3], revolute: &[usize], prismatic: Option<usize>) -> Vec<Candidate> {
-    let (r_t, p_t) = target(sym);
+    let (r_t, p_t) = target(sym, axes);
     let hv = sym.vec(*h);
     let (i1, i2) = (revolute[0], revolute[1]);
     let last = revolute.get(2).copied();
@@ -194,8 +221,12 @@ pub(crate) fn spherical_wrist(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], shou
             let ov = sym.vec(o);
             let to_w = sym.sub(&p_w, &ov);
             let delta2 = sym.dot(&to_w, &to_w);
+            // |F Δ_3 w − o| = |Δ_3 w − F⁻¹ o| for F after the shoulder, |Δ_3 F w − o| for
+            // F after the elbow: the elbow's subproblem with these points.
+            let (w_f, o_f) = (held_at(sym, axes, Slot::AfterElbow, wv, false), held_at(sym, axes, Slot::AfterShoulder, ov, true));
             let q3s: Vec<(Angle, Vec<Id>)> = if axes.kind[2] == JointKind::Revolute {
-                let (p, q) = (sym.vec(sub3(w, &c[2])), sym.vec(sub3(&o, &c[2])));
+                let c3 = sym.vec(c[2]);
+                let (p, q) = (sym.sub(&w_f, &c3), sym.sub(&o_f, &c3));
                 sym.sp3(&h[2], &p, &q, delta2).into_iter().map(|r| (r.angle, r.valid)).collect()
             } else {
                 prismatic_elbow(sym, &h[2], &sub3(w, &o), delta2)
@@ -204,7 +235,7 @@ pub(crate) fn spherical_wrist(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], shou
                 let w3 = match axes.kind[2] {
                     JointKind::Revolute => {
                         let c3 = sym.vec(c[2]);
-                        sym.turn_point(&h[2], &q3, &wv, &c3)
+                        sym.turn_point(&h[2], &q3, &w_f, &c3)
                     }
                     JointKind::Prismatic => {
                         let h3 = sym.vec(h[2]);
@@ -212,6 +243,7 @@ pub(crate) fn spherical_wrist(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], shou
                         sym.add(&wv, &along)
                     }
                 };
+                let w3 = held_at(sym, axes, Slot::AfterShoulder, w3, false);
                 let from = sym.sub(&w3, &ov);
                 for (q1, q2) in sym.sp2(&h[0], &h[1], &from, &to_w, pos_tol) {
                     let valid = [valid3.clone(), q1.valid].concat();
@@ -243,10 +275,12 @@ pub(crate) fn spherical_wrist(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], shou
     for ([q1, q2, q3], valid) in arm {
         let (r1, r2) = (sym.rotation(&h[0], &q1), sym.rotation(&h[1], &q2));
         let mut r123 = sym.mat_mul(&r1, &r2);
+        r123 = held_rotation(sym, axes, Slot::AfterShoulder, r123);
         if axes.kind[2] == JointKind::Revolute {
             let r3 = sym.rotation(&h[2], &q3);
             r123 = sym.mat_mul(&r123, &r3);
         }
+        r123 = held_rotation(sym, axes, Slot::AfterElbow, r123);
         let r_r = sym.mat_mul(&super::sym::transpose(&r123), &r_e);
         for (r5, q4, q6) in wrist(sym, axes, &r_r) {
             let q = vec![q1.theta, q2.theta, q3.theta, q4.theta, r5.angle.theta, q6];

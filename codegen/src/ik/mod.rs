@@ -8,6 +8,7 @@
 
 mod check;
 mod families;
+mod held;
 mod reason;
 mod subproblems;
 mod sym;
@@ -18,7 +19,7 @@ use denavit_runtime::{with_dof, DhChain, DhTable, JointKind};
 
 use crate::expr::{Dag, Id};
 use crate::functions::{Function, Part};
-pub use check::check;
+pub use check::{check, check_free};
 pub use reason::explain;
 use sym::Sym;
 
@@ -31,6 +32,8 @@ pub(crate) struct Axes {
     pub(crate) home_r: [[f64; 3]; 3],
     pub(crate) home_p: [f64; 3],
     pub(crate) scale: f64,
+    /// The joint held at q_free, for `ik_all_free`.
+    pub(crate) held: Option<held::Held>,
 }
 
 /// One candidate solution: q as nodes and the nodes that must all be ≥ 0.
@@ -74,19 +77,22 @@ pub struct IkModel {
     pub scale: f64,
     /// The joint types.
     pub kinds: Vec<JointKind>,
+    /// The joint held at q_free (from 0), for `ik_all_free` of a 7-joint arm.
+    pub free: Option<usize>,
 }
 
 impl IkModel {
-    /// `ik_all` as a [`Function`]: the q and conditions of every candidate.
+    /// `ik_all` (`ik_all_free`) as a [`Function`]: the q and conditions of every candidate.
     #[must_use]
     pub fn function(&self) -> Function {
         let roots: Vec<Id> = self.candidates.iter().flat_map(|c| c.valid.iter().chain(&c.q).copied()).collect();
         let label = format!("every candidate of the {} solver", self.family);
-        Function { name: "ik_all", parts: vec![Part { label, roots }], named: Vec::new() }
+        let name = if self.free.is_some() { "ik_all_free" } else { "ik_all" };
+        Function { name, parts: vec![Part { label, roots }], named: Vec::new() }
     }
 }
 
-fn axes<const N: usize>(g: &Geometry<f64, N>) -> Axes {
+fn axes<const N: usize>(g: &Geometry<f64, N>, held: Option<held::Held>) -> Axes {
     let v = |x: &denavit_runtime::nalgebra::Vector3<f64>| [x.x, x.y, x.z];
     let m: &Matrix4<f64> = &g.m;
     Axes {
@@ -96,6 +102,20 @@ fn axes<const N: usize>(g: &Geometry<f64, N>) -> Axes {
         home_r: [0, 1, 2].map(|r| [0, 1, 2].map(|c| m[(r, c)])),
         home_p: [m[(0, 3)], m[(1, 3)], m[(2, 3)]],
         scale: g.scale,
+        held,
+    }
+}
+
+/// The candidates and task of `plan` on `axes`.
+fn solver(sym: &mut Sym<'_>, axes: &Axes, plan: &Plan<f64>) -> (Vec<Candidate>, Task) {
+    let v = |x: &denavit_runtime::nalgebra::Vector3<f64>| [x.x, x.y, x.z];
+    match plan {
+        Plan::Planar { h, revolute, count, prismatic } => {
+            let task = Task::Planar { h: v(h), rotation: *count == 3, along_h: prismatic.is_some() };
+            (families::planar(sym, axes, &v(h), &revolute[..*count], *prismatic), task)
+        }
+        Plan::Wrist { w, shoulder } => (families::spherical_wrist(sym, axes, &v(w), shoulder), Task::Full),
+        Plan::Parallel { p56 } => (families::three_parallel(sym, axes, &v(p56)), Task::Full),
     }
 }
 
@@ -103,19 +123,11 @@ fn model_n<const N: usize>(table: &DhTable) -> Result<IkModel, ClosedFormIkError
     let chain = DhChain::<f64, N>::from_table(table).map_err(|_| ClosedFormIkError::JointCount { dof: N })?;
     let g = Geometry::new(&chain);
     let plan = g.classify()?;
-    let axes = axes(&g);
+    let axes = axes(&g, None);
     let mut dag = Dag::new();
     let mut sym = Sym { dag: &mut dag, scale: g.scale };
-    let v = |x: &denavit_runtime::nalgebra::Vector3<f64>| [x.x, x.y, x.z];
-    let (candidates, task) = match &plan {
-        Plan::Planar { h, revolute, count, prismatic } => {
-            let task = Task::Planar { h: v(h), rotation: *count == 3, along_h: prismatic.is_some() };
-            (families::planar(&mut sym, &axes, &v(h), &revolute[..*count], *prismatic), task)
-        }
-        Plan::Wrist { w, shoulder } => (families::spherical_wrist(&mut sym, &axes, &v(w), shoulder), Task::Full),
-        Plan::Parallel { p56 } => (families::three_parallel(&mut sym, &axes, &v(p56)), Task::Full),
-    };
-    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: g.scale, kinds: axes.kind })
+    let (candidates, task) = solver(&mut sym, &axes, &plan);
+    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: g.scale, kinds: axes.kind, free: None })
 }
 
 /// The closed-form solver of `table`, or why its table is in no family.
@@ -124,4 +136,28 @@ fn model_n<const N: usize>(table: &DhTable) -> Result<IkModel, ClosedFormIkError
 /// The runtime's [`ClosedFormIkError`] naming the condition that fails.
 pub fn model(table: &DhTable) -> Result<IkModel, ClosedFormIkError> {
     with_dof!(table.dof(), model_n(table), Err(ClosedFormIkError::JointCount { dof: table.dof() }))
+}
+
+/// The closed-form solver of the 7-joint `table` with joint `free` (from 0) held at
+/// q_free (`ik_all_free`): the six other joints' family with F = Δ_free(q_free) kept
+/// in the product (see `held.rs`), each candidate q with q_free at `free`.
+///
+/// # Errors
+/// [`ClosedFormIkError::JointCount`] for a table of other than 7 joints,
+/// [`ClosedFormIkError::NoSuchJoint`], the six other joints' reason, or
+/// [`ClosedFormIkError::HeldJointPlacement`].
+pub fn model_free(table: &DhTable, free: usize) -> Result<IkModel, ClosedFormIkError> {
+    let chain = DhChain::<f64, 7>::from_table(table).map_err(|_| ClosedFormIkError::JointCount { dof: table.dof() })?;
+    let g = Geometry::new(&chain);
+    let (six, plan, slot) = held::reduced(&g, free)?;
+    let mut dag = Dag::new();
+    let mut sym = Sym { dag: &mut dag, scale: six.scale };
+    let held = held::Held::new(&mut sym, &g, free, slot);
+    let axes = axes(&six, Some(held));
+    let (mut candidates, task) = solver(&mut sym, &axes, &plan);
+    let q_free = sym.dag.var(crate::expr::Var::Free);
+    for c in &mut candidates {
+        c.q.insert(free, q_free);
+    }
+    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: six.scale, kinds: g.kind.to_vec(), free: Some(free) })
 }

@@ -33,6 +33,7 @@ mod kw {
     syn::custom_keyword!(source);
     syn::custom_keyword!(convention);
     syn::custom_keyword!(ik);
+    syn::custom_keyword!(ik_free);
     syn::custom_keyword!(gravity);
     syn::custom_keyword!(base);
     syn::custom_keyword!(tool);
@@ -98,6 +99,8 @@ pub(crate) enum Setting {
     Convention(Convention),
     /// `ik = "closed_form"`: a generator option, not part of the table.
     Ik(LitStr),
+    /// `ik_free = "A3"`: a generator option, the joint `ik_all_free` holds.
+    IkFree(LitStr),
     /// `gravity = [gx, gy, gz]`.
     Gravity(Expr),
     /// `base = { … }`.
@@ -212,6 +215,8 @@ impl Parse for Entry {
             Ok(Self::Setting(key!(input, source), Setting::Source(input.parse()?)))
         } else if la.peek(kw::ik) {
             Ok(Self::Setting(key!(input, ik), Setting::Ik(input.parse()?)))
+        } else if la.peek(kw::ik_free) {
+            Ok(Self::Setting(key!(input, ik_free), Setting::IkFree(input.parse()?)))
         } else if la.peek(kw::file) {
             Ok(Self::Setting(key!(input, file), Setting::File(input.parse()?)))
         } else {

@@ -34,7 +34,13 @@ pub struct Input {
     /// `ik = "closed_form"`, where it was written: the table must have a closed-form
     /// inverse kinematics.
     pub closed_form_ik: Option<proc_macro2::Span>,
+    /// `ik_free = "A3"`: the name of the joint `ik_all_free` holds, and the span of the
+    /// name.
+    pub ik_free: Option<(String, proc_macro2::Span)>,
 }
+
+/// `ik = "closed_form"` and `ik_free = "…"`, as in [`Input`].
+type IkOptions = (Option<proc_macro2::Span>, Option<(String, proc_macro2::Span)>);
 
 /// Parses the attribute's arguments `args` into a validated table. `manifest_dir` is the
 /// directory a `file = "…"` path is relative to; `default_name` names a table without
@@ -64,11 +70,8 @@ pub struct Rejected {
 /// A [`Rejected`] with every mistake found.
 pub fn read_args(args: TokenStream, manifest_dir: Option<&Path>, default_name: &str) -> Result<Input, Rejected> {
     let args: Args = syn::parse2(args).map_err(|error| Rejected { error, partial: None })?;
-    let ik = match closed_form_ik(&args) {
-        Ok(ik) => ik,
-        Err(error) => return Err(Rejected { error, partial: None }),
-    };
-    let input = |table, file, warnings| Input { table, file, warnings, closed_form_ik: ik };
+    let (ik, ik_free) = options(&args).map_err(|error| Rejected { error, partial: None })?;
+    let input = |table, file, warnings| Input { table, file, warnings, closed_form_ik: ik, ik_free: ik_free.clone() };
     let read = match file_literal(&args) {
         Err(error) => Err(Rejected { error, partial: None }),
         Ok(Some(lit)) => file::from_literal(lit, manifest_dir).map(|(table, path, warnings)| input(table, Some(path), warnings)),
@@ -85,22 +88,23 @@ pub fn read_args(args: TokenStream, manifest_dir: Option<&Path>, default_name: &
     }
 }
 
-/// The span of `ik = "closed_form"` if given (once); another value is an error.
-fn closed_form_ik(args: &Args) -> syn::Result<Option<proc_macro2::Span>> {
+/// The generator options: the span of `ik = "closed_form"` (another value is an error)
+/// and the joint name of `ik_free = "…"` with its span, each if given, once.
+fn options(args: &Args) -> syn::Result<IkOptions> {
     let mut errors = Errors::default();
-    let mut found = None;
+    let (mut ik, mut free) = (None, None);
     for entry in &args.entries {
-        if let Entry::Setting(key, Setting::Ik(lit)) = entry {
-            if found.is_some() {
-                errors.at(key.span, "duplicate key `ik`");
-            } else if lit.value() == "closed_form" {
-                found = Some(lit.span());
-            } else {
-                errors.at(lit.span(), format!("unknown `ik` value {:?}: the one option is \"closed_form\"", lit.value()));
-            }
+        let Entry::Setting(key, setting) = entry else { continue };
+        match setting {
+            Setting::Ik(_) if ik.is_some() => errors.at(key.span, "duplicate key `ik`"),
+            Setting::IkFree(_) if free.is_some() => errors.at(key.span, "duplicate key `ik_free`"),
+            Setting::Ik(lit) if lit.value() == "closed_form" => ik = Some(lit.span()),
+            Setting::Ik(lit) => errors.at(lit.span(), format!("unknown `ik` value {:?}: the one option is \"closed_form\"", lit.value())),
+            Setting::IkFree(lit) => free = Some((lit.value(), lit.span())),
+            _ => {}
         }
     }
-    errors.finish(found)
+    errors.finish((ik, free))
 }
 
 /// The `file = "…"` literal, if the arguments are the file form; then nothing else of
@@ -116,7 +120,7 @@ fn file_literal(args: &Args) -> syn::Result<Option<&syn::LitStr>> {
         match entry {
             Entry::Setting(_, Setting::File(other)) if std::ptr::eq(other, lit) => {}
             Entry::Setting(key, Setting::File(_)) => errors.at(key.span, "duplicate key `file`"),
-            Entry::Setting(_, Setting::Ik(_)) => {}
+            Entry::Setting(_, Setting::Ik(_) | Setting::IkFree(_)) => {}
             Entry::Setting(key, _) => errors.at(
                 key.span,
                 format!("`{}` beside `file`; the table file holds the whole robot", key.name),

@@ -13,6 +13,7 @@ use super::family::{ClosedFormIkError, Geometry, IkFamily, Plan};
 use super::subproblems::rotation;
 use super::{candidates, is_rigid, Acceptance, IkSolutions};
 use crate::chain::DhChain;
+use crate::kinematics::Kinematics;
 use crate::table::JointKind;
 
 /// F = Δ_f(q_f) as a 4 × 4 transform: the rotation by q_f about the axis through c_f
@@ -95,6 +96,18 @@ impl<T: RealField + Copy> DhChain<T, 7> {
             accept.push(self, target, q, &mut out);
         }
         Ok(out)
+    }
+
+    /// 1 / σ_min, σ_min the smallest singular value of J(q) with the column of joint
+    /// `free` zeroed: the six other joints move by up to ‖δx‖ / σ_min for a pose error
+    /// δx (m, rad), so solutions that reproduce a pose to δx may lie that far apart
+    /// (the iiwa with A1 held and A4 near 0 has A3 and A5 nearly coaxial: σ_min ≈ 1e-8).
+    /// Infinite at a singularity of the six.
+    #[must_use]
+    pub fn ik_free_sensitivity(&self, q: &SVector<T, 7>, free: usize) -> T {
+        let mut j = self.jacobian(q);
+        j.column_mut(free.min(6)).fill(T::zero());
+        T::one() / j.svd(false, false).singular_values.min()
     }
 
     /// The solution of [`DhChain::ik_all_free`] nearest to `q_ref`; `Ok(None)` when
