@@ -45,6 +45,7 @@ fn inline_mistakes_are_compile_errors() {
         "file-with-rows",
         "ik-not-closed-form",
         "ik-unknown-option",
+        "ik-free-mistakes",
     ] {
         t.compile_fail(format!("tests/ui/{case}.rs"));
     }
@@ -69,7 +70,7 @@ fn file_form() {
 #[test]
 fn missing_traits_say_what_is_missing() {
     let t = cases();
-    for case in ["no-dynamics", "wrong-joint-count", "trait-not-imported"] {
+    for case in ["no-dynamics", "wrong-joint-count", "trait-not-imported", "no-ik-free"] {
         t.compile_fail(format!("tests/ui/{case}.rs"));
     }
 }

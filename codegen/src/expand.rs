@@ -18,6 +18,7 @@ mod warn;
 
 use std::path::{Path, PathBuf};
 
+use denavit_runtime::closed_form::ClosedFormIkError;
 use denavit_runtime::transform::transform_matrix;
 use denavit_runtime::{Convention, DhTable, Inertial, Joint, JointKind, Transform};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
@@ -108,6 +109,7 @@ fn held_ik(table: &DhTable, ident: &Ident, name: &str, span: Span) -> TokenStrea
     };
     let model = match crate::ik::model_free(table, free) {
         Ok(model) => model,
+        Err(e @ ClosedFormIkError::HeldJointPlacement { .. }) => return error(format!("`ik_free = {name:?}`: {e}")),
         Err(e) => {
             return error(format!(
                 "`ik_free = {name:?}`, but with {name} held the other six joints (numbered 1 to 6 without it) have no closed-form inverse kinematics: {e}"

@@ -205,7 +205,7 @@ impl fmt::Display for ClosedFormIkError {
             Self::NoSuchJoint { joint } => write!(f, "the arm has no joint {joint} to hold"),
             Self::HeldJointPlacement { joint } => write!(
                 f,
-                "the generated solver holds a joint first, or between the meeting shoulder axes, a revolute elbow and the spherical wrist of the other six; joint {joint} is not there"
+                "the generated solver holds a joint before the other six, or between their shoulder and elbow or their elbow and wrist (a spherical-wrist arm whose shoulder axes meet, with a revolute elbow); joint {joint} is elsewhere (the runtime's `DhChain::ik_all_free` solves it)"
             ),
             Self::InvalidTarget => f.write_str("the target is not a finite rigid transform"),
         }
