@@ -1,5 +1,6 @@
 //! `denavit ik`: the closed-form IK family of a table, the task it solves and the op
-//! counts of the generated solver, or why the table is in none (in its cells). A table
+//! counts of the generated solver, or why the table is in none (in its cells); with
+//! `--free A3` those of `ik_all_free` with that joint of a 7-joint table held. A table
 //! outside the families is an answer, not an error.
 
 use std::path::Path;
@@ -21,16 +22,26 @@ fn describe(family: IkFamily) -> (&'static str, &'static [&'static str]) {
     }
 }
 
-pub(crate) fn run(path: &Path, as_json: bool) -> Result<String, String> {
+/// The solver of `table`, or with `free` the `ik_all_free` solver with that joint held
+/// (the reason then in the runtime's words: its joints are the six others).
+fn solver(table: &DhTable, free: Option<&str>) -> Result<Result<ik::IkModel, String>, String> {
+    let Some(name) = free else { return Ok(ik::model(table).map_err(|e| ik::explain(table, &e))) };
+    let names: Vec<&str> = table.joints.iter().map(|j| j.name.as_str()).collect();
+    let joint = names.iter().position(|n| *n == name).ok_or_else(|| format!("--free {name}: the table has no joint {name:?} (its joints: {})", names.join(", ")))?;
+    Ok(ik::model_free(table, joint).map_err(|e| format!("with {name} held: {e}")))
+}
+
+pub(crate) fn run(path: &Path, free: Option<&str>, as_json: bool) -> Result<String, String> {
     let table = DhTable::from_path(path).map_err(|e| e.to_string())?;
-    let model = ik::model(&table);
-    Ok(match (model, as_json) {
+    let held = free.map_or(String::new(), |name| format!(" with {name} held"));
+    Ok(match (solver(&table, free)?, as_json) {
         (Ok(m), false) => {
             let c = m.function().count(&m.dag);
             format!(
-                "{}: {}\nik_all: {} candidates; {} add, {} mul, {} neg, {} div, {} sqrt, {} sin_cos, {} atan2, then K(q) of each\n",
+                "{}{held}: {}\n{}: {} candidates; {} add, {} mul, {} neg, {} div, {} sqrt, {} sin_cos, {} atan2, then K(q) of each\n",
                 table.name,
                 m.family,
+                m.function().name,
                 m.candidates.len(),
                 c.add,
                 c.mul,
@@ -41,15 +52,18 @@ pub(crate) fn run(path: &Path, as_json: bool) -> Result<String, String> {
                 c.atan2
             )
         }
-        (Err(why), false) => format!("{}: no closed-form family: {}\n", table.name, ik::explain(&table, &why)),
+        (Err(why), false) => format!("{}: no closed-form family: {why}\n", table.name),
         (Ok(m), true) => {
             let (key, task) = describe(m.family);
             let c = m.function().count(&m.dag);
             let ops = json!({ "add": c.add, "mul": c.mul, "neg": c.neg, "div": c.div, "sqrt": c.sqrt, "sin_cos": c.sin_cos, "atan2": c.atan2 });
-            json!({ "robot": table.name.as_str(), "family": key, "task": task, "candidates": m.candidates.len(), "ik_all": ops }).to_string() + "\n"
+            let mut v = json!({ "robot": table.name.as_str(), "family": key, "task": task, "candidates": m.candidates.len() });
+            v[m.function().name] = ops;
+            if let Some(name) = free {
+                v["free"] = json!(name);
+            }
+            v.to_string() + "\n"
         }
-        (Err(why), true) => {
-            json!({ "robot": table.name.as_str(), "family": null, "reason": ik::explain(&table, &why) }).to_string() + "\n"
-        }
+        (Err(why), true) => json!({ "robot": table.name.as_str(), "family": null, "reason": why }).to_string() + "\n",
     })
 }

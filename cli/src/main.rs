@@ -42,6 +42,10 @@ enum Command {
     Ik {
         /// The table (TOML).
         table: PathBuf,
+        /// Hold this joint (by name) of a 7-joint table: the `ik_all_free` solver of
+        /// `#[robot(…, ik_free = "A3")]`.
+        #[arg(long, value_name = "JOINT")]
+        free: Option<String>,
         /// One JSON object: `family` (null when none), `task` or `reason`.
         #[arg(long)]
         json: bool,
@@ -66,7 +70,7 @@ fn main() -> ExitCode {
         Command::Expand { table } => denavit_codegen::expand_file(&table).map_err(|e| e.to_string()),
         Command::Ops { table, json } => ops::run(&table, json),
         Command::Eval(args) => eval::run(&args),
-        Command::Ik { table, json } => ik::run(&table, json),
+        Command::Ik { table, free, json } => ik::run(&table, free.as_deref(), json),
     };
     match result {
         Ok(out) => {

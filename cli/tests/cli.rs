@@ -293,3 +293,16 @@ fn ik_names_the_family_or_the_reason() {
     assert!(ok);
     assert_eq!(stdout, format!("Franka Emika Panda: no closed-form family: {reason}\n"));
 }
+
+#[test]
+fn ik_free_holds_a_joint_of_a_seven_joint_arm() {
+    let v = json(&["ik", "robots/iiwa7.toml", "--free", "A3", "--json"]);
+    assert_eq!((v["family"].as_str(), v["free"].as_str(), v["candidates"].as_u64()), (Some("spherical_wrist"), Some("A3"), Some(8)));
+    assert!(v["ik_all_free"]["atan2"].as_u64().is_some_and(|a| a >= 6), "{v}");
+    let (ok, stdout, _) = denavit(&["ik", "robots/iiwa7.toml", "--free", "A1"]);
+    assert!(ok && stdout.starts_with("KUKA LBR iiwa 7 R800 with A1 held: 6-DoF with a spherical wrist (task: the full pose)\nik_all_free: 8 candidates; "), "{stdout}");
+    let (ok, stdout, _) = denavit(&["ik", "robots/panda.toml", "--free", "joint3"]);
+    assert!(ok && stdout == "Franka Emika Panda: no closed-form family: with joint3 held: axes 4, 5, 6 do not meet: axes 5 and 6 are 0.088 m apart\n", "{stdout}");
+    let (ok, _, stderr) = denavit(&["ik", "robots/iiwa7.toml", "--free", "A9"]);
+    assert!(!ok && stderr.contains("--free A9: the table has no joint \"A9\" (its joints: A1, A2, A3, A4, A5, A6, A7)"), "{stderr}");
+}
