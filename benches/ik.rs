@@ -8,6 +8,9 @@
 //! - `closed_form`: the runtime's `DhChain::ik_all`, every solution within the limits;
 //! - `numeric`: the runtime's `Kinematics::ik` (default options, no restarts) from a
 //!   fixed home, one solution or none;
+//! - for the KUKA iiwa (7 joints), A3 held at its value in q: `generated_free`, the
+//!   `#[robot(…, ik_free = "A3")]`-generated `ClosedFormIkFree::ik_all_free`, and
+//!   `closed_form_free`, the runtime's `DhChain::ik_all_free` (the same set);
 //! - `rs_opw`: the peer `rs-opw-kinematics` (`OPWKinematics::inverse`, every solution in
 //!   (−π, π], no limits), given the target as the `Isometry3` it takes, for the PUMA 560
 //!   in the OPW parameters of its table (`support/opw.rs`) and for the ABB IRB 2400/10
@@ -33,7 +36,7 @@ use criterion::measurement::WallTime;
 use criterion::{criterion_group, criterion_main, BenchmarkGroup, BenchmarkId, Criterion};
 use cycle::{bench_cycled, CYCLE, SEED};
 use denavit::nalgebra::{Isometry3, Matrix4, SVector};
-use denavit::closed_form::ClosedFormIk;
+use denavit::closed_form::{ClosedFormIk, ClosedFormIkFree};
 use denavit::{robot, DhChain, DhTable, IkOptions, Kinematics};
 use rs_opw_kinematics::kinematic_traits::Kinematics as _;
 use rs_opw_kinematics::kinematics_impl::OPWKinematics;
@@ -45,6 +48,8 @@ struct Puma560;
 struct Ur5;
 #[robot(file = "../robots/scara.toml", ik = "closed_form")]
 struct Scara;
+#[robot(file = "../robots/iiwa7.toml", ik_free = "A3")]
+struct IiwaA3;
 
 /// The seed of the numeric IK's home, a configuration within the limits.
 const HOME_SEED: u64 = SEED + 4;
@@ -56,6 +61,7 @@ struct Arm<const N: usize> {
     chain: DhChain<f64, N>,
     targets: Vec<Matrix4<f64>>,
     isometries: Vec<Isometry3<f64>>,
+    qs: Vec<SVector<f64, N>>,
 }
 
 impl<const N: usize> Arm<N> {
@@ -64,7 +70,7 @@ impl<const N: usize> Arm<N> {
         let qs = cycle::configurations::<N>(&table, CYCLE, SEED);
         let targets = qs.iter().map(|q| chain.fk(q)).collect();
         let isometries = qs.iter().map(|q| chain.fk_isometry(q)).collect();
-        Self { name, table, chain, targets, isometries }
+        Self { name, table, chain, targets, isometries, qs }
     }
 
     fn from_file(name: &'static str) -> Self {
@@ -84,6 +90,18 @@ impl<const N: usize> Arm<N> {
         let home: SVector<f64, N> = cycle::configurations(&self.table, 1, HOME_SEED)[0];
         let options = IkOptions::default();
         time_solver(group, self.name, "numeric", &self.targets, |t| usize::from(chain.ik(t, &home, &options).is_ok()));
+    }
+}
+
+impl Arm<7> {
+    /// Times the generated and the runtime solver with joint `R::FREE` held at its value
+    /// in each configuration.
+    fn time_free<R: ClosedFormIkFree<f64, 7>>(&self, group: &mut BenchmarkGroup<'_, WallTime>, robot: &R) {
+        let free = R::FREE;
+        let poses: Vec<(Matrix4<f64>, f64)> = self.targets.iter().zip(&self.qs).map(|(t, q)| (*t, q[free])).collect();
+        time_solver(group, self.name, "generated_free", &poses, |(t, q)| robot.ik_all_free(t, *q).len());
+        let chain = &self.chain;
+        time_solver(group, self.name, "closed_form_free", &poses, |(t, q)| chain.ik_all_free(t, free, *q).map_or(0, |s| s.len()));
     }
 }
 
@@ -131,6 +149,11 @@ fn robots(c: &mut Criterion) {
     let mut group = c.benchmark_group(scara.name);
     scara.time_generated(&mut group, &Scara);
     scara.time_runtime(&mut group);
+    group.finish();
+
+    let iiwa = Arm::<7>::from_file("iiwa7");
+    let mut group = c.benchmark_group(iiwa.name);
+    iiwa.time_free(&mut group, &IiwaA3);
     group.finish();
 }
 

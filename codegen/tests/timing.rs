@@ -33,6 +33,12 @@ fn print_times_and_counts() {
             ik::check(&t, &m, 8).unwrap();
             let _ = emit::ik_impl(&m, &Ident::new("Robot", Span::call_site()));
         }
+        if name == "iiwa7" {
+            // `ik_free = "A3"`: the same for `ik_all_free`.
+            let m = ik::model_free(&t, 2).unwrap();
+            ik::check_free(&t, &m, 8).unwrap();
+            let _ = emit::ik_impl(&m, &Ident::new("Robot", Span::call_site()));
+        }
         let ik_time = start.elapsed();
         let start = Instant::now();
         generate(&t, &Ident::new("Robot", Span::call_site())).unwrap();
