@@ -30,8 +30,9 @@
 //! A 7-joint arm is solved with one joint held by the caller
 //! ([`DhChain::ik_all_free`], generated as [`ClosedFormIkFree`] with
 //! `#[robot(…, ik_free = "A3")]`): the other six joints are a 6-joint arm whose axes
-//! depend on the held angle (see `held.rs`), solved as above; the KUKA iiwa with A1 or
-//! A3 held has a spherical wrist. Not here: general 6R arms (no wrist point, no three
+//! depend on the held angle (see `held.rs`), solved as above; the KUKA iiwa with A1, A2
+//! or A3 held has a spherical wrist (the generator solves A1 and A3; A2 sits between the
+//! shoulder axes). Not here: general 6R arms (no wrist point, no three
 //! parallel axes), and so the Franka Panda (its wrist axes 6 and 7 are 88 mm apart).
 
 mod accept;
