@@ -1681,6 +1681,9 @@ impl<
             q[5],
         ]);
         // τ = D q̈ + C q̇ + G, by Newton–Euler
+        let t20 = qd[1] + qd[2];
+        let t23 = qdd[1] + qdd[2];
+        let t24 = t20 * t20;
         let t1 = k1 * s2;
         let t2 = k1 * c2;
         let t3 = s2 * qd[0];
@@ -1700,11 +1703,8 @@ impl<
         let t17 = c3 * t15 - s3 * t14;
         let t18 = c3 * t3 + s3 * t4;
         let t19 = c3 * t4 - s3 * t3;
-        let t20 = qd[1] + qd[2];
         let t21 = c3 * t7 + s3 * t8 + qd[2] * t19;
         let t22 = c3 * t8 - s3 * t7 - qd[2] * t18;
-        let t23 = qdd[1] + qdd[2];
-        let t24 = t20 * t20;
         let t25 = t19 * t19 + t24;
         let t26 = t18 * t19;
         let t27 = t26 - t23;
@@ -1883,6 +1883,8 @@ impl<
             q[5],
         ]);
         // b = C q̇ + G = τ(q, q̇, 0), by Newton–Euler
+        let t13 = qd[1] + qd[2];
+        let t14 = t13 * t13;
         let t1 = k1 * s2;
         let t2 = k1 * c2;
         let t3 = s2 * qd[0];
@@ -1895,8 +1897,6 @@ impl<
         let t10 = k6 * qd[1] + (k2 * t3 + k5 * t4);
         let t11 = c3 * t3 + s3 * t4;
         let t12 = c3 * t4 - s3 * t3;
-        let t13 = qd[1] + qd[2];
-        let t14 = t13 * t13;
         let t15 = t12 * t12 + t14;
         let t16 = t11 * t12;
         let t17 = t11 * t11 + t14;
@@ -2190,6 +2190,9 @@ impl<
             q23,
             q[5],
         ]);
+        // C q̇ + G
+        let t34 = qd[1] + qd[2];
+        let t35 = t34 * t34;
         // D(q)
         let t1 = c4 * s5;
         let t2 = k1 * c5;
@@ -2242,8 +2245,6 @@ impl<
         let t31 = k35 * qd[1] + (k31 * t24 + k34 * t25);
         let t32 = c3 * t24 + s3 * t25;
         let t33 = c3 * t25 - s3 * t24;
-        let t34 = qd[1] + qd[2];
-        let t35 = t34 * t34;
         let t36 = t33 * t33 + t35;
         let t37 = t32 * t33;
         let t38 = t32 * t32 + t35;
@@ -2469,12 +2470,14 @@ impl<
         >(12.39348022276573);
         let k16: T = ::denavit::__private::nalgebra::convert::<f64, T>(2.0);
         let k17: T = ::denavit::__private::nalgebra::convert::<f64, T>(-2.0);
-        // sin and cos of the joint angles
+        // every candidate of the 6-DoF with a spherical wrist (task: the full pose) solver
+        let t1 = k1 * eps;
         let t2 = target[(2, 3)] * target[(2, 3)];
         let t3 = target[(0, 3)] * target[(0, 3)] + target[(1, 3)] * target[(1, 3)];
         let t4 = t2 + t3;
         let t5 = k3 * (k2 - t4);
         let t6 = k4 - t5 * t5;
+        let t7 = t6 + k4 * eps;
         let t8 = t6.max(T::zero()).sqrt();
         let t9 = k5 * t5;
         let t10 = k6 * t5;
@@ -2495,6 +2498,7 @@ impl<
         let t27 = t26 + (k11 + t25);
         let t28 = t2 + k11;
         let t29 = t27 - t28;
+        let t30 = t1 + t29;
         let t31 = t29.max(T::zero()).sqrt();
         let t32 = eps * eps;
         let t33 = t3 - t4 * t32;
@@ -2590,6 +2594,7 @@ impl<
         let t83 = t80 * t80;
         let t84 = t83 + (k11 + t82);
         let t85 = t84 - t28;
+        let t86 = t1 + t85;
         let t87 = t85.max(T::zero()).sqrt();
         let t88 = t82 + t83 - t32 * t84;
         let t89 = if t33 > T::zero() {
@@ -2682,467 +2687,338 @@ impl<
         let t136 = t17 * t131 + t16 * t132;
         let t137 = t16 * t51 + t17 * t50;
         let t138 = t16 * t50 - t17 * t51;
+        let t139 = target[(2, 1)] * t137
+            + (target[(0, 1)] * t133 + target[(1, 1)] * t135);
         let t140 = target[(2, 2)] * t137
             + (target[(0, 2)] * t133 + target[(1, 2)] * t135);
+        let t141 = target[(1, 1)] * t59 - target[(0, 1)] * t60;
         let t142 = target[(1, 2)] * t59 - target[(0, 2)] * t60;
+        let t143 = target[(2, 1)] * t138
+            - (target[(0, 1)] * t134 + target[(1, 1)] * t136);
         let t144 = target[(2, 2)] * t138
             - (target[(0, 2)] * t134 + target[(1, 2)] * t136);
         let t145 = T::one() - t144;
         let t146 = T::one() + t144;
         let t147 = t140 * t140 + t142 * t142;
-        let t148 = k16
-            * ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
+        let t155 = t147 - t32 * (t147 + t144 * t144);
+        let t163 = T::one() - t32;
+        let t179 = t70 * t77;
+        let t180 = t71 * t77;
+        let t181 = t70 * t78;
+        let t182 = t71 * t78;
+        let t183 = t16 * t179 - t17 * t180;
+        let t184 = t17 * t179 + t16 * t180;
+        let t185 = t16 * t181 - t17 * t182;
+        let t186 = t17 * t181 + t16 * t182;
+        let t187 = t16 * t71 + t17 * t70;
+        let t188 = t16 * t70 - t17 * t71;
+        let t189 = target[(2, 1)] * t187
+            + (target[(0, 1)] * t183 + target[(1, 1)] * t185);
+        let t190 = target[(2, 2)] * t187
+            + (target[(0, 2)] * t183 + target[(1, 2)] * t185);
+        let t191 = target[(1, 1)] * t77 - target[(0, 1)] * t78;
+        let t192 = target[(1, 2)] * t77 - target[(0, 2)] * t78;
+        let t193 = target[(2, 1)] * t188
+            - (target[(0, 1)] * t184 + target[(1, 1)] * t186);
+        let t194 = target[(2, 2)] * t188
+            - (target[(0, 2)] * t184 + target[(1, 2)] * t186);
+        let t195 = T::one() - t194;
+        let t196 = T::one() + t194;
+        let t197 = t190 * t190 + t192 * t192;
+        let t205 = t197 - t32 * (t197 + t194 * t194);
+        let t228 = t102 * t109;
+        let t229 = t103 * t109;
+        let t230 = t102 * t110;
+        let t231 = t103 * t110;
+        let t232 = t21 * t228 - t22 * t229;
+        let t233 = t79 * t228 - t21 * t229;
+        let t234 = t21 * t230 - t22 * t231;
+        let t235 = t79 * t230 - t21 * t231;
+        let t236 = t21 * t103 + t22 * t102;
+        let t237 = t79 * t103 + t21 * t102;
+        let t238 = target[(2, 1)] * t236
+            + (target[(0, 1)] * t232 + target[(1, 1)] * t234);
+        let t239 = target[(2, 2)] * t236
+            + (target[(0, 2)] * t232 + target[(1, 2)] * t234);
+        let t240 = target[(1, 1)] * t109 - target[(0, 1)] * t110;
+        let t241 = target[(1, 2)] * t109 - target[(0, 2)] * t110;
+        let t242 = target[(2, 1)] * t237
+            + (target[(0, 1)] * t233 + target[(1, 1)] * t235);
+        let t243 = target[(2, 2)] * t237
+            + (target[(0, 2)] * t233 + target[(1, 2)] * t235);
+        let t244 = T::one() - t243;
+        let t245 = T::one() + t243;
+        let t246 = t239 * t239 + t241 * t241;
+        let t254 = t246 - t32 * (t246 + t243 * t243);
+        let t277 = t120 * t127;
+        let t278 = t121 * t127;
+        let t279 = t120 * t128;
+        let t280 = t121 * t128;
+        let t281 = t21 * t277 - t22 * t278;
+        let t282 = t79 * t277 - t21 * t278;
+        let t283 = t21 * t279 - t22 * t280;
+        let t284 = t79 * t279 - t21 * t280;
+        let t285 = t21 * t121 + t22 * t120;
+        let t286 = t79 * t121 + t21 * t120;
+        let t287 = target[(2, 1)] * t285
+            + (target[(0, 1)] * t281 + target[(1, 1)] * t283);
+        let t288 = target[(2, 2)] * t285
+            + (target[(0, 2)] * t281 + target[(1, 2)] * t283);
+        let t289 = target[(1, 1)] * t127 - target[(0, 1)] * t128;
+        let t290 = target[(1, 2)] * t127 - target[(0, 2)] * t128;
+        let t291 = target[(2, 1)] * t286
+            + (target[(0, 1)] * t282 + target[(1, 1)] * t284);
+        let t292 = target[(2, 2)] * t286
+            + (target[(0, 2)] * t282 + target[(1, 2)] * t284);
+        let t293 = T::one() - t292;
+        let t294 = T::one() + t292;
+        let t295 = t288 * t288 + t290 * t290;
+        let t303 = t295 - t32 * (t295 + t292 * t292);
+        let [t15, t20, t48, t57, t68, t75, t100, t107, t118, t125, t148, t198, t247, t296,
+        ] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
+            [t14, t13, T::one(), T::one()],
+            [t19, t18, T::one(), T::one()],
+            [-t39, t41, t34, t47],
+            [t53, t55, t56, t33],
+            [-t62, t63, t34, t67],
+            [t72, t73, t74, t33],
+            [-t92, t94, t88, t99],
+            [t104, t105, t106, t33],
+            [-t112, t113, t88, t117],
+            [t122, t123, t124, t33],
+            [
                 (t145 * t145 + t147).sqrt(),
                 (t147 + t146 * t146).sqrt(),
                 T::one(),
                 T::one(),
-            );
-        let t149 = -t148;
-        let t178 = t70 * t77;
-        let t179 = t71 * t77;
-        let t180 = t70 * t78;
-        let t181 = t71 * t78;
-        let t182 = t16 * t178 - t17 * t179;
-        let t183 = t17 * t178 + t16 * t179;
-        let t184 = t16 * t180 - t17 * t181;
-        let t185 = t17 * t180 + t16 * t181;
-        let t186 = t16 * t71 + t17 * t70;
-        let t187 = t16 * t70 - t17 * t71;
-        let t189 = target[(2, 2)] * t186
-            + (target[(0, 2)] * t182 + target[(1, 2)] * t184);
-        let t191 = target[(1, 2)] * t77 - target[(0, 2)] * t78;
-        let t193 = target[(2, 2)] * t187
-            - (target[(0, 2)] * t183 + target[(1, 2)] * t185);
-        let t194 = T::one() - t193;
-        let t195 = T::one() + t193;
-        let t196 = t189 * t189 + t191 * t191;
-        let t197 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            (t194 * t194 + t196).sqrt(),
-            (t196 + t195 * t195).sqrt(),
-            T::one(),
-            T::one(),
-        );
-        let t198 = k16 * t197;
-        let t199 = k17 * t197;
-        let t227 = t102 * t109;
-        let t228 = t103 * t109;
-        let t229 = t102 * t110;
-        let t230 = t103 * t110;
-        let t231 = t21 * t227 - t22 * t228;
-        let t232 = t79 * t227 - t21 * t228;
-        let t233 = t21 * t229 - t22 * t230;
-        let t234 = t79 * t229 - t21 * t230;
-        let t235 = t21 * t103 + t22 * t102;
-        let t236 = t79 * t103 + t21 * t102;
-        let t238 = target[(2, 2)] * t235
-            + (target[(0, 2)] * t231 + target[(1, 2)] * t233);
-        let t240 = target[(1, 2)] * t109 - target[(0, 2)] * t110;
-        let t242 = target[(2, 2)] * t236
-            + (target[(0, 2)] * t232 + target[(1, 2)] * t234);
-        let t243 = T::one() - t242;
-        let t244 = T::one() + t242;
-        let t245 = t238 * t238 + t240 * t240;
-        let t246 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            (t243 * t243 + t245).sqrt(),
-            (t245 + t244 * t244).sqrt(),
-            T::one(),
-            T::one(),
-        );
-        let t247 = k16 * t246;
-        let t248 = k17 * t246;
-        let t276 = t120 * t127;
-        let t277 = t121 * t127;
-        let t278 = t120 * t128;
-        let t279 = t121 * t128;
-        let t280 = t21 * t276 - t22 * t277;
-        let t281 = t79 * t276 - t21 * t277;
-        let t282 = t21 * t278 - t22 * t279;
-        let t283 = t79 * t278 - t21 * t279;
-        let t284 = t21 * t121 + t22 * t120;
-        let t285 = t79 * t121 + t21 * t120;
-        let t287 = target[(2, 2)] * t284
-            + (target[(0, 2)] * t280 + target[(1, 2)] * t282);
-        let t289 = target[(1, 2)] * t127 - target[(0, 2)] * t128;
-        let t291 = target[(2, 2)] * t285
-            + (target[(0, 2)] * t281 + target[(1, 2)] * t283);
-        let t292 = T::one() - t291;
-        let t293 = T::one() + t291;
-        let t294 = t287 * t287 + t289 * t289;
-        let t295 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            (t292 * t292 + t294).sqrt(),
-            (t294 + t293 * t293).sqrt(),
-            T::one(),
-            T::one(),
-        );
-        let t296 = k16 * t295;
-        let t297 = k17 * t295;
-        let (
-            [st148,
-            st149,
-            st198,
-            st199,
-            st247,
-            st248,
-            st296,
-            st297,
             ],
-            [ct148,
-            ct149,
-            ct198,
+            [
+                (t195 * t195 + t197).sqrt(),
+                (t197 + t196 * t196).sqrt(),
+                T::one(),
+                T::one(),
+            ],
+            [
+                (t244 * t244 + t246).sqrt(),
+                (t246 + t245 * t245).sqrt(),
+                T::one(),
+                T::one(),
+            ],
+            [
+                (t293 * t293 + t295).sqrt(),
+                (t295 + t294 * t294).sqrt(),
+                T::one(),
+                T::one(),
+            ],
+        ]);
+        let t149 = k16 * t148;
+        let t150 = -t149;
+        let t199 = k16 * t198;
+        let t200 = k17 * t198;
+        let t248 = k16 * t247;
+        let t249 = k17 * t247;
+        let t297 = k16 * t296;
+        let t298 = k17 * t296;
+        let (
+            [st149,
+            st150,
+            st199,
+            st200,
+            st248,
+            st249,
+            st297,
+            st298,
+            ],
+            [ct149,
+            ct150,
             ct199,
-            ct247,
+            ct200,
             ct248,
-            ct296,
+            ct249,
             ct297,
+            ct298,
             ],
         ) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            t148,
             t149,
-            t198,
+            t150,
             t199,
-            t247,
+            t200,
             t248,
-            t296,
+            t249,
             t297,
+            t298,
         ]);
-        // every candidate of the 6-DoF with a spherical wrist (task: the full pose) solver
-        let t1 = k1 * eps;
-        let t7 = t6 + k4 * eps;
-        let t15 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t14,
-            t13,
-            T::one(),
-            T::one(),
-        );
-        let t20 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t19,
-            t18,
-            T::one(),
-            T::one(),
-        );
-        let t30 = t1 + t29;
-        let t48 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t39,
-            t41,
-            t34,
-            t47,
-        );
-        let t57 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t53,
-            t55,
-            t56,
-            t33,
-        );
-        let t68 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t62,
-            t63,
-            t34,
-            t67,
-        );
-        let t75 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t72,
-            t73,
-            t74,
-            t33,
-        );
-        let t86 = t1 + t85;
-        let t100 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t92,
-            t94,
-            t88,
-            t99,
-        );
-        let t107 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t104,
-            t105,
-            t106,
-            t33,
-        );
-        let t118 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t112,
-            t113,
-            t88,
-            t117,
-        );
-        let t125 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            t122,
-            t123,
-            t124,
-            t33,
-        );
-        let t139 = target[(2, 1)] * t137
-            + (target[(0, 1)] * t133 + target[(1, 1)] * t135);
-        let t141 = target[(1, 1)] * t59 - target[(0, 1)] * t60;
-        let t143 = target[(2, 1)] * t138
-            - (target[(0, 1)] * t134 + target[(1, 1)] * t136);
-        let t150 = t142 * st148;
-        let t151 = t140 * st148;
-        let t152 = st148 * st148;
-        let t153 = t152 - t32 * (t152 + ct148 * ct148);
-        let t154 = t147 - t32 * (t147 + t144 * t144);
-        let t155 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t150,
-            -t151,
-            t153,
-            t154,
-        );
-        let t156 = T::one() / (t151 * t151 + t150 * t150).sqrt();
-        let t157 = if t153 > T::zero() {
-            if t154 > T::zero() { -(t151 * t156) } else { T::one() }
+        let t151 = t142 * st149;
+        let t152 = t140 * st149;
+        let t153 = st149 * st149;
+        let t154 = t153 - t32 * (t153 + ct149 * ct149);
+        let t157 = T::one() / (t152 * t152 + t151 * t151).sqrt();
+        let t158 = if t154 > T::zero() {
+            if t155 > T::zero() { -(t152 * t157) } else { T::one() }
         } else {
             T::one()
         };
-        let t158 = if t153 > T::zero() {
-            if t154 > T::zero() { -(t150 * t156) } else { T::zero() }
+        let t159 = if t154 > T::zero() {
+            if t155 > T::zero() { -(t151 * t157) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t159 = t143 * st148 + (t139 * (ct148 * t157) + t141 * (ct148 * t158));
-        let t160 = t139 * t158 - t141 * t157;
-        let t161 = t139 * (st148 * t157) + t141 * (st148 * t158) - t143 * ct148;
-        let t162 = T::one() - t32;
-        let t163 = t159 * t159 + t160 * t160;
-        let t164 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t159,
-            -t160,
-            t162,
-            t163 - t32 * (t163 + t161 * t161),
-        );
-        let t165 = t142 * st149;
-        let t166 = t140 * st149;
-        let t167 = st149 * st149;
-        let t168 = t167 - t32 * (t167 + ct149 * ct149);
-        let t169 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t165,
-            -t166,
-            t168,
-            t154,
-        );
-        let t170 = T::one() / (t166 * t166 + t165 * t165).sqrt();
-        let t171 = if t168 > T::zero() {
-            if t154 > T::zero() { -(t166 * t170) } else { T::one() }
+        let t160 = t143 * st149 + (t139 * (ct149 * t158) + t141 * (ct149 * t159));
+        let t161 = t139 * t159 - t141 * t158;
+        let t162 = t139 * (st149 * t158) + t141 * (st149 * t159) - t143 * ct149;
+        let t164 = t160 * t160 + t161 * t161;
+        let t166 = t142 * st150;
+        let t167 = t140 * st150;
+        let t168 = st150 * st150;
+        let t169 = t168 - t32 * (t168 + ct150 * ct150);
+        let t171 = T::one() / (t167 * t167 + t166 * t166).sqrt();
+        let t172 = if t169 > T::zero() {
+            if t155 > T::zero() { -(t167 * t171) } else { T::one() }
         } else {
             T::one()
         };
-        let t172 = if t168 > T::zero() {
-            if t154 > T::zero() { -(t165 * t170) } else { T::zero() }
+        let t173 = if t169 > T::zero() {
+            if t155 > T::zero() { -(t166 * t171) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t173 = t143 * st149 + (t139 * (ct149 * t171) + t141 * (ct149 * t172));
-        let t174 = t139 * t172 - t141 * t171;
-        let t175 = t139 * (st149 * t171) + t141 * (st149 * t172) - t143 * ct149;
-        let t176 = t173 * t173 + t174 * t174;
-        let t177 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t173,
-            -t174,
-            t162,
-            t176 - t32 * (t176 + t175 * t175),
-        );
-        let t188 = target[(2, 1)] * t186
-            + (target[(0, 1)] * t182 + target[(1, 1)] * t184);
-        let t190 = target[(1, 1)] * t77 - target[(0, 1)] * t78;
-        let t192 = target[(2, 1)] * t187
-            - (target[(0, 1)] * t183 + target[(1, 1)] * t185);
-        let t200 = t191 * st198;
-        let t201 = t189 * st198;
-        let t202 = st198 * st198;
-        let t203 = t202 - t32 * (t202 + ct198 * ct198);
-        let t204 = t196 - t32 * (t196 + t193 * t193);
-        let t205 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t200,
-            -t201,
-            t203,
-            t204,
-        );
-        let t206 = T::one() / (t201 * t201 + t200 * t200).sqrt();
-        let t207 = if t203 > T::zero() {
-            if t204 > T::zero() { -(t201 * t206) } else { T::one() }
+        let t174 = t143 * st150 + (t139 * (ct150 * t172) + t141 * (ct150 * t173));
+        let t175 = t139 * t173 - t141 * t172;
+        let t176 = t139 * (st150 * t172) + t141 * (st150 * t173) - t143 * ct150;
+        let t177 = t174 * t174 + t175 * t175;
+        let t201 = t192 * st199;
+        let t202 = t190 * st199;
+        let t203 = st199 * st199;
+        let t204 = t203 - t32 * (t203 + ct199 * ct199);
+        let t207 = T::one() / (t202 * t202 + t201 * t201).sqrt();
+        let t208 = if t204 > T::zero() {
+            if t205 > T::zero() { -(t202 * t207) } else { T::one() }
         } else {
             T::one()
         };
-        let t208 = if t203 > T::zero() {
-            if t204 > T::zero() { -(t200 * t206) } else { T::zero() }
+        let t209 = if t204 > T::zero() {
+            if t205 > T::zero() { -(t201 * t207) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t209 = t192 * st198 + (t188 * (ct198 * t207) + t190 * (ct198 * t208));
-        let t210 = t188 * t208 - t190 * t207;
-        let t211 = t188 * (st198 * t207) + t190 * (st198 * t208) - t192 * ct198;
-        let t212 = t209 * t209 + t210 * t210;
-        let t213 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t209,
-            -t210,
-            t162,
-            t212 - t32 * (t212 + t211 * t211),
-        );
-        let t214 = t191 * st199;
-        let t215 = t189 * st199;
-        let t216 = st199 * st199;
-        let t217 = t216 - t32 * (t216 + ct199 * ct199);
-        let t218 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t214,
-            -t215,
-            t217,
-            t204,
-        );
-        let t219 = T::one() / (t215 * t215 + t214 * t214).sqrt();
-        let t220 = if t217 > T::zero() {
-            if t204 > T::zero() { -(t215 * t219) } else { T::one() }
+        let t210 = t193 * st199 + (t189 * (ct199 * t208) + t191 * (ct199 * t209));
+        let t211 = t189 * t209 - t191 * t208;
+        let t212 = t189 * (st199 * t208) + t191 * (st199 * t209) - t193 * ct199;
+        let t213 = t210 * t210 + t211 * t211;
+        let t215 = t192 * st200;
+        let t216 = t190 * st200;
+        let t217 = st200 * st200;
+        let t218 = t217 - t32 * (t217 + ct200 * ct200);
+        let t220 = T::one() / (t216 * t216 + t215 * t215).sqrt();
+        let t221 = if t218 > T::zero() {
+            if t205 > T::zero() { -(t216 * t220) } else { T::one() }
         } else {
             T::one()
         };
-        let t221 = if t217 > T::zero() {
-            if t204 > T::zero() { -(t214 * t219) } else { T::zero() }
+        let t222 = if t218 > T::zero() {
+            if t205 > T::zero() { -(t215 * t220) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t222 = t192 * st199 + (t188 * (ct199 * t220) + t190 * (ct199 * t221));
-        let t223 = t188 * t221 - t190 * t220;
-        let t224 = t188 * (st199 * t220) + t190 * (st199 * t221) - t192 * ct199;
-        let t225 = t222 * t222 + t223 * t223;
-        let t226 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t222,
-            -t223,
-            t162,
-            t225 - t32 * (t225 + t224 * t224),
-        );
-        let t237 = target[(2, 1)] * t235
-            + (target[(0, 1)] * t231 + target[(1, 1)] * t233);
-        let t239 = target[(1, 1)] * t109 - target[(0, 1)] * t110;
-        let t241 = target[(2, 1)] * t236
-            + (target[(0, 1)] * t232 + target[(1, 1)] * t234);
-        let t249 = t240 * st247;
-        let t250 = t238 * st247;
-        let t251 = st247 * st247;
-        let t252 = t251 - t32 * (t251 + ct247 * ct247);
-        let t253 = t245 - t32 * (t245 + t242 * t242);
-        let t254 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t249,
-            -t250,
-            t252,
-            t253,
-        );
-        let t255 = T::one() / (t250 * t250 + t249 * t249).sqrt();
-        let t256 = if t252 > T::zero() {
-            if t253 > T::zero() { -(t250 * t255) } else { T::one() }
+        let t223 = t193 * st200 + (t189 * (ct200 * t221) + t191 * (ct200 * t222));
+        let t224 = t189 * t222 - t191 * t221;
+        let t225 = t189 * (st200 * t221) + t191 * (st200 * t222) - t193 * ct200;
+        let t226 = t223 * t223 + t224 * t224;
+        let t250 = t241 * st248;
+        let t251 = t239 * st248;
+        let t252 = st248 * st248;
+        let t253 = t252 - t32 * (t252 + ct248 * ct248);
+        let t256 = T::one() / (t251 * t251 + t250 * t250).sqrt();
+        let t257 = if t253 > T::zero() {
+            if t254 > T::zero() { -(t251 * t256) } else { T::one() }
         } else {
             T::one()
         };
-        let t257 = if t252 > T::zero() {
-            if t253 > T::zero() { -(t249 * t255) } else { T::zero() }
+        let t258 = if t253 > T::zero() {
+            if t254 > T::zero() { -(t250 * t256) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t258 = t241 * st247 + (t237 * (ct247 * t256) + t239 * (ct247 * t257));
-        let t259 = t237 * t257 - t239 * t256;
-        let t260 = t237 * (st247 * t256) + t239 * (st247 * t257) - t241 * ct247;
-        let t261 = t258 * t258 + t259 * t259;
-        let t262 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t258,
-            -t259,
-            t162,
-            t261 - t32 * (t261 + t260 * t260),
-        );
-        let t263 = t240 * st248;
-        let t264 = t238 * st248;
-        let t265 = st248 * st248;
-        let t266 = t265 - t32 * (t265 + ct248 * ct248);
-        let t267 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t263,
-            -t264,
-            t266,
-            t253,
-        );
-        let t268 = T::one() / (t264 * t264 + t263 * t263).sqrt();
-        let t269 = if t266 > T::zero() {
-            if t253 > T::zero() { -(t264 * t268) } else { T::one() }
+        let t259 = t242 * st248 + (t238 * (ct248 * t257) + t240 * (ct248 * t258));
+        let t260 = t238 * t258 - t240 * t257;
+        let t261 = t238 * (st248 * t257) + t240 * (st248 * t258) - t242 * ct248;
+        let t262 = t259 * t259 + t260 * t260;
+        let t264 = t241 * st249;
+        let t265 = t239 * st249;
+        let t266 = st249 * st249;
+        let t267 = t266 - t32 * (t266 + ct249 * ct249);
+        let t269 = T::one() / (t265 * t265 + t264 * t264).sqrt();
+        let t270 = if t267 > T::zero() {
+            if t254 > T::zero() { -(t265 * t269) } else { T::one() }
         } else {
             T::one()
         };
-        let t270 = if t266 > T::zero() {
-            if t253 > T::zero() { -(t263 * t268) } else { T::zero() }
+        let t271 = if t267 > T::zero() {
+            if t254 > T::zero() { -(t264 * t269) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t271 = t241 * st248 + (t237 * (ct248 * t269) + t239 * (ct248 * t270));
-        let t272 = t237 * t270 - t239 * t269;
-        let t273 = t237 * (st248 * t269) + t239 * (st248 * t270) - t241 * ct248;
-        let t274 = t271 * t271 + t272 * t272;
-        let t275 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t271,
-            -t272,
-            t162,
-            t274 - t32 * (t274 + t273 * t273),
-        );
-        let t286 = target[(2, 1)] * t284
-            + (target[(0, 1)] * t280 + target[(1, 1)] * t282);
-        let t288 = target[(1, 1)] * t127 - target[(0, 1)] * t128;
-        let t290 = target[(2, 1)] * t285
-            + (target[(0, 1)] * t281 + target[(1, 1)] * t283);
-        let t298 = t289 * st296;
-        let t299 = t287 * st296;
-        let t300 = st296 * st296;
-        let t301 = t300 - t32 * (t300 + ct296 * ct296);
-        let t302 = t294 - t32 * (t294 + t291 * t291);
-        let t303 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t298,
-            -t299,
-            t301,
-            t302,
-        );
-        let t304 = T::one() / (t299 * t299 + t298 * t298).sqrt();
-        let t305 = if t301 > T::zero() {
-            if t302 > T::zero() { -(t299 * t304) } else { T::one() }
+        let t272 = t242 * st249 + (t238 * (ct249 * t270) + t240 * (ct249 * t271));
+        let t273 = t238 * t271 - t240 * t270;
+        let t274 = t238 * (st249 * t270) + t240 * (st249 * t271) - t242 * ct249;
+        let t275 = t272 * t272 + t273 * t273;
+        let t299 = t290 * st297;
+        let t300 = t288 * st297;
+        let t301 = st297 * st297;
+        let t302 = t301 - t32 * (t301 + ct297 * ct297);
+        let t305 = T::one() / (t300 * t300 + t299 * t299).sqrt();
+        let t306 = if t302 > T::zero() {
+            if t303 > T::zero() { -(t300 * t305) } else { T::one() }
         } else {
             T::one()
         };
-        let t306 = if t301 > T::zero() {
-            if t302 > T::zero() { -(t298 * t304) } else { T::zero() }
+        let t307 = if t302 > T::zero() {
+            if t303 > T::zero() { -(t299 * t305) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t307 = t290 * st296 + (t286 * (ct296 * t305) + t288 * (ct296 * t306));
-        let t308 = t286 * t306 - t288 * t305;
-        let t309 = t286 * (st296 * t305) + t288 * (st296 * t306) - t290 * ct296;
-        let t310 = t307 * t307 + t308 * t308;
-        let t311 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t307,
-            -t308,
-            t162,
-            t310 - t32 * (t310 + t309 * t309),
-        );
-        let t312 = t289 * st297;
-        let t313 = t287 * st297;
-        let t314 = st297 * st297;
-        let t315 = t314 - t32 * (t314 + ct297 * ct297);
-        let t316 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t312,
-            -t313,
-            t315,
-            t302,
-        );
-        let t317 = T::one() / (t313 * t313 + t312 * t312).sqrt();
-        let t318 = if t315 > T::zero() {
-            if t302 > T::zero() { -(t313 * t317) } else { T::one() }
+        let t308 = t291 * st297 + (t287 * (ct297 * t306) + t289 * (ct297 * t307));
+        let t309 = t287 * t307 - t289 * t306;
+        let t310 = t287 * (st297 * t306) + t289 * (st297 * t307) - t291 * ct297;
+        let t311 = t308 * t308 + t309 * t309;
+        let t313 = t290 * st298;
+        let t314 = t288 * st298;
+        let t315 = st298 * st298;
+        let t316 = t315 - t32 * (t315 + ct298 * ct298);
+        let t318 = T::one() / (t314 * t314 + t313 * t313).sqrt();
+        let t319 = if t316 > T::zero() {
+            if t303 > T::zero() { -(t314 * t318) } else { T::one() }
         } else {
             T::one()
         };
-        let t319 = if t315 > T::zero() {
-            if t302 > T::zero() { -(t312 * t317) } else { T::zero() }
+        let t320 = if t316 > T::zero() {
+            if t303 > T::zero() { -(t313 * t318) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t320 = t290 * st297 + (t286 * (ct297 * t318) + t288 * (ct297 * t319));
-        let t321 = t286 * t319 - t288 * t318;
-        let t322 = t286 * (st297 * t318) + t288 * (st297 * t319) - t290 * ct297;
-        let t323 = t320 * t320 + t321 * t321;
-        let t324 = ::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(
-            -t320,
-            -t321,
-            t162,
-            t323 - t32 * (t323 + t322 * t322),
-        );
+        let t321 = t291 * st298 + (t287 * (ct298 * t319) + t289 * (ct298 * t320));
+        let t322 = t287 * t320 - t289 * t319;
+        let t323 = t287 * (st298 * t319) + t289 * (st298 * t320) - t291 * ct298;
+        let t324 = t321 * t321 + t322 * t322;
+        let [t156, t165, t170, t178, t206, t214, t219, t227, t255, t263, t268, t276,
+        t304, t312, t317, t325] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
+            [-t151, -t152, t154, t155],
+            [-t160, -t161, t163, t164 - t32 * (t164 + t162 * t162)],
+            [-t166, -t167, t169, t155],
+            [-t174, -t175, t163, t177 - t32 * (t177 + t176 * t176)],
+            [-t201, -t202, t204, t205],
+            [-t210, -t211, t163, t213 - t32 * (t213 + t212 * t212)],
+            [-t215, -t216, t218, t205],
+            [-t223, -t224, t163, t226 - t32 * (t226 + t225 * t225)],
+            [-t250, -t251, t253, t254],
+            [-t259, -t260, t163, t262 - t32 * (t262 + t261 * t261)],
+            [-t264, -t265, t267, t254],
+            [-t272, -t273, t163, t275 - t32 * (t275 + t274 * t274)],
+            [-t299, -t300, t302, t303],
+            [-t308, -t309, t163, t311 - t32 * (t311 + t310 * t310)],
+            [-t313, -t314, t316, t303],
+            [-t321, -t322, t163, t324 - t32 * (t324 + t323 * t323)],
+        ]);
         let accept = ::denavit::__private::denavit_runtime::closed_form::Acceptance::full_pose(
             ::denavit::__private::nalgebra::convert::<f64, T>(1.03395),
         );
@@ -3154,7 +3030,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t57, t48, t15, t155, t148, t164]),
+                    >::from_column_slice(&[t57, t48, t15, t156, t149, t165]),
                     &mut out,
                 );
         }
@@ -3166,7 +3042,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t57, t48, t15, t169, t149, t177]),
+                    >::from_column_slice(&[t57, t48, t15, t170, t150, t178]),
                     &mut out,
                 );
         }
@@ -3178,7 +3054,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t75, t68, t15, t205, t198, t213]),
+                    >::from_column_slice(&[t75, t68, t15, t206, t199, t214]),
                     &mut out,
                 );
         }
@@ -3190,7 +3066,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t75, t68, t15, t218, t199, t226]),
+                    >::from_column_slice(&[t75, t68, t15, t219, t200, t227]),
                     &mut out,
                 );
         }
@@ -3202,7 +3078,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t107, t100, t20, t254, t247, t262]),
+                    >::from_column_slice(&[t107, t100, t20, t255, t248, t263]),
                     &mut out,
                 );
         }
@@ -3214,7 +3090,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t107, t100, t20, t267, t248, t275]),
+                    >::from_column_slice(&[t107, t100, t20, t268, t249, t276]),
                     &mut out,
                 );
         }
@@ -3226,7 +3102,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t125, t118, t20, t303, t296, t311]),
+                    >::from_column_slice(&[t125, t118, t20, t304, t297, t312]),
                     &mut out,
                 );
         }
@@ -3238,7 +3114,7 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t125, t118, t20, t316, t297, t324]),
+                    >::from_column_slice(&[t125, t118, t20, t317, t298, t325]),
                     &mut out,
                 );
         }

@@ -7,6 +7,10 @@
 //!   `let ([s1, s12], [c1, c12]) = trig::sin_cos_all([q[0], q12]);` (`q12` the sum
 //!   q1 + q2), before the rest; `let ([sa], [ca]) = trig::sin_cos_all([a]);` for
 //!   another angle (one that depends on a sine or cosine, in inverse kinematics).
+//! - The atan2 of the closed-form IK level by level, each level in one call,
+//!   `let [t3, t8] = trig::atan2_or_zero_all([[y3, x3, a3, b3], …]);`, and the sin_cos
+//!   of the angles computed from them likewise, after the nodes their arguments read and
+//!   before those that read their results.
 //! - A node used once, by an arithmetic node of the same part, is written inside that
 //!   node's expression (parenthesised as the DAG nests it, so the arithmetic is the
 //!   same): the SCARA's position reads `let px = a1 * c1 + a2 * c12;`.
@@ -49,6 +53,50 @@ pub(crate) struct Body<'a> {
 /// grouped by level ([`Body::grouped`]). Every robot of `robots/` stays below (the
 /// longest, the Panda's Coriolis matrix, has 857).
 const MAX_LETS: usize = 2000;
+
+/// One statement of [`levels`]: a node's `let`, a batch of atan2 nodes, or the sin and
+/// cos of a batch of angles.
+enum Step {
+    Node(usize, Id),
+    Atan2(Vec<Id>),
+    SinCos(Vec<Id>),
+}
+
+/// `nodes` in an order that evaluates the atan2 of each level in one batch, and the
+/// sin_cos of each level's angles in another: the level of an atan2 or a sin or cos is
+/// one more than the highest level among the nodes it reads, that of another node the
+/// highest; level 0's other nodes, then level 1's atan2 batch, its sin_cos batch and its
+/// other nodes, and so on, each in the given (topological) order. (The closed-form IK
+/// computes the wrist's middle angle from an atan2, and the others from its sine and
+/// cosine.)
+fn levels(dag: &Dag, nodes: &[(usize, Id)]) -> Vec<Step> {
+    let is_atan2 = |id: Id| matches!(dag.node(id), Node::Atan2(..));
+    let is_trig = |id: Id| matches!(dag.node(id), Node::Sin(_) | Node::Cos(_));
+    let mut level = vec![0_usize; dag.nodes().len()];
+    for i in 0..level.len() {
+        let id = Id::from_index(i);
+        let below = dag.children(id).into_iter().map(|c| level[c.index()]).max().unwrap_or(0);
+        level[i] = below + usize::from(is_atan2(id) || is_trig(id));
+    }
+    let top = nodes.iter().map(|(_, id)| level[id.index()]).max().unwrap_or(0);
+    let mut out = Vec::new();
+    for l in 0..=top {
+        let at: Vec<Id> = nodes.iter().map(|&(_, id)| id).filter(|id| level[id.index()] == l).collect();
+        let atan2: Vec<Id> = at.iter().copied().filter(|&id| is_atan2(id)).collect();
+        let angles: Vec<Id> = at.iter().filter_map(|&id| match dag.node(id) {
+            Node::Sin(a) | Node::Cos(a) => Some(a),
+            _ => None,
+        }).collect();
+        if !atan2.is_empty() {
+            out.push(Step::Atan2(atan2));
+        }
+        if !angles.is_empty() {
+            out.push(Step::SinCos(angles));
+        }
+        out.extend(nodes.iter().filter(|&&(_, id)| level[id.index()] == l && !is_atan2(id) && !is_trig(id)).map(|&(p, id)| Step::Node(p, id)));
+    }
+    out
+}
 
 /// Binding strength of a node's expression: `if … else …` 0, sums 1, products 2,
 /// negation 3, atoms 4.
@@ -94,8 +142,8 @@ fn schedule(dag: &Dag, parts: &[Part]) -> Vec<(usize, Id)> {
 }
 
 /// Which scheduled nodes are written inside the expression of their one user: arithmetic
-/// nodes, not outputs and not angle sums, used once by an arithmetic node of the same
-/// part.
+/// nodes, not outputs, not angle sums and not atan2 (each is one lane of a batch), used
+/// once by an arithmetic node of the same part.
 fn inlined(dag: &Dag, order: &[(usize, Id)], roots: &[Id]) -> Vec<bool> {
     let n = dag.nodes().len();
     let (mut users, mut part, mut out) = (vec![Vec::new(); n], vec![usize::MAX; n], vec![false; n]);
@@ -108,7 +156,8 @@ fn inlined(dag: &Dag, order: &[(usize, Id)], roots: &[Id]) -> Vec<bool> {
             [user] => is_arithmetic(dag.node(*user)) && part[user.index()] == p,
             _ => false,
         };
-        out[id.index()] = single && is_arithmetic(dag.node(id)) && !roots.contains(&id) && angle_label(dag, id).is_none();
+        let batched = matches!(dag.node(id), Node::Atan2(..));
+        out[id.index()] = single && is_arithmetic(dag.node(id)) && !batched && !roots.contains(&id) && angle_label(dag, id).is_none();
     }
     out
 }
@@ -239,7 +288,18 @@ impl<'a> Body<'a> {
             return;
         }
         let mut last = None;
-        for &(p, id) in &nodes {
+        for step in levels(self.dag, &nodes) {
+            let (p, id) = match step {
+                Step::Node(p, id) => (p, id),
+                Step::Atan2(ids) => {
+                    self.statements.push(self.atan2_batch(&ids));
+                    continue;
+                }
+                Step::SinCos(angles) => {
+                    self.statements.push(self.sin_cos_batch(&angles));
+                    continue;
+                }
+            };
             let (pattern, value, binding) = self.binding(id);
             if last != Some(p) {
                 last = Some(p);
@@ -247,6 +307,20 @@ impl<'a> Body<'a> {
             }
             self.statements.push(quote!(let #pattern = #value;));
         }
+    }
+
+    /// `let [t3, t8] = trig::atan2_or_zero_all([[y, x, a, b], …]);`: the atan2 nodes of
+    /// one level in one lane-parallel call.
+    fn atan2_batch(&self, ids: &[Id]) -> TokenStream {
+        let names = ids.iter().map(|&id| self.operand(id));
+        let args = ids.iter().map(|&id| match self.dag.node(id) {
+            Node::Atan2(y, x, a, b) => {
+                let [y, x, a, b] = [y, x, a, b].map(|i| self.term(i, 0));
+                quote!([#y, #x, #a, #b])
+            }
+            _ => quote!(::core::compile_error!("not an atan2")),
+        });
+        quote!(let [#(#names),*] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([#(#args),*]);)
     }
 
     /// Emits sin and cos of every angle of `nodes` that depends on the inputs only (a
@@ -272,16 +346,23 @@ impl<'a> Body<'a> {
         let is_pair = |id: Id| angles.iter().any(|&(p, _)| p == id);
         let (front, rest): (Vec<_>, Vec<_>) = nodes.iter().partition(|(_, id)| reads.contains(id) || is_pair(*id));
         let lets: Vec<(TokenStream, TokenStream, String)> = front.iter().filter(|(_, id)| !is_pair(*id)).map(|&(_, id)| self.binding(id)).collect();
-        let used = |node| self.dag.find(node).and_then(|x| self.names.get(&x)).map_or(quote!(_), ToTokens::to_token_stream);
-        let (s, c): (Vec<_>, Vec<_>) = angles.iter().map(|&(_, a)| (used(Node::Sin(a)), used(Node::Cos(a)))).unzip();
-        let args: Vec<TokenStream> = angles.iter().map(|&(_, a)| self.operand(a)).collect();
+        let call = self.sin_cos_batch(&angles.iter().map(|&(_, a)| a).collect::<Vec<_>>());
         let binding = lets.first().map_or_else(|| "sin_cos_all(".to_owned(), |(_, _, b)| b.clone());
         self.sections.push(Section { function: method, binding, label: "sin and cos of the joint angles".to_owned() });
         for (pattern, value, _) in lets {
             self.statements.push(quote!(let #pattern = #value;));
         }
-        self.statements.push(quote!(let ([#(#s),*], [#(#c),*]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([#(#args),*]);));
+        self.statements.push(call);
         rest
+    }
+
+    /// `let ([s1, s23], [c1, c23]) = trig::sin_cos_all([q[0], q23]);` of `angles` (`_`
+    /// for a sine or cosine no one reads).
+    fn sin_cos_batch(&self, angles: &[Id]) -> TokenStream {
+        let used = |node| self.dag.find(node).and_then(|x| self.names.get(&x)).map_or(quote!(_), ToTokens::to_token_stream);
+        let (s, c): (Vec<_>, Vec<_>) = angles.iter().map(|&a| (used(Node::Sin(a)), used(Node::Cos(a)))).unzip();
+        let args = angles.iter().map(|&a| self.operand(a));
+        quote!(let ([#(#s),*], [#(#c),*]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([#(#args),*]);)
     }
 
     /// The statements of `nodes` as one `let (t1, t2, …) = (…, …, …);` per level, a
@@ -444,12 +525,13 @@ impl<'a> Body<'a> {
 }
 
 /// The nodes the angle `a` is computed from, itself included, when they are variables,
-/// constants and arithmetic only; else `None`.
+/// constants and arithmetic only (no atan2: those are batched by level); else `None`.
 fn input_closure(dag: &Dag, a: Id) -> Option<std::collections::HashSet<Id>> {
     let (mut seen, mut stack) = (std::collections::HashSet::new(), vec![a]);
     while let Some(id) = stack.pop() {
         match dag.node(id) {
             Node::Var(_) | Node::Const(_) => {}
+            Node::Atan2(..) => return None,
             node if is_arithmetic(node) => {
                 if seen.insert(id) {
                     stack.extend(dag.children(id));

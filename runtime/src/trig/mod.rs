@@ -14,7 +14,14 @@
 //! exactly per lane: in f64 by the scalar libm path, in f32 by an integer Payne–Hanek
 //! reduction. NaN and ±∞ give NaN, as libm. Any other `RealField` type gets
 //! `T::sin_cos` per angle.
+//!
+//! [`atan2_all`] does the same for atan2 of many pairs (the generated closed-form IK's
+//! angles, a level of its solver at a time): fdlibm's reduction and polynomial on
+//! min/max of |y|, |x|, then the octant; f32 in f32.
 
+mod atan2;
+#[cfg(test)]
+mod atan2_tests;
 mod f32_lanes;
 mod f64_lanes;
 #[cfg(test)]
@@ -24,6 +31,8 @@ use core::any::Any;
 use core::ops::{Add, BitAnd, BitOr, BitXor, Mul, Not, Shl};
 
 use nalgebra::RealField;
+
+pub use atan2::{atan2_all, atan2_or_zero_all};
 
 /// `(sin x_i, cos x_i)` of every angle, as two arrays in the order of `x`.
 ///
@@ -50,6 +59,12 @@ pub fn sin_cos_all<T: RealField + Copy, const K: usize>(x: [T; K]) -> ([T; K], [
         }
     }
     scalar(x)
+}
+
+/// `out` as `[T; K]`, when that is its type (always, where it is called).
+#[inline(always)]
+fn cast_one<T: 'static + Copy, U: 'static + Copy, const K: usize>(out: [U; K]) -> Option<[T; K]> {
+    (&out as &dyn Any).downcast_ref::<[T; K]>().copied()
 }
 
 /// `out` as `([T; K], [T; K])`, when that is its type (always, where it is called).

@@ -5,7 +5,7 @@ use super::{scalar, sin_cos_all};
 use crate::SplitMix64;
 
 /// The distance of `a` from `b` in units in the last place (0 for two NaNs).
-fn ulps64(a: f64, b: f64) -> u64 {
+pub(super) fn ulps64(a: f64, b: f64) -> u64 {
     let key = |x: f64| {
         let b = x.to_bits() as i64;
         if b < 0 {
@@ -21,7 +21,7 @@ fn ulps64(a: f64, b: f64) -> u64 {
     }
 }
 
-fn ulps32(a: f32, b: f32) -> u64 {
+pub(super) fn ulps32(a: f32, b: f32) -> u64 {
     let key = |x: f32| {
         let b = i64::from(x.to_bits() as i32);
         if b < 0 {
