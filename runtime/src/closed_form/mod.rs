@@ -138,7 +138,15 @@ impl<T: RealField + Copy, const N: usize> IkSolutions<T, N> {
     /// Adds `q` unless a solution within `tolerance` ([`IkSolutions::distance`]) is
     /// there already or the list is full; whether it was added.
     pub fn push(&mut self, q: SVector<T, N>, tolerance: T) -> bool {
-        if self.len >= MAX_SOLUTIONS || self.iter().any(|s| self.distance(s, &q) <= tolerance) {
+        // Joint by joint, stopping at the first that differs (most pairs differ in one).
+        let close = |s: &SVector<T, N>| {
+            (0..N).all(|i| {
+                let x = s[i] - q[i];
+                let x = if self.kinds[i] == JointKind::Revolute { wrap_angle(x) } else { x };
+                x.abs() <= tolerance
+            })
+        };
+        if self.len >= MAX_SOLUTIONS || self.iter().any(close) {
             return false;
         }
         self.items[self.len] = q;
