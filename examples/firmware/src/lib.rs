@@ -5,7 +5,7 @@
 //!     cargo build --release --manifest-path examples/firmware/Cargo.toml
 #![no_std]
 
-use denavit::closed_form::ClosedFormIk;
+use denavit::closed_form::{ClosedFormIk, ClosedFormIkFree};
 use denavit::nalgebra::{Matrix4, SMatrix, SVector};
 use denavit::{robot, Dynamics, Kinematics};
 
@@ -16,6 +16,23 @@ pub struct Scara;
 /// The PUMA 560 (Corke's parameters), generated from its table.
 #[robot(file = "../../robots/puma560.toml")]
 pub struct Puma560;
+
+/// The KUKA iiwa 7 with A3 held: its closed-form IK only (`ik_free`).
+#[robot(file = "../../robots/iiwa7.toml", ik_free = "A3")]
+pub struct Iiwa;
+
+/// Every closed-form solution of K(q) = `target` (column-major 4×4) of the iiwa with
+/// A3 at `q3`, at most 8, written to `out` one after the other; their number.
+#[no_mangle]
+pub extern "C" fn iiwa_ik_all_free(target: &[f32; 16], q3: f32, out: &mut [[f32; 7]; 8]) -> u32 {
+    let all = Iiwa.ik_all_free(&Matrix4::from_column_slice(target), q3);
+    let mut count = 0;
+    for (o, s) in out.iter_mut().zip(all.iter()) {
+        store(s, o);
+        count += 1;
+    }
+    count
+}
 
 /// Writes a column-major matrix into `out`.
 fn store<const R: usize, const C: usize>(m: &SMatrix<f32, R, C>, out: &mut [f32]) {
