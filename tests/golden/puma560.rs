@@ -1681,9 +1681,6 @@ impl<
             q[5],
         ]);
         // τ = D q̈ + C q̇ + G, by Newton–Euler
-        let t20 = qd[1] + qd[2];
-        let t23 = qdd[1] + qdd[2];
-        let t24 = t20 * t20;
         let t1 = k1 * s2;
         let t2 = k1 * c2;
         let t3 = s2 * qd[0];
@@ -1703,8 +1700,11 @@ impl<
         let t17 = c3 * t15 - s3 * t14;
         let t18 = c3 * t3 + s3 * t4;
         let t19 = c3 * t4 - s3 * t3;
+        let t20 = qd[1] + qd[2];
         let t21 = c3 * t7 + s3 * t8 + qd[2] * t19;
         let t22 = c3 * t8 - s3 * t7 - qd[2] * t18;
+        let t23 = qdd[1] + qdd[2];
+        let t24 = t20 * t20;
         let t25 = t19 * t19 + t24;
         let t26 = t18 * t19;
         let t27 = t26 - t23;
@@ -1883,8 +1883,6 @@ impl<
             q[5],
         ]);
         // b = C q̇ + G = τ(q, q̇, 0), by Newton–Euler
-        let t13 = qd[1] + qd[2];
-        let t14 = t13 * t13;
         let t1 = k1 * s2;
         let t2 = k1 * c2;
         let t3 = s2 * qd[0];
@@ -1897,6 +1895,8 @@ impl<
         let t10 = k6 * qd[1] + (k2 * t3 + k5 * t4);
         let t11 = c3 * t3 + s3 * t4;
         let t12 = c3 * t4 - s3 * t3;
+        let t13 = qd[1] + qd[2];
+        let t14 = t13 * t13;
         let t15 = t12 * t12 + t14;
         let t16 = t11 * t12;
         let t17 = t11 * t11 + t14;
@@ -2190,9 +2190,6 @@ impl<
             q23,
             q[5],
         ]);
-        // C q̇ + G
-        let t34 = qd[1] + qd[2];
-        let t35 = t34 * t34;
         // D(q)
         let t1 = c4 * s5;
         let t2 = k1 * c5;
@@ -2245,6 +2242,8 @@ impl<
         let t31 = k35 * qd[1] + (k31 * t24 + k34 * t25);
         let t32 = c3 * t24 + s3 * t25;
         let t33 = c3 * t25 - s3 * t24;
+        let t34 = qd[1] + qd[2];
+        let t35 = t34 * t34;
         let t36 = t33 * t33 + t35;
         let t37 = t32 * t33;
         let t38 = t32 * t32 + t35;

@@ -282,13 +282,12 @@ impl<
             q[0],
             q12,
         ]);
-        // K(q): position
-        let pz = d1 + q[2];
         // K(q): rotation
         let r12 = -s124;
         // K(q): position
         let px = a1 * c1 + a2 * c12;
         let py = a1 * s1 + a2 * s12;
+        let pz = d1 + q[2];
         ::denavit::__private::nalgebra::Matrix4::new(
             c124,
             r12,
@@ -327,8 +326,6 @@ impl<
             q12,
             q124,
         ]);
-        // ⁰T_3: position
-        let t7 = d1 + q[2];
         // ⁰T_1: rotation
         let t1 = -s1;
         // ⁰T_1: position
@@ -339,6 +336,8 @@ impl<
         // ⁰T_2: position
         let t5 = t2 + a2 * c12;
         let t6 = t3 + a2 * s12;
+        // ⁰T_3: position
+        let t7 = d1 + q[2];
         // ⁰T_4: rotation
         let t8 = -s124;
         [
@@ -494,8 +493,6 @@ impl<
             q[0],
             q12,
         ]);
-        // K(q): position
-        let pz = d1 + q[2];
         // K(q): rotation
         let r12 = -s124;
         // K(q): position
@@ -503,6 +500,7 @@ impl<
         let t2 = a2 * s12;
         let px = a1 * c1 + t1;
         let py = a1 * s1 + t2;
+        let pz = d1 + q[2];
         // J: column 1
         let t3 = -py;
         // J: column 2
@@ -578,9 +576,9 @@ impl<
             q12,
         ]);
         // J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i]
-        let t3 = qd[0] + (qd[0] + qd[1]);
         let t1 = a2 * c12;
         let t2 = a2 * s12;
+        let t3 = qd[0] + (qd[0] + qd[1]);
         let t4 = -(qd[0] * ((a1 * c1 + t1) * qd[0]) + t1 * qd[1] * t3);
         let t5 = -(qd[0] * ((a1 * s1 + t2) * qd[0]) + t2 * qd[1] * t3);
         ::denavit::__private::nalgebra::SVector::<
@@ -774,13 +772,13 @@ impl<
         // τ = D q̈ + C q̇ + G, by Newton–Euler
         let t1 = k1 * (qd[0] * qd[0]);
         let t2 = a1 * qdd[0];
+        let t3 = c2 * t2 - s2 * t1;
         let t4 = qd[0] + qd[1];
         let t5 = qdd[0] + qdd[1];
         let t6 = t4 * t4;
+        let t7 = t3 + a2 * t5;
         let t8 = qdd[2] + k2;
         let t9 = k3 * (qdd[3] + t5);
-        let t3 = c2 * t2 - s2 * t1;
-        let t7 = t3 + a2 * t5;
         let t10 = a2 * t7 + (k4 * t5 + k5 * t3 + t9);
         let t11 = a1
             * (s2 * (k6 * t6 + (c2 * t1 + s2 * t2 + k7 * t6)) + c2 * (k5 * t5 + t7))
@@ -813,9 +811,9 @@ impl<
         ]);
         // b = C q̇ + G = τ(q, q̇, 0), by Newton–Euler
         let t1 = k1 * (qd[0] * qd[0]);
+        let t2 = s2 * t1;
         let t3 = qd[0] + qd[1];
         let t4 = t3 * t3;
-        let t2 = s2 * t1;
         let t5 = k2 * t2 + k3 * t2;
         let t6 = t5 + a1 * (s2 * (k2 * t4 + (c2 * t1 + k3 * t4)) - c2 * t2);
         ::denavit::__private::nalgebra::SVector::<
@@ -860,17 +858,14 @@ impl<
         let ([s2], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[1],
         ]);
-        // C q̇ + G
-        let t2 = k5 * (qd[0] * qd[0]);
-        let t4 = qd[0] + qd[1];
-        let t5 = t4 * t4;
-        // q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ
-        let qdd3 = tau[2] - k10;
         // D(q)
         let piv1 = k1 + k2 * c2;
         let t1 = k3 + k4 * c2;
         // C q̇ + G
+        let t2 = k5 * (qd[0] * qd[0]);
         let t3 = s2 * t2;
+        let t4 = qd[0] + qd[1];
+        let t5 = t4 * t4;
         let t6 = k6 * t3 + k7 * t3;
         let t7 = t6 + a1 * (s2 * (k6 * t5 + (c2 * t2 + k7 * t5)) - c2 * t3);
         // q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ
@@ -884,6 +879,7 @@ impl<
         let piv4 = k8 - k9 * t8 - t12 * t13;
         let t14 = tau[0] - t7;
         let t15 = tau[1] - t6 - t9 * t14;
+        let qdd3 = tau[2] - k10;
         let qdd4 = T::one() / piv4 * (tau[3] - t10 * t14 - t13 * t15);
         let qdd2 = t11 * t15 - t13 * qdd4;
         let qdd1 = t8 * t14 - t9 * qdd2 - t10 * qdd4;

@@ -71,7 +71,12 @@ enum Step {
 /// cosine.)
 fn levels(dag: &Dag, nodes: &[(usize, Id)]) -> Vec<Step> {
     let is_atan2 = |id: Id| matches!(dag.node(id), Node::Atan2(..));
-    let is_trig = |id: Id| matches!(dag.node(id), Node::Sin(_) | Node::Cos(_));
+    // The sin_cos of `nodes` (not those of the inputs' angles, already emitted).
+    let batched: std::collections::HashSet<Id> = nodes.iter().filter_map(|&(_, id)| match dag.node(id) {
+        Node::Sin(a) | Node::Cos(a) => Some(a),
+        _ => None,
+    }).collect();
+    let is_trig = |id: Id| matches!(dag.node(id), Node::Sin(a) | Node::Cos(a) if batched.contains(&a));
     let mut level = vec![0_usize; dag.nodes().len()];
     for i in 0..level.len() {
         let id = Id::from_index(i);
