@@ -117,7 +117,7 @@ fn held_ik(table: &DhTable, ident: &Ident, name: &str, span: Span) -> TokenStrea
         }
     };
     match crate::ik::check_free(table, &model, crate::settings::Settings::DEFAULT.self_check_configs) {
-        Ok(()) => crate::emit::ik_impl(&model, ident).items,
+        Ok(()) => crate::emit::ik_impl(&model, &crate::kinematics::model(table), ident).items,
         Err(e) => error(e.to_string()),
     }
 }

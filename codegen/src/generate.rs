@@ -47,7 +47,7 @@ pub fn generate(table: &DhTable, ident: &Ident) -> Result<Generated, GenerateErr
     let dynamics = models.dynamics.as_ref().map(|d| emit::dynamics_impl(d, ident));
     let mut items = kinematics.items;
     let mut sections = kinematics.sections;
-    let ik = models.ik.as_ref().ok().map(|m| emit::ik_impl(m, ident));
+    let ik = models.ik.as_ref().ok().map(|m| emit::ik_impl(m, &models.kinematics, ident));
     for emitted in dynamics.into_iter().chain(ik) {
         items.extend(emitted.items);
         sections.extend(emitted.sections);

@@ -18,10 +18,11 @@ fn robot(name: &str) -> DhTable {
 
 /// (robot, function, [add, mul, neg, div, sqrt, sin_cos, atan2]) as reached.
 const PINNED: [(&str, &str, [usize; 7]); 47] = [
-    // closed-form IK: the straight-line code of every candidate
-    ("scara", "ik_all", [29, 32, 0, 0, 1, 0, 5]),
-    ("puma560", "ik_all", [254, 456, 59, 16, 27, 8, 30]),
-    ("ur5", "ik_all", [286, 321, 18, 4, 13, 6, 28]),
+    // closed-form IK: the straight-line code of every candidate, with the cosines and
+    // sines its K(q) check takes
+    ("scara", "ik_all", [39, 60, 0, 3, 4, 0, 5]),
+    ("puma560", "ik_all", [254, 472, 75, 24, 35, 8, 30]),
+    ("ur5", "ik_all", [326, 434, 26, 16, 25, 6, 28]),
     ("scara", "fk", [5, 4, 1, 0, 0, 3, 0]),
     ("scara", "frames", [5, 4, 3, 0, 0, 3, 0]),
     ("scara", "jacobian", [3, 4, 2, 0, 0, 2, 0]),

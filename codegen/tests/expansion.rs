@@ -123,7 +123,8 @@ fn the_scara_fk_reads_as_the_lecture() {
 #[test]
 fn no_name_is_bound_twice_in_a_generated_function() {
     for name in ["scara", "puma560", "stanford", "ur5", "panda", "iiwa7", "planar2r", "planar3r"] {
-        let text = expansion(name);
+        // Trait methods and the inherent `pub fn`s (the IK's `__fk_cos_sin`) alike.
+        let text = expansion(name).replace("\n    pub fn ", "\n    fn ");
         for f in text.split("\n    fn ").skip(1) {
             let mut names = std::collections::HashSet::new();
             for line in f.lines().map(str::trim).filter(|l| l.starts_with("let ")) {

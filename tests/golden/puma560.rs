@@ -42,7 +42,7 @@
 /// | `inverse_dynamics` | 145 | 194 | 0 | 0 | 0 | 5 | 0 |
 /// | `bias` | 123 | 183 | 0 | 0 | 0 | 5 | 0 |
 /// | `forward_dynamics` | 278 | 378 | 0 | 6 | 0 | 6 | 0 |
-/// | `ik_all` | 254 | 456 | 59 | 16 | 27 | 8 | 30 |
+/// | `ik_all` | 254 | 472 | 75 | 24 | 35 | 8 | 30 |
 pub struct Puma560;
 #[allow(clippy::approx_constant, clippy::unreadable_literal)]
 impl Puma560 {
@@ -2404,7 +2404,7 @@ impl<
 > ::denavit::__private::denavit_runtime::closed_form::ClosedFormIk<T, 6> for Puma560 {
     /// Every solution q of K(q) = `target` in closed form (6-DoF with a spherical wrist (task: the full pose)), within the joint limits (revolute angles in (−π, π], or ± 2π to fit the limits), duplicates merged, each reproducing the target's task to 1e4 ε; empty when the pose is out of reach or `target` is no rigid transform.
     ///
-    /// Straight-line code of the 8 candidates: 456 mul, 254 add, 59 neg, 16 div, 27 sqrt, 8 sin_cos, 30 atan2; then K(q) of each candidate that exists.
+    /// Straight-line code of the 8 candidates with their joints' cosines and sines: 472 mul, 254 add, 75 neg, 24 div, 35 sqrt, 8 sin_cos, 30 atan2; then K(q) of each candidate that exists, from those cosines and sines.
     fn ik_all(
         &self,
         target: &::denavit::__private::nalgebra::Matrix4<T>,
@@ -2701,79 +2701,79 @@ impl<
         let t147 = t140 * t140 + t142 * t142;
         let t155 = t147 - t32 * (t147 + t144 * t144);
         let t163 = T::one() - t32;
-        let t179 = t70 * t77;
-        let t180 = t71 * t77;
-        let t181 = t70 * t78;
-        let t182 = t71 * t78;
-        let t183 = t16 * t179 - t17 * t180;
-        let t184 = t17 * t179 + t16 * t180;
-        let t185 = t16 * t181 - t17 * t182;
-        let t186 = t17 * t181 + t16 * t182;
-        let t187 = t16 * t71 + t17 * t70;
-        let t188 = t16 * t70 - t17 * t71;
-        let t189 = target[(2, 1)] * t187
-            + (target[(0, 1)] * t183 + target[(1, 1)] * t185);
-        let t190 = target[(2, 2)] * t187
-            + (target[(0, 2)] * t183 + target[(1, 2)] * t185);
-        let t191 = target[(1, 1)] * t77 - target[(0, 1)] * t78;
-        let t192 = target[(1, 2)] * t77 - target[(0, 2)] * t78;
-        let t193 = target[(2, 1)] * t188
-            - (target[(0, 1)] * t184 + target[(1, 1)] * t186);
-        let t194 = target[(2, 2)] * t188
-            - (target[(0, 2)] * t184 + target[(1, 2)] * t186);
-        let t195 = T::one() - t194;
-        let t196 = T::one() + t194;
-        let t197 = t190 * t190 + t192 * t192;
-        let t205 = t197 - t32 * (t197 + t194 * t194);
-        let t228 = t102 * t109;
-        let t229 = t103 * t109;
-        let t230 = t102 * t110;
-        let t231 = t103 * t110;
-        let t232 = t21 * t228 - t22 * t229;
-        let t233 = t79 * t228 - t21 * t229;
-        let t234 = t21 * t230 - t22 * t231;
-        let t235 = t79 * t230 - t21 * t231;
-        let t236 = t21 * t103 + t22 * t102;
-        let t237 = t79 * t103 + t21 * t102;
-        let t238 = target[(2, 1)] * t236
-            + (target[(0, 1)] * t232 + target[(1, 1)] * t234);
-        let t239 = target[(2, 2)] * t236
-            + (target[(0, 2)] * t232 + target[(1, 2)] * t234);
-        let t240 = target[(1, 1)] * t109 - target[(0, 1)] * t110;
-        let t241 = target[(1, 2)] * t109 - target[(0, 2)] * t110;
-        let t242 = target[(2, 1)] * t237
-            + (target[(0, 1)] * t233 + target[(1, 1)] * t235);
-        let t243 = target[(2, 2)] * t237
-            + (target[(0, 2)] * t233 + target[(1, 2)] * t235);
-        let t244 = T::one() - t243;
-        let t245 = T::one() + t243;
-        let t246 = t239 * t239 + t241 * t241;
-        let t254 = t246 - t32 * (t246 + t243 * t243);
-        let t277 = t120 * t127;
-        let t278 = t121 * t127;
-        let t279 = t120 * t128;
-        let t280 = t121 * t128;
-        let t281 = t21 * t277 - t22 * t278;
-        let t282 = t79 * t277 - t21 * t278;
-        let t283 = t21 * t279 - t22 * t280;
-        let t284 = t79 * t279 - t21 * t280;
-        let t285 = t21 * t121 + t22 * t120;
-        let t286 = t79 * t121 + t21 * t120;
-        let t287 = target[(2, 1)] * t285
-            + (target[(0, 1)] * t281 + target[(1, 1)] * t283);
-        let t288 = target[(2, 2)] * t285
-            + (target[(0, 2)] * t281 + target[(1, 2)] * t283);
-        let t289 = target[(1, 1)] * t127 - target[(0, 1)] * t128;
-        let t290 = target[(1, 2)] * t127 - target[(0, 2)] * t128;
-        let t291 = target[(2, 1)] * t286
-            + (target[(0, 1)] * t282 + target[(1, 1)] * t284);
-        let t292 = target[(2, 2)] * t286
-            + (target[(0, 2)] * t282 + target[(1, 2)] * t284);
-        let t293 = T::one() - t292;
-        let t294 = T::one() + t292;
-        let t295 = t288 * t288 + t290 * t290;
-        let t303 = t295 - t32 * (t295 + t292 * t292);
-        let [t15, t20, t48, t57, t68, t75, t100, t107, t118, t125, t148, t198, t247, t296,
+        let t187 = t70 * t77;
+        let t188 = t71 * t77;
+        let t189 = t70 * t78;
+        let t190 = t71 * t78;
+        let t191 = t16 * t187 - t17 * t188;
+        let t192 = t17 * t187 + t16 * t188;
+        let t193 = t16 * t189 - t17 * t190;
+        let t194 = t17 * t189 + t16 * t190;
+        let t195 = t16 * t71 + t17 * t70;
+        let t196 = t16 * t70 - t17 * t71;
+        let t197 = target[(2, 1)] * t195
+            + (target[(0, 1)] * t191 + target[(1, 1)] * t193);
+        let t198 = target[(2, 2)] * t195
+            + (target[(0, 2)] * t191 + target[(1, 2)] * t193);
+        let t199 = target[(1, 1)] * t77 - target[(0, 1)] * t78;
+        let t200 = target[(1, 2)] * t77 - target[(0, 2)] * t78;
+        let t201 = target[(2, 1)] * t196
+            - (target[(0, 1)] * t192 + target[(1, 1)] * t194);
+        let t202 = target[(2, 2)] * t196
+            - (target[(0, 2)] * t192 + target[(1, 2)] * t194);
+        let t203 = T::one() - t202;
+        let t204 = T::one() + t202;
+        let t205 = t198 * t198 + t200 * t200;
+        let t213 = t205 - t32 * (t205 + t202 * t202);
+        let t244 = t102 * t109;
+        let t245 = t103 * t109;
+        let t246 = t102 * t110;
+        let t247 = t103 * t110;
+        let t248 = t21 * t244 - t22 * t245;
+        let t249 = t79 * t244 - t21 * t245;
+        let t250 = t21 * t246 - t22 * t247;
+        let t251 = t79 * t246 - t21 * t247;
+        let t252 = t21 * t103 + t22 * t102;
+        let t253 = t79 * t103 + t21 * t102;
+        let t254 = target[(2, 1)] * t252
+            + (target[(0, 1)] * t248 + target[(1, 1)] * t250);
+        let t255 = target[(2, 2)] * t252
+            + (target[(0, 2)] * t248 + target[(1, 2)] * t250);
+        let t256 = target[(1, 1)] * t109 - target[(0, 1)] * t110;
+        let t257 = target[(1, 2)] * t109 - target[(0, 2)] * t110;
+        let t258 = target[(2, 1)] * t253
+            + (target[(0, 1)] * t249 + target[(1, 1)] * t251);
+        let t259 = target[(2, 2)] * t253
+            + (target[(0, 2)] * t249 + target[(1, 2)] * t251);
+        let t260 = T::one() - t259;
+        let t261 = T::one() + t259;
+        let t262 = t255 * t255 + t257 * t257;
+        let t270 = t262 - t32 * (t262 + t259 * t259);
+        let t301 = t120 * t127;
+        let t302 = t121 * t127;
+        let t303 = t120 * t128;
+        let t304 = t121 * t128;
+        let t305 = t21 * t301 - t22 * t302;
+        let t306 = t79 * t301 - t21 * t302;
+        let t307 = t21 * t303 - t22 * t304;
+        let t308 = t79 * t303 - t21 * t304;
+        let t309 = t21 * t121 + t22 * t120;
+        let t310 = t79 * t121 + t21 * t120;
+        let t311 = target[(2, 1)] * t309
+            + (target[(0, 1)] * t305 + target[(1, 1)] * t307);
+        let t312 = target[(2, 2)] * t309
+            + (target[(0, 2)] * t305 + target[(1, 2)] * t307);
+        let t313 = target[(1, 1)] * t127 - target[(0, 1)] * t128;
+        let t314 = target[(1, 2)] * t127 - target[(0, 2)] * t128;
+        let t315 = target[(2, 1)] * t310
+            + (target[(0, 1)] * t306 + target[(1, 1)] * t308);
+        let t316 = target[(2, 2)] * t310
+            + (target[(0, 2)] * t306 + target[(1, 2)] * t308);
+        let t317 = T::one() - t316;
+        let t318 = T::one() + t316;
+        let t319 = t312 * t312 + t314 * t314;
+        let t327 = t319 - t32 * (t319 + t316 * t316);
+        let [t15, t20, t48, t57, t68, t75, t100, t107, t118, t125, t148, t206, t263, t320,
         ] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
             [t14, t13, T::one(), T::one()],
             [t19, t18, T::one(), T::one()],
@@ -2792,60 +2792,60 @@ impl<
                 T::one(),
             ],
             [
-                (t195 * t195 + t197).sqrt(),
-                (t197 + t196 * t196).sqrt(),
+                (t203 * t203 + t205).sqrt(),
+                (t205 + t204 * t204).sqrt(),
                 T::one(),
                 T::one(),
             ],
             [
-                (t244 * t244 + t246).sqrt(),
-                (t246 + t245 * t245).sqrt(),
+                (t260 * t260 + t262).sqrt(),
+                (t262 + t261 * t261).sqrt(),
                 T::one(),
                 T::one(),
             ],
             [
-                (t293 * t293 + t295).sqrt(),
-                (t295 + t294 * t294).sqrt(),
+                (t317 * t317 + t319).sqrt(),
+                (t319 + t318 * t318).sqrt(),
                 T::one(),
                 T::one(),
             ],
         ]);
         let t149 = k16 * t148;
         let t150 = -t149;
-        let t199 = k16 * t198;
-        let t200 = k17 * t198;
-        let t248 = k16 * t247;
-        let t249 = k17 * t247;
-        let t297 = k16 * t296;
-        let t298 = k17 * t296;
+        let t207 = k16 * t206;
+        let t208 = k17 * t206;
+        let t264 = k16 * t263;
+        let t265 = k17 * t263;
+        let t321 = k16 * t320;
+        let t322 = k17 * t320;
         let (
             [st149,
             st150,
-            st199,
-            st200,
-            st248,
-            st249,
-            st297,
-            st298,
+            st207,
+            st208,
+            st264,
+            st265,
+            st321,
+            st322,
             ],
             [ct149,
             ct150,
-            ct199,
-            ct200,
-            ct248,
-            ct249,
-            ct297,
-            ct298,
+            ct207,
+            ct208,
+            ct264,
+            ct265,
+            ct321,
+            ct322,
             ],
         ) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             t149,
             t150,
-            t199,
-            t200,
-            t248,
-            t249,
-            t297,
-            t298,
+            t207,
+            t208,
+            t264,
+            t265,
+            t321,
+            t322,
         ]);
         let t151 = t142 * st149;
         let t152 = t140 * st149;
@@ -2866,257 +2866,512 @@ impl<
         let t161 = t139 * t159 - t141 * t158;
         let t162 = t139 * (st149 * t158) + t141 * (st149 * t159) - t143 * ct149;
         let t164 = t160 * t160 + t161 * t161;
-        let t166 = t142 * st150;
-        let t167 = t140 * st150;
-        let t168 = st150 * st150;
-        let t169 = t168 - t32 * (t168 + ct150 * ct150);
-        let t171 = T::one() / (t167 * t167 + t166 * t166).sqrt();
-        let t172 = if t169 > T::zero() {
-            if t155 > T::zero() { -(t167 * t171) } else { T::one() }
+        let t165 = t164 - t32 * (t164 + t162 * t162);
+        let t167 = T::one() / t164.sqrt();
+        let t168 = if t163 > T::zero() {
+            if t165 > T::zero() { -(t161 * t167) } else { T::one() }
         } else {
             T::one()
         };
-        let t173 = if t169 > T::zero() {
-            if t155 > T::zero() { -(t166 * t171) } else { T::zero() }
+        let t169 = if t163 > T::zero() {
+            if t165 > T::zero() { -(t160 * t167) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t174 = t143 * st150 + (t139 * (ct150 * t172) + t141 * (ct150 * t173));
-        let t175 = t139 * t173 - t141 * t172;
-        let t176 = t139 * (st150 * t172) + t141 * (st150 * t173) - t143 * ct150;
-        let t177 = t174 * t174 + t175 * t175;
-        let t201 = t192 * st199;
-        let t202 = t190 * st199;
-        let t203 = st199 * st199;
-        let t204 = t203 - t32 * (t203 + ct199 * ct199);
-        let t207 = T::one() / (t202 * t202 + t201 * t201).sqrt();
-        let t208 = if t204 > T::zero() {
-            if t205 > T::zero() { -(t202 * t207) } else { T::one() }
+        let t170 = t142 * st150;
+        let t171 = t140 * st150;
+        let t172 = st150 * st150;
+        let t173 = t172 - t32 * (t172 + ct150 * ct150);
+        let t175 = T::one() / (t171 * t171 + t170 * t170).sqrt();
+        let t176 = if t173 > T::zero() {
+            if t155 > T::zero() { -(t171 * t175) } else { T::one() }
         } else {
             T::one()
         };
-        let t209 = if t204 > T::zero() {
-            if t205 > T::zero() { -(t201 * t207) } else { T::zero() }
+        let t177 = if t173 > T::zero() {
+            if t155 > T::zero() { -(t170 * t175) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t210 = t193 * st199 + (t189 * (ct199 * t208) + t191 * (ct199 * t209));
-        let t211 = t189 * t209 - t191 * t208;
-        let t212 = t189 * (st199 * t208) + t191 * (st199 * t209) - t193 * ct199;
-        let t213 = t210 * t210 + t211 * t211;
-        let t215 = t192 * st200;
-        let t216 = t190 * st200;
-        let t217 = st200 * st200;
-        let t218 = t217 - t32 * (t217 + ct200 * ct200);
-        let t220 = T::one() / (t216 * t216 + t215 * t215).sqrt();
-        let t221 = if t218 > T::zero() {
-            if t205 > T::zero() { -(t216 * t220) } else { T::one() }
+        let t178 = t143 * st150 + (t139 * (ct150 * t176) + t141 * (ct150 * t177));
+        let t179 = t139 * t177 - t141 * t176;
+        let t180 = t139 * (st150 * t176) + t141 * (st150 * t177) - t143 * ct150;
+        let t181 = t178 * t178 + t179 * t179;
+        let t182 = t181 - t32 * (t181 + t180 * t180);
+        let t184 = T::one() / t181.sqrt();
+        let t185 = if t163 > T::zero() {
+            if t182 > T::zero() { -(t179 * t184) } else { T::one() }
         } else {
             T::one()
         };
-        let t222 = if t218 > T::zero() {
-            if t205 > T::zero() { -(t215 * t220) } else { T::zero() }
+        let t186 = if t163 > T::zero() {
+            if t182 > T::zero() { -(t178 * t184) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t223 = t193 * st200 + (t189 * (ct200 * t221) + t191 * (ct200 * t222));
-        let t224 = t189 * t222 - t191 * t221;
-        let t225 = t189 * (st200 * t221) + t191 * (st200 * t222) - t193 * ct200;
-        let t226 = t223 * t223 + t224 * t224;
-        let t250 = t241 * st248;
-        let t251 = t239 * st248;
-        let t252 = st248 * st248;
-        let t253 = t252 - t32 * (t252 + ct248 * ct248);
-        let t256 = T::one() / (t251 * t251 + t250 * t250).sqrt();
-        let t257 = if t253 > T::zero() {
-            if t254 > T::zero() { -(t251 * t256) } else { T::one() }
+        let t209 = t200 * st207;
+        let t210 = t198 * st207;
+        let t211 = st207 * st207;
+        let t212 = t211 - t32 * (t211 + ct207 * ct207);
+        let t215 = T::one() / (t210 * t210 + t209 * t209).sqrt();
+        let t216 = if t212 > T::zero() {
+            if t213 > T::zero() { -(t210 * t215) } else { T::one() }
         } else {
             T::one()
         };
-        let t258 = if t253 > T::zero() {
-            if t254 > T::zero() { -(t250 * t256) } else { T::zero() }
+        let t217 = if t212 > T::zero() {
+            if t213 > T::zero() { -(t209 * t215) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t259 = t242 * st248 + (t238 * (ct248 * t257) + t240 * (ct248 * t258));
-        let t260 = t238 * t258 - t240 * t257;
-        let t261 = t238 * (st248 * t257) + t240 * (st248 * t258) - t242 * ct248;
-        let t262 = t259 * t259 + t260 * t260;
-        let t264 = t241 * st249;
-        let t265 = t239 * st249;
-        let t266 = st249 * st249;
-        let t267 = t266 - t32 * (t266 + ct249 * ct249);
-        let t269 = T::one() / (t265 * t265 + t264 * t264).sqrt();
-        let t270 = if t267 > T::zero() {
-            if t254 > T::zero() { -(t265 * t269) } else { T::one() }
+        let t218 = t201 * st207 + (t197 * (ct207 * t216) + t199 * (ct207 * t217));
+        let t219 = t197 * t217 - t199 * t216;
+        let t220 = t197 * (st207 * t216) + t199 * (st207 * t217) - t201 * ct207;
+        let t221 = t218 * t218 + t219 * t219;
+        let t222 = t221 - t32 * (t221 + t220 * t220);
+        let t224 = T::one() / t221.sqrt();
+        let t225 = if t163 > T::zero() {
+            if t222 > T::zero() { -(t219 * t224) } else { T::one() }
         } else {
             T::one()
         };
-        let t271 = if t267 > T::zero() {
-            if t254 > T::zero() { -(t264 * t269) } else { T::zero() }
+        let t226 = if t163 > T::zero() {
+            if t222 > T::zero() { -(t218 * t224) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t272 = t242 * st249 + (t238 * (ct249 * t270) + t240 * (ct249 * t271));
-        let t273 = t238 * t271 - t240 * t270;
-        let t274 = t238 * (st249 * t270) + t240 * (st249 * t271) - t242 * ct249;
-        let t275 = t272 * t272 + t273 * t273;
-        let t299 = t290 * st297;
-        let t300 = t288 * st297;
-        let t301 = st297 * st297;
-        let t302 = t301 - t32 * (t301 + ct297 * ct297);
-        let t305 = T::one() / (t300 * t300 + t299 * t299).sqrt();
-        let t306 = if t302 > T::zero() {
-            if t303 > T::zero() { -(t300 * t305) } else { T::one() }
+        let t227 = t200 * st208;
+        let t228 = t198 * st208;
+        let t229 = st208 * st208;
+        let t230 = t229 - t32 * (t229 + ct208 * ct208);
+        let t232 = T::one() / (t228 * t228 + t227 * t227).sqrt();
+        let t233 = if t230 > T::zero() {
+            if t213 > T::zero() { -(t228 * t232) } else { T::one() }
         } else {
             T::one()
         };
-        let t307 = if t302 > T::zero() {
-            if t303 > T::zero() { -(t299 * t305) } else { T::zero() }
+        let t234 = if t230 > T::zero() {
+            if t213 > T::zero() { -(t227 * t232) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t308 = t291 * st297 + (t287 * (ct297 * t306) + t289 * (ct297 * t307));
-        let t309 = t287 * t307 - t289 * t306;
-        let t310 = t287 * (st297 * t306) + t289 * (st297 * t307) - t291 * ct297;
-        let t311 = t308 * t308 + t309 * t309;
-        let t313 = t290 * st298;
-        let t314 = t288 * st298;
-        let t315 = st298 * st298;
-        let t316 = t315 - t32 * (t315 + ct298 * ct298);
-        let t318 = T::one() / (t314 * t314 + t313 * t313).sqrt();
-        let t319 = if t316 > T::zero() {
-            if t303 > T::zero() { -(t314 * t318) } else { T::one() }
+        let t235 = t201 * st208 + (t197 * (ct208 * t233) + t199 * (ct208 * t234));
+        let t236 = t197 * t234 - t199 * t233;
+        let t237 = t197 * (st208 * t233) + t199 * (st208 * t234) - t201 * ct208;
+        let t238 = t235 * t235 + t236 * t236;
+        let t239 = t238 - t32 * (t238 + t237 * t237);
+        let t241 = T::one() / t238.sqrt();
+        let t242 = if t163 > T::zero() {
+            if t239 > T::zero() { -(t236 * t241) } else { T::one() }
         } else {
             T::one()
         };
-        let t320 = if t316 > T::zero() {
-            if t303 > T::zero() { -(t313 * t318) } else { T::zero() }
+        let t243 = if t163 > T::zero() {
+            if t239 > T::zero() { -(t235 * t241) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t321 = t291 * st298 + (t287 * (ct298 * t319) + t289 * (ct298 * t320));
-        let t322 = t287 * t320 - t289 * t319;
-        let t323 = t287 * (st298 * t319) + t289 * (st298 * t320) - t291 * ct298;
-        let t324 = t321 * t321 + t322 * t322;
-        let [t156, t165, t170, t178, t206, t214, t219, t227, t255, t263, t268, t276,
-        t304, t312, t317, t325] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
+        let t266 = t257 * st264;
+        let t267 = t255 * st264;
+        let t268 = st264 * st264;
+        let t269 = t268 - t32 * (t268 + ct264 * ct264);
+        let t272 = T::one() / (t267 * t267 + t266 * t266).sqrt();
+        let t273 = if t269 > T::zero() {
+            if t270 > T::zero() { -(t267 * t272) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t274 = if t269 > T::zero() {
+            if t270 > T::zero() { -(t266 * t272) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t275 = t258 * st264 + (t254 * (ct264 * t273) + t256 * (ct264 * t274));
+        let t276 = t254 * t274 - t256 * t273;
+        let t277 = t254 * (st264 * t273) + t256 * (st264 * t274) - t258 * ct264;
+        let t278 = t275 * t275 + t276 * t276;
+        let t279 = t278 - t32 * (t278 + t277 * t277);
+        let t281 = T::one() / t278.sqrt();
+        let t282 = if t163 > T::zero() {
+            if t279 > T::zero() { -(t276 * t281) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t283 = if t163 > T::zero() {
+            if t279 > T::zero() { -(t275 * t281) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t284 = t257 * st265;
+        let t285 = t255 * st265;
+        let t286 = st265 * st265;
+        let t287 = t286 - t32 * (t286 + ct265 * ct265);
+        let t289 = T::one() / (t285 * t285 + t284 * t284).sqrt();
+        let t290 = if t287 > T::zero() {
+            if t270 > T::zero() { -(t285 * t289) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t291 = if t287 > T::zero() {
+            if t270 > T::zero() { -(t284 * t289) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t292 = t258 * st265 + (t254 * (ct265 * t290) + t256 * (ct265 * t291));
+        let t293 = t254 * t291 - t256 * t290;
+        let t294 = t254 * (st265 * t290) + t256 * (st265 * t291) - t258 * ct265;
+        let t295 = t292 * t292 + t293 * t293;
+        let t296 = t295 - t32 * (t295 + t294 * t294);
+        let t298 = T::one() / t295.sqrt();
+        let t299 = if t163 > T::zero() {
+            if t296 > T::zero() { -(t293 * t298) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t300 = if t163 > T::zero() {
+            if t296 > T::zero() { -(t292 * t298) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t323 = t314 * st321;
+        let t324 = t312 * st321;
+        let t325 = st321 * st321;
+        let t326 = t325 - t32 * (t325 + ct321 * ct321);
+        let t329 = T::one() / (t324 * t324 + t323 * t323).sqrt();
+        let t330 = if t326 > T::zero() {
+            if t327 > T::zero() { -(t324 * t329) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t331 = if t326 > T::zero() {
+            if t327 > T::zero() { -(t323 * t329) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t332 = t315 * st321 + (t311 * (ct321 * t330) + t313 * (ct321 * t331));
+        let t333 = t311 * t331 - t313 * t330;
+        let t334 = t311 * (st321 * t330) + t313 * (st321 * t331) - t315 * ct321;
+        let t335 = t332 * t332 + t333 * t333;
+        let t336 = t335 - t32 * (t335 + t334 * t334);
+        let t338 = T::one() / t335.sqrt();
+        let t339 = if t163 > T::zero() {
+            if t336 > T::zero() { -(t333 * t338) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t340 = if t163 > T::zero() {
+            if t336 > T::zero() { -(t332 * t338) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t341 = t314 * st322;
+        let t342 = t312 * st322;
+        let t343 = st322 * st322;
+        let t344 = t343 - t32 * (t343 + ct322 * ct322);
+        let t346 = T::one() / (t342 * t342 + t341 * t341).sqrt();
+        let t347 = if t344 > T::zero() {
+            if t327 > T::zero() { -(t342 * t346) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t348 = if t344 > T::zero() {
+            if t327 > T::zero() { -(t341 * t346) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t349 = t315 * st322 + (t311 * (ct322 * t347) + t313 * (ct322 * t348));
+        let t350 = t311 * t348 - t313 * t347;
+        let t351 = t311 * (st322 * t347) + t313 * (st322 * t348) - t315 * ct322;
+        let t352 = t349 * t349 + t350 * t350;
+        let t353 = t352 - t32 * (t352 + t351 * t351);
+        let t355 = T::one() / t352.sqrt();
+        let t356 = if t163 > T::zero() {
+            if t353 > T::zero() { -(t350 * t355) } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t357 = if t163 > T::zero() {
+            if t353 > T::zero() { -(t349 * t355) } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let [t156, t166, t174, t183, t214, t223, t231, t240, t271, t280, t288, t297,
+        t328, t337, t345, t354] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
             [-t151, -t152, t154, t155],
-            [-t160, -t161, t163, t164 - t32 * (t164 + t162 * t162)],
-            [-t166, -t167, t169, t155],
-            [-t174, -t175, t163, t177 - t32 * (t177 + t176 * t176)],
-            [-t201, -t202, t204, t205],
-            [-t210, -t211, t163, t213 - t32 * (t213 + t212 * t212)],
-            [-t215, -t216, t218, t205],
-            [-t223, -t224, t163, t226 - t32 * (t226 + t225 * t225)],
-            [-t250, -t251, t253, t254],
-            [-t259, -t260, t163, t262 - t32 * (t262 + t261 * t261)],
-            [-t264, -t265, t267, t254],
-            [-t272, -t273, t163, t275 - t32 * (t275 + t274 * t274)],
-            [-t299, -t300, t302, t303],
-            [-t308, -t309, t163, t311 - t32 * (t311 + t310 * t310)],
-            [-t313, -t314, t316, t303],
-            [-t321, -t322, t163, t324 - t32 * (t324 + t323 * t323)],
+            [-t160, -t161, t163, t165],
+            [-t170, -t171, t173, t155],
+            [-t178, -t179, t163, t182],
+            [-t209, -t210, t212, t213],
+            [-t218, -t219, t163, t222],
+            [-t227, -t228, t230, t213],
+            [-t235, -t236, t163, t239],
+            [-t266, -t267, t269, t270],
+            [-t275, -t276, t163, t279],
+            [-t284, -t285, t287, t270],
+            [-t292, -t293, t163, t296],
+            [-t323, -t324, t326, t327],
+            [-t332, -t333, t163, t336],
+            [-t341, -t342, t344, t327],
+            [-t349, -t350, t163, t353],
         ]);
         let accept = ::denavit::__private::denavit_runtime::closed_form::Acceptance::full_pose(
             ::denavit::__private::nalgebra::convert::<f64, T>(1.03395),
         );
         if t7 >= T::zero() && t30 >= T::zero() {
             accept
-                .push(
+                .push_with(
                     self,
                     target,
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t57, t48, t15, t156, t149, t165]),
+                    >::from_column_slice(&[t57, t48, t15, t156, t149, t166]),
+                    |q| Self::__fk_cos_sin(
+                        q,
+                        &[
+                            [t59, t60],
+                            [t50, t51],
+                            [t16, t17],
+                            [t158, t159],
+                            [ct149, st149],
+                            [t168, t169],
+                        ],
+                    ),
                     &mut out,
                 );
         }
         if t7 >= T::zero() && t30 >= T::zero() {
             accept
-                .push(
+                .push_with(
                     self,
                     target,
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t57, t48, t15, t170, t150, t178]),
+                    >::from_column_slice(&[t57, t48, t15, t174, t150, t183]),
+                    |q| Self::__fk_cos_sin(
+                        q,
+                        &[
+                            [t59, t60],
+                            [t50, t51],
+                            [t16, t17],
+                            [t176, t177],
+                            [ct150, st150],
+                            [t185, t186],
+                        ],
+                    ),
                     &mut out,
                 );
         }
         if t7 >= T::zero() && t30 >= T::zero() {
             accept
-                .push(
+                .push_with(
                     self,
                     target,
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t75, t68, t15, t206, t199, t214]),
+                    >::from_column_slice(&[t75, t68, t15, t214, t207, t223]),
+                    |q| Self::__fk_cos_sin(
+                        q,
+                        &[
+                            [t77, t78],
+                            [t70, t71],
+                            [t16, t17],
+                            [t216, t217],
+                            [ct207, st207],
+                            [t225, t226],
+                        ],
+                    ),
                     &mut out,
                 );
         }
         if t7 >= T::zero() && t30 >= T::zero() {
             accept
-                .push(
+                .push_with(
                     self,
                     target,
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t75, t68, t15, t219, t200, t227]),
+                    >::from_column_slice(&[t75, t68, t15, t231, t208, t240]),
+                    |q| Self::__fk_cos_sin(
+                        q,
+                        &[
+                            [t77, t78],
+                            [t70, t71],
+                            [t16, t17],
+                            [t233, t234],
+                            [ct208, st208],
+                            [t242, t243],
+                        ],
+                    ),
                     &mut out,
                 );
         }
         if t7 >= T::zero() && t86 >= T::zero() {
             accept
-                .push(
+                .push_with(
                     self,
                     target,
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t107, t100, t20, t255, t248, t263]),
+                    >::from_column_slice(&[t107, t100, t20, t271, t264, t280]),
+                    |q| Self::__fk_cos_sin(
+                        q,
+                        &[
+                            [t109, t110],
+                            [t102, t103],
+                            [t21, t22],
+                            [t273, t274],
+                            [ct264, st264],
+                            [t282, t283],
+                        ],
+                    ),
                     &mut out,
                 );
         }
         if t7 >= T::zero() && t86 >= T::zero() {
             accept
-                .push(
+                .push_with(
                     self,
                     target,
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t107, t100, t20, t268, t249, t276]),
+                    >::from_column_slice(&[t107, t100, t20, t288, t265, t297]),
+                    |q| Self::__fk_cos_sin(
+                        q,
+                        &[
+                            [t109, t110],
+                            [t102, t103],
+                            [t21, t22],
+                            [t290, t291],
+                            [ct265, st265],
+                            [t299, t300],
+                        ],
+                    ),
                     &mut out,
                 );
         }
         if t7 >= T::zero() && t86 >= T::zero() {
             accept
-                .push(
+                .push_with(
                     self,
                     target,
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t125, t118, t20, t304, t297, t312]),
+                    >::from_column_slice(&[t125, t118, t20, t328, t321, t337]),
+                    |q| Self::__fk_cos_sin(
+                        q,
+                        &[
+                            [t127, t128],
+                            [t120, t121],
+                            [t21, t22],
+                            [t330, t331],
+                            [ct321, st321],
+                            [t339, t340],
+                        ],
+                    ),
                     &mut out,
                 );
         }
         if t7 >= T::zero() && t86 >= T::zero() {
             accept
-                .push(
+                .push_with(
                     self,
                     target,
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t125, t118, t20, t317, t298, t325]),
+                    >::from_column_slice(&[t125, t118, t20, t345, t322, t354]),
+                    |q| Self::__fk_cos_sin(
+                        q,
+                        &[
+                            [t127, t128],
+                            [t120, t121],
+                            [t21, t22],
+                            [t347, t348],
+                            [ct322, st322],
+                            [t356, t357],
+                        ],
+                    ),
                     &mut out,
                 );
         }
         out
+    }
+}
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+impl Puma560 {
+    /// K(q) from cos q_i and sin q_i (`cs[i]`; q for the prismatic joints): the
+    /// generated `fk` with its angles' sines and cosines by the addition formulas.
+    #[doc(hidden)]
+    #[inline]
+    #[allow(unused_variables)]
+    pub fn __fk_cos_sin<T: ::denavit::__private::nalgebra::RealField + Copy>(
+        q: &::denavit::__private::nalgebra::SVector<T, 6>,
+        cs: &[[T; 2]; 6],
+    ) -> ::denavit::__private::nalgebra::Matrix4<T> {
+        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
+        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
+        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
+        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
+        let q23 = q[1] + q[2];
+        let (s1, c1) = (cs[0][1], cs[0][0]);
+        let (s23, c23) = (
+            (cs[1][1] * cs[2][0] + cs[1][0] * cs[2][1]),
+            (cs[1][0] * cs[2][0] - cs[1][1] * cs[2][1]),
+        );
+        let (s4, c4) = (cs[3][1], cs[3][0]);
+        let (s5, c5) = (cs[4][1], cs[4][0]);
+        let (s6, c6) = (cs[5][1], cs[5][0]);
+        let (s2, c2) = (cs[1][1], cs[1][0]);
+        let t1 = c1 * c23;
+        let t2 = s1 * c23;
+        let t3 = c1 * s23;
+        let t4 = s1 * s23;
+        let t5 = t1 * c4 - s1 * s4;
+        let t6 = t2 * c4 + c1 * s4;
+        let t7 = s23 * c4;
+        let t8 = s1 * c4 + t1 * s4;
+        let t9 = c1 * c4 - t2 * s4;
+        let t10 = s23 * s4;
+        let t11 = t5 * c5 - t3 * s5;
+        let t12 = t6 * c5 - t4 * s5;
+        let t13 = t7 * c5 + c23 * s5;
+        let r13 = -(t3 * c5 + t5 * s5);
+        let r23 = -(t4 * c5 + t6 * s5);
+        let r33 = c23 * c5 - t7 * s5;
+        let r11 = t11 * c6 - t8 * s6;
+        let r21 = t12 * c6 + t9 * s6;
+        let r31 = t13 * c6 - t10 * s6;
+        let r12 = -(t8 * c6 + t11 * s6);
+        let r22 = t9 * c6 - t12 * s6;
+        let r32 = -(t10 * c6 + t13 * s6);
+        let t14 = a2_d4 * c2 + (a3 * c23 + k1 * s23);
+        let pz = a2_d4 * s2 + (a3 * s23 + a2_d4 * c23);
+        let px = c1 * t14 - k2 * s1;
+        let py = k2 * c1 + s1 * t14;
+        ::denavit::__private::nalgebra::Matrix4::new(
+            r11,
+            r12,
+            r13,
+            px,
+            r21,
+            r22,
+            r23,
+            py,
+            r31,
+            r32,
+            r33,
+            pz,
+            T::zero(),
+            T::zero(),
+            T::zero(),
+            T::one(),
+        )
     }
 }

@@ -34,7 +34,7 @@
 /// | `inverse_dynamics` | 16 | 20 | 0 | 0 | 0 | 1 | 0 |
 /// | `bias` | 6 | 12 | 0 | 0 | 0 | 1 | 0 |
 /// | `forward_dynamics` | 21 | 30 | 0 | 3 | 0 | 1 | 0 |
-/// | `ik_all` | 29 | 32 | 0 | 0 | 1 | 0 | 5 |
+/// | `ik_all` | 39 | 60 | 0 | 3 | 4 | 0 | 5 |
 pub struct Scara;
 #[allow(clippy::approx_constant, clippy::unreadable_literal)]
 impl Scara {
@@ -907,7 +907,7 @@ impl<
 > ::denavit::__private::denavit_runtime::closed_form::ClosedFormIk<T, 4> for Scara {
     /// Every solution q of K(q) = `target` in closed form (SCARA (task: x, y, z and the angle about the axes)), within the joint limits (revolute angles in (−π, π], or ± 2π to fit the limits), duplicates merged, each reproducing the target's task to 1e4 ε; empty when the pose is out of reach or `target` is no rigid transform.
     ///
-    /// Straight-line code of the 2 candidates: 32 mul, 29 add, 0 neg, 0 div, 1 sqrt, 0 sin_cos, 5 atan2; then K(q) of each candidate that exists.
+    /// Straight-line code of the 2 candidates with their joints' cosines and sines: 60 mul, 39 add, 0 neg, 3 div, 4 sqrt, 0 sin_cos, 5 atan2; then K(q) of each candidate that exists, from those cosines and sines.
     fn ik_all(
         &self,
         target: &::denavit::__private::nalgebra::Matrix4<T>,
@@ -940,70 +940,112 @@ impl<
         let k6: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.028124999999999997);
+        >(1264.1975308641977);
         let k7: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.22499999999999998);
+        >(-35.55555555555556);
         let k8: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-35.55555555555556);
-        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        let k10: T = ::denavit::__private::nalgebra::convert::<
+        >(0.028124999999999997);
+        let k9: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(1264.1975308641977);
+        >(0.22499999999999998);
+        let k10: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
         let k11: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-1264.1975308641977);
+        let k12: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(284.44444444444446);
         // every candidate of the SCARA (task: x, y, z and the angle about the axes) solver
         let t1 = eps * eps;
-        let t2 = target[(0, 0)] * target[(0, 0)] + target[(1, 0)] * target[(1, 0)];
-        let t4 = target[(2, 3)] - k1;
-        let t5 = target[(0, 3)] * target[(0, 3)] + target[(1, 3)] * target[(1, 3)];
-        let t6 = k3 * (k2 - t5);
-        let t7 = k4 - t6 * t6;
-        let t8 = t7 + k4 * eps;
-        let t9 = t7.max(T::zero()).sqrt();
-        let t10 = k5 * t6;
-        let t12 = k6 * t9;
-        let t14 = k7 * (k8 * t9);
-        let t15 = k9 + k7 * (k10 * t10);
-        let t16 = k1 + (k1 + t4 - k1);
-        let t17 = target[(1, 3)] * t15;
-        let t18 = target[(0, 3)] * t15;
-        let t19 = t15 * t15;
-        let t20 = t19 + t14 * t14;
-        let t21 = t16 * t16;
-        let t22 = t5 - t1 * (t5 + target[(2, 3)] * target[(2, 3)]);
-        let t25 = k11 * t12;
-        let t26 = t19 + t25 * t25;
-        let [t3, t11, t13, t23, t27] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
-            [
-                target[(1, 0)],
-                target[(0, 0)],
-                T::one() - t1,
-                t2 - t1 * (t2 + target[(2, 0)] * target[(2, 0)]),
-            ],
-            [k5 * t9, t10, T::one(), T::one()],
-            [t12, t10, T::one(), T::one()],
-            [
-                t17 - target[(0, 3)] * t14,
-                t18 + target[(1, 3)] * t14,
-                t20 - t1 * (t20 + t21),
-                t22,
-            ],
-            [
-                t17 - target[(0, 3)] * t25,
-                t18 + target[(1, 3)] * t25,
-                t26 - t1 * (t21 + t26),
-                t22,
-            ],
+        let t2 = T::one() - t1;
+        let t3 = target[(0, 0)] * target[(0, 0)] + target[(1, 0)] * target[(1, 0)];
+        let t4 = t3 - t1 * (t3 + target[(2, 0)] * target[(2, 0)]);
+        let t6 = T::one() / t3.sqrt();
+        let t7 = if t2 > T::zero() {
+            if t4 > T::zero() { target[(0, 0)] * t6 } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t8 = if t2 > T::zero() {
+            if t4 > T::zero() { target[(1, 0)] * t6 } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t9 = target[(2, 3)] - k1;
+        let t10 = target[(0, 3)] * target[(0, 3)] + target[(1, 3)] * target[(1, 3)];
+        let t11 = k3 * (k2 - t10);
+        let t12 = k4 - t11 * t11;
+        let t13 = t12 + k4 * eps;
+        let t14 = t12.max(T::zero()).sqrt();
+        let t15 = k5 * t11;
+        let t17 = k6 * t15;
+        let t18 = k7 * t14;
+        let t19 = k8 * t14;
+        let t21 = k6 * t19;
+        let t22 = k9 * t18;
+        let t23 = k10 + k9 * t17;
+        let t24 = k1 + (k1 + t9 - k1);
+        let t25 = target[(1, 3)] * t23;
+        let t26 = t25 - target[(0, 3)] * t22;
+        let t27 = target[(0, 3)] * t23;
+        let t28 = t27 + target[(1, 3)] * t22;
+        let t29 = t23 * t23;
+        let t30 = t29 + t22 * t22;
+        let t31 = t24 * t24;
+        let t32 = t30 - t1 * (t30 + t31);
+        let t33 = t10 - t1 * (t10 + target[(2, 3)] * target[(2, 3)]);
+        let t35 = T::one() / (t28 * t28 + t26 * t26).sqrt();
+        let t36 = if t32 > T::zero() {
+            if t33 > T::zero() { t28 * t35 } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t37 = if t32 > T::zero() {
+            if t33 > T::zero() { t26 * t35 } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t39 = t7 * t36 + t8 * t37;
+        let t40 = t8 * t36 - t7 * t37;
+        let t41 = t17 * t39 + t18 * t40;
+        let t42 = t17 * t40 - t18 * t39;
+        let t43 = k11 * t19;
+        let t44 = k12 * t19;
+        let t45 = t25 - target[(0, 3)] * t44;
+        let t46 = t27 + target[(1, 3)] * t44;
+        let t47 = t29 + t44 * t44;
+        let t48 = t47 - t1 * (t31 + t47);
+        let t50 = T::one() / (t46 * t46 + t45 * t45).sqrt();
+        let t51 = if t48 > T::zero() {
+            if t33 > T::zero() { t46 * t50 } else { T::one() }
+        } else {
+            T::one()
+        };
+        let t52 = if t48 > T::zero() {
+            if t33 > T::zero() { t45 * t50 } else { T::zero() }
+        } else {
+            T::zero()
+        };
+        let t54 = t7 * t51 + t8 * t52;
+        let t55 = t8 * t51 - t7 * t52;
+        let t56 = t17 * t54 - t43 * t55;
+        let t57 = t17 * t55 + t43 * t54;
+        let [t5, t16, t20, t34, t49] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
+            [target[(1, 0)], target[(0, 0)], t2, t4],
+            [k5 * t14, t15, T::one(), T::one()],
+            [t19, t15, T::one(), T::one()],
+            [t26, t28, t32, t33],
+            [t45, t46, t48, t33],
         ]);
-        let t24 = t3 - t23 - t11;
-        let t28 = t3 - t27 - t13;
+        let t38 = t5 - t34 - t16;
+        let t53 = t5 - t49 - t20;
         let accept = ::denavit::__private::denavit_runtime::closed_form::Acceptance::planar(
             &::denavit::__private::nalgebra::Vector3::new(
                 ::denavit::__private::nalgebra::convert::<f64, T>(0.0),
@@ -1014,30 +1056,89 @@ impl<
             true,
             ::denavit::__private::nalgebra::convert::<f64, T>(0.796),
         );
-        if t8 >= T::zero() {
+        if t13 >= T::zero() {
             accept
-                .push(
+                .push_with(
                     self,
                     target,
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         4,
-                    >::from_column_slice(&[t23, t11, t4, t24]),
+                    >::from_column_slice(&[t34, t16, t9, t38]),
+                    |q| Self::__fk_cos_sin(
+                        q,
+                        &[[t36, t37], [t17, t18], [T::one(), T::zero()], [t41, t42]],
+                    ),
                     &mut out,
                 );
         }
-        if t8 >= T::zero() {
+        if t13 >= T::zero() {
             accept
-                .push(
+                .push_with(
                     self,
                     target,
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         4,
-                    >::from_column_slice(&[t27, t13, t4, t28]),
+                    >::from_column_slice(&[t49, t20, t9, t53]),
+                    |q| Self::__fk_cos_sin(
+                        q,
+                        &[[t51, t52], [t17, t21], [T::one(), T::zero()], [t56, t57]],
+                    ),
                     &mut out,
                 );
         }
         out
+    }
+}
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+impl Scara {
+    /// K(q) from cos q_i and sin q_i (`cs[i]`; q for the prismatic joints): the
+    /// generated `fk` with its angles' sines and cosines by the addition formulas.
+    #[doc(hidden)]
+    #[inline]
+    #[allow(unused_variables)]
+    pub fn __fk_cos_sin<T: ::denavit::__private::nalgebra::RealField + Copy>(
+        q: &::denavit::__private::nalgebra::SVector<T, 4>,
+        cs: &[[T; 2]; 4],
+    ) -> ::denavit::__private::nalgebra::Matrix4<T> {
+        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
+        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
+        let d1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.246);
+        let q12 = q[0] + q[1];
+        let q124 = q12 + q[3];
+        let (s124, c124) = (
+            ((cs[0][1] * cs[1][0] + cs[0][0] * cs[1][1]) * cs[3][0]
+                + (cs[0][0] * cs[1][0] - cs[0][1] * cs[1][1]) * cs[3][1]),
+            ((cs[0][0] * cs[1][0] - cs[0][1] * cs[1][1]) * cs[3][0]
+                - (cs[0][1] * cs[1][0] + cs[0][0] * cs[1][1]) * cs[3][1]),
+        );
+        let (s1, c1) = (cs[0][1], cs[0][0]);
+        let (s12, c12) = (
+            (cs[0][1] * cs[1][0] + cs[0][0] * cs[1][1]),
+            (cs[0][0] * cs[1][0] - cs[0][1] * cs[1][1]),
+        );
+        let r12 = -s124;
+        let px = a1 * c1 + a2 * c12;
+        let py = a1 * s1 + a2 * s12;
+        let pz = d1 + q[2];
+        ::denavit::__private::nalgebra::Matrix4::new(
+            c124,
+            r12,
+            T::zero(),
+            px,
+            s124,
+            c124,
+            T::zero(),
+            py,
+            T::zero(),
+            T::zero(),
+            T::one(),
+            pz,
+            T::zero(),
+            T::zero(),
+            T::zero(),
+            T::one(),
+        )
     }
 }

@@ -47,6 +47,9 @@ pub(crate) struct Body<'a> {
     reads: Vec<&'static str>,
     statements: Vec<TokenStream>,
     sections: Vec<Section>,
+    /// The sines and cosines of the inputs' angles from the joints' `cs[i] = [cos q_i,
+    /// sin q_i]` by the addition formulas, instead of `sin_cos_all` ([`Body::from_cos_sin`]).
+    cos_sin: bool,
 }
 
 /// The most `let` statements a function is written with one by one; longer ones are
@@ -192,6 +195,17 @@ fn angle_label(dag: &Dag, a: Id) -> Option<String> {
 impl<'a> Body<'a> {
     /// The body of `function` as the method `method` emits it.
     pub(crate) fn new(dag: &'a Dag, function: &Function, method: &'static str) -> Self {
+        Self::build(dag, function, method, false)
+    }
+
+    /// The body of `function` for the joints' cosines and sines given as `cs` (the
+    /// closed-form IK's K(q) of a candidate): every angle of the inputs, a sum of joint
+    /// variables and a constant, by the addition formulas.
+    pub(crate) fn from_cos_sin(dag: &'a Dag, function: &Function, method: &'static str) -> Self {
+        Self::build(dag, function, method, true)
+    }
+
+    fn build(dag: &'a Dag, function: &Function, method: &'static str, cos_sin: bool) -> Self {
         let order = schedule(dag, &function.parts);
         let roots = function.roots();
         let live = dag.live(&roots);
@@ -204,7 +218,7 @@ impl<'a> Body<'a> {
             }
         }
         let inlined = inlined(dag, &order, &roots);
-        let mut body = Self { dag, names: HashMap::new(), inlined, constants: Vec::new(), reads, statements: Vec::new(), sections: Vec::new() };
+        let mut body = Self { dag, names: HashMap::new(), inlined, constants: Vec::new(), reads, statements: Vec::new(), sections: Vec::new(), cos_sin };
         body.name_statements(&order, &function.named, &live);
         body.name_constants(&order, &roots);
         body.emit(&order, function, method);
@@ -351,7 +365,8 @@ impl<'a> Body<'a> {
         let is_pair = |id: Id| angles.iter().any(|&(p, _)| p == id);
         let (front, rest): (Vec<_>, Vec<_>) = nodes.iter().partition(|(_, id)| reads.contains(id) || is_pair(*id));
         let lets: Vec<(TokenStream, TokenStream, String)> = front.iter().filter(|(_, id)| !is_pair(*id)).map(|&(_, id)| self.binding(id)).collect();
-        let call = self.sin_cos_batch(&angles.iter().map(|&(_, a)| a).collect::<Vec<_>>());
+        let angles: Vec<Id> = angles.iter().map(|&(_, a)| a).collect();
+        let call = if self.cos_sin { self.sin_cos_by_sums(&angles) } else { self.sin_cos_batch(&angles) };
         let binding = lets.first().map_or_else(|| "sin_cos_all(".to_owned(), |(_, _, b)| b.clone());
         self.sections.push(Section { function: method, binding, label: "sin and cos of the joint angles".to_owned() });
         for (pattern, value, _) in lets {
@@ -359,6 +374,45 @@ impl<'a> Body<'a> {
         }
         self.statements.push(call);
         rest
+    }
+
+    /// `let (s23, c23) = (s2 c3 + c2 s3, c2 c3 − s2 s3);` for each of `angles` from the
+    /// joints' `cs` (`sin_cos_all` for an angle that is no sum of joint variables).
+    fn sin_cos_by_sums(&self, angles: &[Id]) -> TokenStream {
+        let used = |node| self.dag.find(node).and_then(|x| self.names.get(&x)).map_or(quote!(_), ToTokens::to_token_stream);
+        let lets = angles.iter().map(|&a| match self.sum_sin_cos(a) {
+            Some((sa, ca)) => {
+                let (s, c) = (used(Node::Sin(a)), used(Node::Cos(a)));
+                quote!(let (#s, #c) = (#sa, #ca);)
+            }
+            None => self.sin_cos_batch(&[a]),
+        });
+        quote!(#(#lets)*)
+    }
+
+    /// (sin a, cos a) as expressions of `cs` for an angle of joint variables, constants,
+    /// sums, differences and negations; `None` for another.
+    fn sum_sin_cos(&self, a: Id) -> Option<(TokenStream, TokenStream)> {
+        match self.dag.node(a) {
+            Node::Var(Var::Q(i)) => {
+                let i = Literal::usize_unsuffixed(usize::from(i));
+                Some((quote!(cs[#i][1]), quote!(cs[#i][0])))
+            }
+            Node::Const(b) => {
+                let (sk, ck) = crate::expr::sin_cos_exact(f64::from_bits(b));
+                Some((convert(sk), convert(ck)))
+            }
+            Node::Neg(x) => self.sum_sin_cos(x).map(|(s, c)| (quote!((-(#s))), c)),
+            Node::Add(x, y) | Node::Sub(x, y) => {
+                let ((sx, cx), (sy, cy)) = (self.sum_sin_cos(x)?, self.sum_sin_cos(y)?);
+                Some(if matches!(self.dag.node(a), Node::Add(..)) {
+                    (quote!((#sx * #cy + #cx * #sy)), quote!((#cx * #cy - #sx * #sy)))
+                } else {
+                    (quote!((#sx * #cy - #cx * #sy)), quote!((#cx * #cy + #sx * #sy)))
+                })
+            }
+            _ => None,
+        }
     }
 
     /// `let ([s1, s23], [c1, c23]) = trig::sin_cos_all([q[0], q23]);` of `angles` (`_`

@@ -1,7 +1,8 @@
 //! Emission of the closed-form solver: `impl ClosedFormIk<T, N>` whose `ik_all` is the
 //! straight-line code of every candidate ([`IkModel`]), then one test per candidate of
-//! the conditions under which it exists, and the runtime's `Acceptance` (K(q) of the
-//! generated `fk` reproduces the target, limits, duplicates merged).
+//! the conditions under which it exists, and the runtime's `Acceptance` (limits, K(q)
+//! reproduces the target, duplicates merged), K(q) by the generated `fk`'s arithmetic
+//! from the cosines and sines the solver has computed (`__fk_cos_sin`).
 
 use denavit_runtime::JointKind;
 use proc_macro2::{Ident, Literal, TokenStream};
@@ -10,6 +11,7 @@ use quote::quote;
 use super::body::{convert, Body};
 use super::Emitted;
 use crate::ik::{IkModel, Task};
+use crate::kinematics::KinematicsModel;
 
 /// The doc lines of `ik_all`: what it returns and its operation counts.
 fn doc(model: &IkModel) -> TokenStream {
@@ -20,7 +22,7 @@ fn doc(model: &IkModel) -> TokenStream {
         model.family
     );
     let counts = format!(
-        " Straight-line code of the {} candidates: {} mul, {} add, {} neg, {} div, {} sqrt, {} sin_cos, {} atan2; then K(q) of each candidate that exists.",
+        " Straight-line code of the {} candidates with their joints' cosines and sines: {} mul, {} add, {} neg, {} div, {} sqrt, {} sin_cos, {} atan2; then K(q) of each candidate that exists, from those cosines and sines.",
         model.candidates.len(),
         c.mul,
         c.add,
@@ -76,7 +78,24 @@ fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
         valid.sort_unstable();
         valid.dedup();
         let q = c.q.iter().map(|&x| body.operand(x));
-        let push = quote!(accept.push(self, target, #na::SVector::<T, #n>::from_column_slice(&[#(#q),*]), &mut out););
+        let q = quote!(#na::SVector::<T, #n>::from_column_slice(&[#(#q),*]));
+        let cs: Option<Vec<TokenStream>> = c
+            .cs
+            .iter()
+            .zip(&model.kinds)
+            .map(|(cs, kind)| match (cs, kind) {
+                (Some([c, s]), _) => {
+                    let (c, s) = (body.operand(*c), body.operand(*s));
+                    Some(quote!([#c, #s]))
+                }
+                (None, JointKind::Prismatic) => Some(quote!([T::one(), T::zero()])),
+                (None, JointKind::Revolute) => None,
+            })
+            .collect();
+        let push = match cs {
+            Some(cs) => quote!(accept.push_with(self, target, #q, |q| Self::__fk_cos_sin(q, &[#(#cs),*]), &mut out);),
+            None => quote!(accept.push(self, target, #q, &mut out);),
+        };
         if valid.is_empty() {
             push
         } else {
@@ -100,10 +119,36 @@ fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
     }
 }
 
+/// `impl #ident { fn __fk_cos_sin(q, cs) }`: K(q) of the kinematics model `kin` from the
+/// joints' cosines and sines `cs[i] = [cos q_i, sin q_i]` (q read for prismatic joints),
+/// what the closed-form IK checks each candidate with: no `sin_cos` of angles it has.
+fn fk_cos_sin(kin: &KinematicsModel, ident: &Ident, n: &Literal) -> TokenStream {
+    let na = quote!(::denavit::__private::nalgebra);
+    let functions = crate::functions::kinematics(kin);
+    let body = Body::from_cos_sin(&kin.dag, &functions[0], "__fk_cos_sin");
+    let lets = body.statements();
+    let entries = kin.fk.iter().map(|&id| body.operand(id));
+    quote! {
+        #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+        impl #ident {
+            /// K(q) from cos q_i and sin q_i (`cs[i]`; q for the prismatic joints): the
+            /// generated `fk` with its angles' sines and cosines by the addition formulas.
+            #[doc(hidden)]
+            #[inline]
+            #[allow(unused_variables)]
+            pub fn __fk_cos_sin<T: #na::RealField + Copy>(q: &#na::SVector<T, #n>, cs: &[[T; 2]; #n]) -> #na::Matrix4<T> {
+                #(#lets)*
+                #na::Matrix4::new(#(#entries,)* T::zero(), T::zero(), T::zero(), T::one())
+            }
+        }
+    }
+}
+
 /// `impl ClosedFormIk<T, N> for #ident`, or for a model with a held joint
-/// `impl ClosedFormIkFree<T, 7> for #ident` with `const FREE`.
+/// `impl ClosedFormIkFree<T, 7> for #ident` with `const FREE`; and the K(q) its
+/// candidates are checked with, from the kinematics model `kin`.
 #[must_use]
-pub fn ik_impl(model: &IkModel, ident: &Ident) -> Emitted {
+pub fn ik_impl(model: &IkModel, kin: &KinematicsModel, ident: &Ident) -> Emitted {
     let rt = quote!(::denavit::__private::denavit_runtime);
     let na = quote!(::denavit::__private::nalgebra);
     let n = Literal::usize_unsuffixed(model.kinds.len());
@@ -111,6 +156,7 @@ pub fn ik_impl(model: &IkModel, ident: &Ident) -> Emitted {
     let body = Body::new(&model.dag, &function, function.name);
     let code = solver_body(model, &body);
     let doc = doc(model);
+    let check = fk_cos_sin(kin, ident, &n);
     let items = match model.free {
         None => quote! {
             #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
@@ -135,5 +181,5 @@ pub fn ik_impl(model: &IkModel, ident: &Ident) -> Emitted {
             }
         }
     };
-    Emitted { items, sections: body.sections().to_vec() }
+    Emitted { items: quote!(#items #check), sections: body.sections().to_vec() }
 }

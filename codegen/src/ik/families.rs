@@ -76,8 +76,13 @@ impl Pose {
     }
 }
 
-fn candidate(q: Vec<Id>, valid: Vec<Id>) -> Candidate {
-    Candidate { q, valid }
+fn candidate(q: Vec<Id>, valid: Vec<Id>, cs: Vec<Option<[Id; 2]>>) -> Candidate {
+    Candidate { q, valid, cs }
+}
+
+/// (cos, sin) of a revolute joint's angle.
+fn cs(a: &Angle) -> Option<[Id; 2]> {
+    Some([a.c, a.s])
 }
 
 /// The sign s_i = h_i · h = ±1 of an axis parallel to h.
@@ -151,9 +156,14 @@ pub(crate) fn planar(sym: &mut Sym<'_>, axes: &Axes, h: &[f64; 3], revolute: &[u
         let moved = sym.turn_point(&axes.h[i2], &q2, &point0, &c2);
         let from = sym.sub(&moved, &c1);
         let q1 = sym.sp1(&axes.h[i1], &from, &to_point);
-        let mut q = vec![sym.k(0.0); axes.h.len()];
-        q[i1] = q1.theta;
-        q[i2] = q2.theta;
+        let n = axes.h.len();
+        let mut q = vec![sym.k(0.0); n];
+        let mut cos_sin = vec![None; n];
+        let (one, zero) = (sym.k(1.0), sym.k(0.0));
+        for i in (0..n).filter(|&i| axes.kind[i] == JointKind::Revolute) {
+            cos_sin[i] = Some([one, zero]);
+        }
+        (q[i1], q[i2], cos_sin[i1], cos_sin[i2]) = (q1.theta, q2.theta, cs(&q1), cs(&q2));
         if let Some(l) = last {
             let (s1, s2, sl) = (sign(h, &axes.h[i1]), sign(h, &axes.h[i2]), sign(h, &axes.h[l]));
             let (k1, k2, kl) = (sym.k(s1), sym.k(s2), sym.k(sl));
@@ -161,18 +171,19 @@ pub(crate) fn planar(sym: &mut Sym<'_>, axes: &Axes, h: &[f64; 3], revolute: &[u
             let rest = sym.dag.sub(phi.theta, a);
             let rest = sym.dag.sub(rest, b);
             q[l] = sym.dag.mul(kl, rest);
+            cos_sin[l] = Some(sym.signed_sum(sl, &[(1.0, phi), (-s1, q1), (-s2, q2)]));
         }
         if let Some((k, qp)) = q_p {
             q[k] = qp;
         }
-        out.push(candidate(q, root.valid));
+        out.push(candidate(q, root.valid, cos_sin));
     }
     out
 }
 
 /// The wrist R_4 R_5 R_6 = R_r: q5 by subproblem 4 (the flip), q4 and q6 by
 /// subproblem 1; at the wrist singularity q4 = 0.
-fn wrist(sym: &mut Sym<'_>, axes: &Axes, r_r: &M3) -> Vec<(Root, Angle, Id)> {
+fn wrist(sym: &mut Sym<'_>, axes: &Axes, r_r: &M3) -> Vec<(Root, Angle, Angle)> {
     let h = &axes.h;
     let h6 = sym.vec(h[5]);
     let t6 = sym.mat_vec(r_r, &h6);
@@ -188,7 +199,7 @@ fn wrist(sym: &mut Sym<'_>, axes: &Axes, r_r: &M3) -> Vec<(Root, Angle, Id)> {
         let r45 = sym.mat_mul(&r4, &r5);
         let back = sym.tr_vec(&r45, &rv);
         let q6 = sym.sp1(&h[5], &vv, &back);
-        out.push((root, q4, q6.theta));
+        out.push((root, q4, q6));
     }
     out
 }
@@ -282,9 +293,11 @@ pub(crate) fn spherical_wrist(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], shou
         }
         r123 = held_rotation(sym, axes, Slot::AfterElbow, r123);
         let r_r = sym.mat_mul(&super::sym::transpose(&r123), &r_e);
+        let cs3 = (axes.kind[2] == JointKind::Revolute).then_some([q3.c, q3.s]);
         for (r5, q4, q6) in wrist(sym, axes, &r_r) {
-            let q = vec![q1.theta, q2.theta, q3.theta, q4.theta, r5.angle.theta, q6];
-            out.push(candidate(q, [valid.clone(), r5.valid].concat()));
+            let q = vec![q1.theta, q2.theta, q3.theta, q4.theta, r5.angle.theta, q6.theta];
+            let cos_sin = vec![cs(&q1), cs(&q2), cs3, cs(&q4), cs(&r5.angle), cs(&q6)];
+            out.push(candidate(q, [valid.clone(), r5.valid].concat(), cos_sin));
         }
     }
     out
@@ -358,8 +371,10 @@ pub(crate) fn three_parallel(sym: &mut Sym<'_>, axes: &Axes, p56: &[f64; 3]) -> 
                 let rest = sym.dag.sub(theta.theta, a);
                 let rest = sym.dag.sub(rest, b);
                 let q4 = sym.dag.mul(k4, rest);
+                let cs4 = sym.signed_sum(s4, &[(1.0, theta), (-s2, q2), (-s3, q3)]);
                 let valid = [r1.valid.clone(), r5.valid.clone(), r3.valid].concat();
-                out.push(candidate(vec![q1.theta, q2.theta, q3.theta, q4, q5.theta, q6.theta], valid));
+                let cos_sin = vec![cs(&q1), cs(&q2), cs(&q3), Some(cs4), cs(&q5), cs(&q6)];
+                out.push(candidate(vec![q1.theta, q2.theta, q3.theta, q4, q5.theta, q6.theta], valid, cos_sin));
             }
         }
     }

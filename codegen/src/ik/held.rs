@@ -42,6 +42,11 @@ impl Held {
         Self { slot, h: v(&g.h[free]), c: v(&g.c[free]), q, turn }
     }
 
+    /// (cos q_free, sin q_free) of a revolute joint.
+    pub(crate) fn cos_sin(&self) -> Option<[Id; 2]> {
+        self.turn.map(|a| [a.c, a.s])
+    }
+
     /// R_F: R(h, q_free), or I for a prismatic joint.
     pub(crate) fn rotation(&self, sym: &mut Sym<'_>) -> M3 {
         match &self.turn {

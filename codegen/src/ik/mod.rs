@@ -43,6 +43,9 @@ pub struct Candidate {
     pub q: Vec<Id>,
     /// Conditions: it exists when every one is ≥ 0.
     pub valid: Vec<Id>,
+    /// (cos q_i, sin q_i) of each revolute joint as the solver computed them (`None`
+    /// for a prismatic joint); with every one known, K(q) is taken from them.
+    pub cs: Vec<Option<[Id; 2]>>,
 }
 
 /// How the generated solver accepts a candidate (the runtime's `Acceptance`).
@@ -82,10 +85,12 @@ pub struct IkModel {
 }
 
 impl IkModel {
-    /// `ik_all` (`ik_all_free`) as a [`Function`]: the q and conditions of every candidate.
+    /// `ik_all` (`ik_all_free`) as a [`Function`]: the q, the cosines and sines and the
+    /// conditions of every candidate.
     #[must_use]
     pub fn function(&self) -> Function {
-        let roots: Vec<Id> = self.candidates.iter().flat_map(|c| c.valid.iter().chain(&c.q).copied()).collect();
+        let cs = |c: &Candidate| c.cs.iter().flatten().flatten().copied().collect::<Vec<_>>();
+        let roots: Vec<Id> = self.candidates.iter().flat_map(|c| c.valid.iter().chain(&c.q).copied().chain(cs(c))).collect();
         let label = format!("every candidate of the {} solver", self.family);
         let name = if self.free.is_some() { "ik_all_free" } else { "ik_all" };
         Function { name, parts: vec![Part { label, roots }], named: Vec::new() }
@@ -156,8 +161,10 @@ pub fn model_free(table: &DhTable, free: usize) -> Result<IkModel, ClosedFormIkE
     let axes = axes(&six, Some(held));
     let (mut candidates, task) = solver(&mut sym, &axes, &plan);
     let q_free = sym.dag.var(crate::expr::Var::Free);
+    let held_cs = held.cos_sin();
     for c in &mut candidates {
         c.q.insert(free, q_free);
+        c.cs.insert(free, held_cs);
     }
     Ok(IkModel { dag, family: plan.family(), candidates, task, scale: six.scale, kinds: g.kind.to_vec(), free: Some(free) })
 }

@@ -143,6 +143,20 @@ impl Sym<'_> {
     }
 }
 
+impl Sym<'_> {
+    /// (cos, sin) of k (σ_1 θ_1 + σ_2 θ_2 + …) for signs k, σ_i = ±1, by the angle
+    /// addition formulas from the cosines and sines of the θ_i.
+    pub(crate) fn signed_sum(&mut self, k: f64, terms: &[(f64, Angle)]) -> [Id; 2] {
+        let (mut c, mut s) = (self.k(1.0), self.k(0.0));
+        for &(sigma, a) in terms {
+            let sa = if sigma < 0.0 { self.dag.neg(a.s) } else { a.s };
+            let (cc, ss, sc, cs) = (self.dag.mul(c, a.c), self.dag.mul(s, sa), self.dag.mul(s, a.c), self.dag.mul(c, sa));
+            (c, s) = (self.dag.sub(cc, ss), self.dag.add(sc, cs));
+        }
+        [c, if k < 0.0 { self.dag.neg(s) } else { s }]
+    }
+}
+
 pub(crate) fn transpose(m: &M3) -> M3 {
     [0, 1, 2].map(|r| [0, 1, 2].map(|c| m[c][r]))
 }

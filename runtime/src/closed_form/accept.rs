@@ -77,11 +77,27 @@ impl<T: RealField + Copy> Acceptance<T> {
         q: SVector<T, N>,
         out: &mut IkSolutions<T, N>,
     ) -> bool {
+        self.push_with(robot, target, q, |q| robot.fk(q), out)
+    }
+
+    /// [`Acceptance::push`] with K(q) of the candidate by `fk` (the generated solver's,
+    /// from the cosines and sines it has computed), called once the limits are met.
+    pub fn push_with<K: Kinematics<T, N>, const N: usize>(
+        &self,
+        robot: &K,
+        target: &Matrix4<T>,
+        q: SVector<T, N>,
+        fk: impl FnOnce(&SVector<T, N>) -> Matrix4<T>,
+        out: &mut IkSolutions<T, N>,
+    ) -> bool {
         // The limits first: a candidate outside them costs no K(q); the polish may move
         // q by a rounding error, so they are applied again after it.
         let limits = robot.joint_limits();
         let Some(q) = within_limits(&limits, out.kinds(), q) else { return false };
-        let Some(q) = self.polish(robot, target, q) else { return false };
+        if !q.iter().all(|x| x.is_finite()) {
+            return false;
+        }
+        let Some(q) = self.polish(robot, target, q, fk(&q)) else { return false };
         let Some(q) = within_limits(&limits, out.kinds(), q) else { return false };
         out.push(q, T::default_epsilon().sqrt() * nalgebra::convert(10.0))
     }
@@ -99,14 +115,10 @@ impl<T: RealField + Copy> Acceptance<T> {
         self.s * pose_error(target, k)
     }
 
-    /// `q` polished by up to 4 damped Gauss–Newton steps on the task while it misses by
-    /// more than 100 ε, if it misses by less than 100 √ε; kept if it then reproduces the
-    /// target within min(1e4 ε, 1e-5), else `None` (and for non-finite q).
-    fn polish<K: Kinematics<T, N>, const N: usize>(&self, robot: &K, target: &Matrix4<T>, mut q: SVector<T, N>) -> Option<SVector<T, N>> {
-        if !q.iter().all(|x| x.is_finite()) {
-            return None;
-        }
-        let mut k = robot.fk(&q);
+    /// `q` (finite, K(q) = `k`) polished by up to 4 damped Gauss–Newton steps on the task
+    /// while it misses by more than 100 ε, if it misses by less than 100 √ε; kept if it
+    /// then reproduces the target within min(1e4 ε, 1e-5), else `None`.
+    fn polish<K: Kinematics<T, N>, const N: usize>(&self, robot: &K, target: &Matrix4<T>, mut q: SVector<T, N>, mut k: Matrix4<T>) -> Option<SVector<T, N>> {
         // K(q) = target entry by entry reproduces every task.
         if self.equal_entries(target, &k) {
             return Some(q);
