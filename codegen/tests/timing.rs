@@ -29,16 +29,16 @@ fn print_times_and_counts() {
         // What closed-form IK adds: its model, its self-check (8 poses, as `generate`
         // runs it) and its emission.
         let start = Instant::now();
-        let kin = kinematics::model(&t);
+        let model = kinematics::model(&t);
         if let Ok(m) = ik::model(&t) {
             ik::check(&t, &m, 8).unwrap();
-            let _ = emit::ik_impl(&m, &kin, &Ident::new("Robot", Span::call_site()));
+            let _ = emit::ik_impl(&m, &model, &Ident::new("Robot", Span::call_site()));
         }
         if name == "iiwa7" {
             // `ik_free = "A3"`: the same for `ik_all_free`.
             let m = ik::model_free(&t, 2).unwrap();
             ik::check_free(&t, &m, 8).unwrap();
-            let _ = emit::ik_impl(&m, &kin, &Ident::new("Robot", Span::call_site()));
+            let _ = emit::ik_impl(&m, &model, &Ident::new("Robot", Span::call_site()));
         }
         let ik_time = start.elapsed();
         let start = Instant::now();
