@@ -8,10 +8,9 @@
 
 mod common;
 
-use common::{chain, config, task};
+use common::{chain, config, residual, task};
 use denavit::closed_form::{wrap_angle, ClosedFormIk, IkSolutions};
 use denavit::nalgebra::{Matrix4, SVector, Vector3};
-use denavit::task::pose_error;
 use denavit::{DhChain, JointKind, Kinematics, SplitMix64, Task};
 
 generated_robots!();
@@ -21,11 +20,6 @@ fn samples() -> usize {
 }
 
 
-/// The largest of the position (m) and rotation (rad) error of `q` on `task`.
-fn residual<const N: usize>(arm: &DhChain<f64, N>, target: &Matrix4<f64>, q: &SVector<f64, N>, task: Task) -> f64 {
-    let e = task.select(&pose_error(target, &arm.fk(q)));
-    e.fixed_rows::<3>(0).norm().max(e.fixed_rows::<3>(3).norm())
-}
 
 /// The generated and the runtime set are the same within `tol`, and finite.
 fn assert_same<const N: usize>(what: &str, got: &IkSolutions<f64, N>, want: &IkSolutions<f64, N>, tol: f64) {

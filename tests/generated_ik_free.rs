@@ -10,11 +10,10 @@
 
 mod common;
 
-use common::{chain, config};
+use common::{chain, config, residual};
 use denavit::closed_form::ClosedFormIkFree;
 use denavit::nalgebra::{Matrix4, SVector};
-use denavit::task::pose_error;
-use denavit::{DhChain, Kinematics, SplitMix64};
+use denavit::{Kinematics, SplitMix64, Task};
 
 /// The iiwa with A3 held: a spherical-wrist arm of the other six, the held joint
 /// between shoulder and elbow.
@@ -29,11 +28,6 @@ fn samples() -> usize {
     std::env::var("DENAVIT_IK_SAMPLES").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000)
 }
 
-/// max(position error (m), rotation error (rad)) of `q`.
-fn residual(arm: &DhChain<f64, 7>, target: &Matrix4<f64>, q: &SVector<f64, 7>) -> f64 {
-    let e = pose_error(target, &arm.fk(q));
-    e.fixed_rows::<3>(0).norm().max(e.fixed_rows::<3>(3).norm())
-}
 
 fn completeness<R>(robot: &R)
 where
@@ -54,14 +48,14 @@ where
         assert!(want.iter().all(|w| got.iter().any(|g| got.distance(g, w) <= tol)), "q = {q:?}: generated {:?}, runtime {:?}", &got[..], &want[..]);
         for s in &got {
             assert_eq!(s[free], q[free], "the held joint moved");
-            let e = residual(&arm, &target, s);
+            let e = residual(&arm, &target, s, Task::full());
             worst = worst.max(e);
             assert!(e <= 1e-10, "{s:?} misses K(q) by {e:e}");
         }
         solutions += got.len();
         let (target32, q_free32) = (target.cast::<f32>(), q[free] as f32);
         for s in &ClosedFormIkFree::<f32, 7>::ik_all_free(robot, &target32, q_free32) {
-            let e = residual(&arm, &target, &s.cast::<f64>());
+            let e = residual(&arm, &target, &s.cast::<f64>(), Task::full());
             assert!(e <= 1e-4, "f32: {s:?} misses K(q) by {e:e}");
         }
     }
@@ -94,5 +88,5 @@ fn held_angle_out_of_limits_bad_targets_and_nearest() {
     // Holding A3 at another angle moves the elbow round the shoulder–wrist line: the
     // same pose, other q.
     let other = IiwaA3.ik_all_free(&target, -0.4);
-    assert!(!other.is_empty() && other.iter().all(|s| s[2] == -0.4 && residual(&arm, &target, s) <= 1e-10));
+    assert!(!other.is_empty() && other.iter().all(|s| s[2] == -0.4 && residual(&arm, &target, s, Task::full()) <= 1e-10));
 }

@@ -26,8 +26,7 @@ fn describe(family: IkFamily) -> (&'static str, &'static [&'static str]) {
 /// (the reason then in the runtime's words: its joints are the six others).
 fn solver(table: &DhTable, free: Option<&str>) -> Result<Result<ik::IkModel, String>, String> {
     let Some(name) = free else { return Ok(ik::model(table).map_err(|e| ik::explain(table, &e))) };
-    let names: Vec<&str> = table.joints.iter().map(|j| j.name.as_str()).collect();
-    let joint = names.iter().position(|n| *n == name).ok_or_else(|| format!("--free {name}: the table has no joint {name:?} (its joints: {})", names.join(", ")))?;
+    let joint = ik::joint_named(table, name).map_err(|why| format!("--free {name}: {why}"))?;
     Ok(ik::model_free(table, joint).map_err(|e| format!("with {name} held: {e}")))
 }
 

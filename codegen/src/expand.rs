@@ -103,9 +103,9 @@ fn held_ik(table: &DhTable, ident: &Ident, name: &str, span: Span) -> TokenStrea
     if table.dof() != 7 {
         return error(format!("`ik_free` holds one joint of a 7-joint arm; this table has {} joints", table.dof()));
     }
-    let Some(free) = table.joints.iter().position(|j| j.name == name) else {
-        let names: Vec<&str> = table.joints.iter().map(|j| j.name.as_str()).collect();
-        return error(format!("`ik_free = {name:?}`: the table has no joint {name:?} (its joints: {})", names.join(", ")));
+    let free = match crate::ik::joint_named(table, name) {
+        Ok(free) => free,
+        Err(why) => return error(format!("`ik_free = {name:?}`: {why}")),
     };
     let model = match crate::ik::model_free(table, free) {
         Ok(model) => model,

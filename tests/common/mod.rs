@@ -213,3 +213,15 @@ macro_rules! for_each_generated {
         $f::<8, Snake8>("snake8", &Snake8, &Snake8::chain());
     }};
 }
+
+/// The largest of the position (m) and rotation (rad) error of `q` on `task`.
+pub fn residual<const N: usize>(
+    arm: &DhChain<f64, N>,
+    target: &denavit::nalgebra::Matrix4<f64>,
+    q: &SVector<f64, N>,
+    task: denavit::Task,
+) -> f64 {
+    use denavit::Kinematics;
+    let e = task.select(&denavit::task::pose_error(target, &arm.fk(q)));
+    e.fixed_rows::<3>(0).norm().max(e.fixed_rows::<3>(3).norm())
+}

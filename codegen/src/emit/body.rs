@@ -74,6 +74,9 @@ enum Step {
 /// cosine.)
 fn levels(dag: &Dag, nodes: &[(usize, Id)]) -> Vec<Step> {
     let is_atan2 = |id: Id| matches!(dag.node(id), Node::Atan2(..));
+    if !nodes.iter().any(|&(_, id)| matches!(dag.node(id), Node::Atan2(..) | Node::Sin(_) | Node::Cos(_))) {
+        return nodes.iter().map(|&(p, id)| Step::Node(p, id)).collect();
+    }
     // The sin_cos of `nodes` (not those of the inputs' angles, already emitted).
     let batched: std::collections::HashSet<Id> = nodes.iter().filter_map(|&(_, id)| match dag.node(id) {
         Node::Sin(a) | Node::Cos(a) => Some(a),

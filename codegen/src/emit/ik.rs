@@ -157,27 +157,20 @@ pub fn ik_impl(model: &IkModel, kin: &KinematicsModel, ident: &Ident) -> Emitted
     let code = solver_body(model, &body);
     let doc = doc(model);
     let check = fk_cos_sin(kin, ident, &n);
-    let items = match model.free {
-        None => quote! {
-            #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
-            impl<T: #na::RealField + Copy> #rt::closed_form::ClosedFormIk<T, #n> for #ident {
-                #doc
-                fn ik_all(&self, target: &#na::Matrix4<T>) -> #rt::closed_form::IkSolutions<T, #n> {
-                    #code
-                }
-            }
-        },
+    let (bound, method, free) = match model.free {
+        None => (quote!(ClosedFormIk), quote!(fn ik_all(&self, target: &#na::Matrix4<T>)), None),
         Some(free) => {
             let free = Literal::usize_unsuffixed(free);
-            quote! {
-                #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
-                impl<T: #na::RealField + Copy> #rt::closed_form::ClosedFormIkFree<T, #n> for #ident {
-                    const FREE: usize = #free;
-                    #doc
-                    fn ik_all_free(&self, target: &#na::Matrix4<T>, q_free: T) -> #rt::closed_form::IkSolutions<T, #n> {
-                        #code
-                    }
-                }
+            (quote!(ClosedFormIkFree), quote!(fn ik_all_free(&self, target: &#na::Matrix4<T>, q_free: T)), Some(quote!(const FREE: usize = #free;)))
+        }
+    };
+    let items = quote! {
+        #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+        impl<T: #na::RealField + Copy> #rt::closed_form::#bound<T, #n> for #ident {
+            #free
+            #doc
+            #method -> #rt::closed_form::IkSolutions<T, #n> {
+                #code
             }
         }
     };

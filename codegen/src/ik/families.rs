@@ -16,32 +16,29 @@ use crate::expr::{Id, Var};
 fn target(sym: &mut Sym<'_>, axes: &Axes) -> (M3, V3) {
     let r = [0, 1, 2].map(|row| [0, 1, 2].map(|col| sym.dag.var(Var::Target(row * 4 + col))));
     let p = [0, 1, 2].map(|row| sym.dag.var(Var::Target(row * 4 + 3)));
-    match &axes.held {
-        Some(f) if f.slot == Slot::First => {
+    match axes.held_in(Slot::First) {
+        Some(f) => {
             let r_f = f.rotation(sym);
             (sym.mat_mul(&super::sym::transpose(&r_f), &r), f.apply(sym, &p, true))
         }
-        _ => (r, p),
+        None => (r, p),
     }
 }
 
 /// m R_F for the held joint at `slot`, else m.
 fn held_rotation(sym: &mut Sym<'_>, axes: &Axes, slot: Slot, m: M3) -> M3 {
-    match &axes.held {
-        Some(f) if f.slot == slot => {
+    match axes.held_in(slot) {
+        Some(f) => {
             let r_f = f.rotation(sym);
             sym.mat_mul(&m, &r_f)
         }
-        _ => m,
+        None => m,
     }
 }
 
 /// F x for the held joint at `slot` (F⁻¹ x when `inverse`), else x.
 fn held_at(sym: &mut Sym<'_>, axes: &Axes, slot: Slot, x: V3, inverse: bool) -> V3 {
-    match &axes.held {
-        Some(f) if f.slot == slot => f.apply(sym, &x, inverse),
-        _ => x,
-    }
+    axes.held_in(slot).map_or(x, |f| f.apply(sym, &x, inverse))
 }
 
 /// E = T K(0)⁻¹ = (R_E, t_E) with R_E = R_T R_0ᵀ, t_E = p_T − R_E p_0: R_E and the map

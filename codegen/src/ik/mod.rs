@@ -36,6 +36,13 @@ pub(crate) struct Axes {
     pub(crate) held: Option<held::Held>,
 }
 
+impl Axes {
+    /// The held joint, if it sits at `slot`.
+    pub(crate) fn held_in(&self, slot: held::Slot) -> Option<&held::Held> {
+        self.held.as_ref().filter(|f| f.slot == slot)
+    }
+}
+
 /// One candidate solution: q as nodes and the nodes that must all be ≥ 0.
 #[derive(Clone, Debug)]
 pub struct Candidate {
@@ -141,6 +148,17 @@ fn model_n<const N: usize>(table: &DhTable) -> Result<IkModel, ClosedFormIkError
 /// The runtime's [`ClosedFormIkError`] naming the condition that fails.
 pub fn model(table: &DhTable) -> Result<IkModel, ClosedFormIkError> {
     with_dof!(table.dof(), model_n(table), Err(ClosedFormIkError::JointCount { dof: table.dof() }))
+}
+
+/// The index (from 0) of the joint named `name`, or a message naming the table's joints.
+///
+/// # Errors
+/// "the table has no joint "A9" (its joints: A1, …, A7)".
+pub fn joint_named(table: &DhTable, name: &str) -> Result<usize, String> {
+    table.joints.iter().position(|j| j.name == name).ok_or_else(|| {
+        let names: Vec<&str> = table.joints.iter().map(|j| j.name.as_str()).collect();
+        format!("the table has no joint {name:?} (its joints: {})", names.join(", "))
+    })
 }
 
 /// The closed-form solver of the 7-joint `table` with joint `free` (from 0) held at
