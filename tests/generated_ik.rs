@@ -88,6 +88,18 @@ fn wrist_singularity_takes_q4_zero() {
     let got = both(&Puma560, &arm, q, 1e-9);
     let s = got.iter().find(|s| (s[0] - 0.3).abs() < 1e-9 && (s[2] + 0.8).abs() < 1e-9).unwrap();
     assert!(s[3] == 0.0 && s[4].abs() < 1e-9 && wrap_angle(s[5] - 1.1).abs() < 1e-9, "{s:?}");
+    // ik_nearest takes the free angle from q_ref: q4 = 0.7, q6 = 0.4 again, generated and
+    // runtime alike, the pose exact.
+    let (q_ref, target) = (SVector::from(q), arm.fk(&SVector::from(q)));
+    for near in [Puma560.ik_nearest(&target, &q_ref).unwrap(), arm.ik_nearest(&target, &q_ref).unwrap().unwrap()] {
+        assert!((near - q_ref).amax() < 1e-9 && residual(&arm, &target, &near, Task::full()) <= 1e-10, "{near:?}");
+    }
+    // A q_ref off the solutions' line q4 + q6 = 1.1 (q4 = 2, q6 = −0.5): the point of the
+    // line nearest to it, q4 = 1.8, q6 = −0.7.
+    let mut far = q_ref;
+    (far[3], far[5]) = (2.0, -0.5);
+    let near = Puma560.ik_nearest(&target, &far).unwrap();
+    assert!((near[3] - 1.8).abs() < 1e-9 && wrap_angle(near[3] + near[5] - 1.1).abs() < 1e-9, "{near:?}");
     // q4 and q6 alone are determined to ε / sin q5 ≈ 2e-7 there: compared to 1e-6.
     let near = both(&Puma560, &arm, [0.3, 0.5, -0.8, 0.7, 1e-9, 0.4], 1e-6);
     let s = near.iter().find(|s| (s[0] - 0.3).abs() < 1e-9 && (s[2] + 0.8).abs() < 1e-9).unwrap();

@@ -162,7 +162,7 @@ impl<T: RealField + Copy> Acceptance<T> {
 
 /// Revolute angles wrapped into (−π, π]; with limits the first of q, q + 2π, q − 2π
 /// within them (slack 100 ε (1 + |limit|)); `None` when a joint fits in none.
-fn within_limits<T: RealField + Copy, const N: usize>(
+pub(crate) fn within_limits<T: RealField + Copy, const N: usize>(
     limits: &[Option<[T; 2]>; N],
     kinds: &[JointKind; N],
     mut q: SVector<T, N>,

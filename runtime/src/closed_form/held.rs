@@ -122,6 +122,6 @@ impl<T: RealField + Copy> DhChain<T, 7> {
         q_free: T,
         q_ref: &SVector<T, 7>,
     ) -> Result<Option<SVector<T, 7>>, ClosedFormIkError> {
-        Ok(self.ik_all_free(target, free, q_free)?.nearest(q_ref))
+        Ok(self.ik_all_free(target, free, q_free)?.nearest_of(self, q_ref, Some(free)))
     }
 }

@@ -38,6 +38,7 @@
 mod accept;
 mod family;
 mod held;
+mod nearest;
 mod parallel;
 mod planar;
 pub mod subproblems;
@@ -198,9 +199,10 @@ pub trait ClosedFormIk<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
     /// Every solution of `target`, within the joint limits; empty when unreachable.
     fn ik_all(&self, target: &Matrix4<T>) -> IkSolutions<T, N>;
 
-    /// The solution nearest to `q_ref` ([`IkSolutions::nearest`]).
+    /// The solution nearest to `q_ref` ([`IkSolutions::nearest_of`]: the free angle of
+    /// a singularity with two coaxial joints, as q4 of the wrist at q5 = 0, from `q_ref`).
     fn ik_nearest(&self, target: &Matrix4<T>, q_ref: &SVector<T, N>) -> Option<SVector<T, N>> {
-        self.ik_all(target).nearest(q_ref)
+        self.ik_all(target).nearest_of(self, q_ref, None)
     }
 }
 
@@ -223,9 +225,9 @@ pub trait ClosedFormIkFree<T: RealField + Copy, const N: usize>: Kinematics<T, N
     /// no rigid transform.
     fn ik_all_free(&self, target: &Matrix4<T>, q_free: T) -> IkSolutions<T, N>;
 
-    /// The solution nearest to `q_ref` ([`IkSolutions::nearest`]) with q[FREE] = `q_free`.
+    /// The solution nearest to `q_ref` ([`IkSolutions::nearest_of`]) with q[FREE] = `q_free`.
     fn ik_nearest_free(&self, target: &Matrix4<T>, q_free: T, q_ref: &SVector<T, N>) -> Option<SVector<T, N>> {
-        self.ik_all_free(target, q_free).nearest(q_ref)
+        self.ik_all_free(target, q_free).nearest_of(self, q_ref, Some(Self::FREE))
     }
 }
 
@@ -346,7 +348,8 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
     }
 
     /// The solution of [`DhChain::ik_all`] nearest to `q_ref` (2π-aware joint
-    /// distance, [`IkSolutions::nearest`]); `Ok(None)` when unreachable.
+    /// distance, the free angle of coaxial joints from `q_ref`:
+    /// [`IkSolutions::nearest_of`]); `Ok(None)` when unreachable.
     ///
     /// # Errors
     /// As [`DhChain::ik_all`].
@@ -355,7 +358,7 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
         target: &Matrix4<T>,
         q_ref: &SVector<T, N>,
     ) -> Result<Option<SVector<T, N>>, ClosedFormIkError> {
-        Ok(self.ik_all(target)?.nearest(q_ref))
+        Ok(self.ik_all(target)?.nearest_of(self, q_ref, None))
     }
 }
 
