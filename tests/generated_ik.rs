@@ -163,6 +163,12 @@ fn wrist_centre_on_axis_1_takes_q1_zero() {
     let got = both(&Elbow, &arm, [0.7, 0.3, lo, 0.5, 0.6, 0.7], 1e-9);
     assert!(!got.is_empty());
     assert!(got.iter().all(|s| s[0].abs() < 1e-12), "{:?}", &got[..]);
+    // ik_nearest takes q1 from q_ref: the configuration itself, generated and runtime.
+    let q = SVector::from([0.7, 0.3, lo, 0.5, 0.6, 0.7]);
+    let target = arm.fk(&q);
+    for near in [Elbow.ik_nearest(&target, &q).unwrap(), arm.ik_nearest(&target, &q).unwrap().unwrap()] {
+        assert!((near - q).amax() < 1e-9 && residual(&arm, &target, &near, Task::full()) <= 1e-10, "{near:?}");
+    }
 }
 
 #[test]

@@ -122,6 +122,8 @@ impl<T: RealField + Copy> DhChain<T, 7> {
         q_free: T,
         q_ref: &SVector<T, 7>,
     ) -> Result<Option<SVector<T, 7>>, ClosedFormIkError> {
-        Ok(self.ik_all_free(target, free, q_free)?.nearest_of(self, q_ref, Some(free)))
+        let all = self.ik_all_free(target, free, q_free)?;
+        let solve = |t: &Matrix4<T>| self.ik_all_free(t, free, q_free).unwrap_or_else(|_| IkSolutions::new(self.joints.map(|j| j.kind)));
+        Ok(super::nearest::with_first_from(self, target, q_ref, Some(free), all, solve).nearest_of(self, q_ref, Some(free)))
     }
 }

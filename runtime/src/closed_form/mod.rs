@@ -200,9 +200,11 @@ pub trait ClosedFormIk<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
     fn ik_all(&self, target: &Matrix4<T>) -> IkSolutions<T, N>;
 
     /// The solution nearest to `q_ref` ([`IkSolutions::nearest_of`]: the free angle of
-    /// a singularity with two coaxial joints, as q4 of the wrist at q5 = 0, from `q_ref`).
+    /// a singularity with two coaxial joints, as q4 of the wrist at q5 = 0, from `q_ref`;
+    /// a free q1, the wrist centre on axis 1, from `q_ref` too).
     fn ik_nearest(&self, target: &Matrix4<T>, q_ref: &SVector<T, N>) -> Option<SVector<T, N>> {
-        self.ik_all(target).nearest_of(self, q_ref, None)
+        let all = nearest::with_first_from(self, target, q_ref, None, self.ik_all(target), |t| self.ik_all(t));
+        all.nearest_of(self, q_ref, None)
     }
 }
 
@@ -227,7 +229,8 @@ pub trait ClosedFormIkFree<T: RealField + Copy, const N: usize>: Kinematics<T, N
 
     /// The solution nearest to `q_ref` ([`IkSolutions::nearest_of`]) with q[FREE] = `q_free`.
     fn ik_nearest_free(&self, target: &Matrix4<T>, q_free: T, q_ref: &SVector<T, N>) -> Option<SVector<T, N>> {
-        self.ik_all_free(target, q_free).nearest_of(self, q_ref, Some(Self::FREE))
+        let (all, held) = (self.ik_all_free(target, q_free), Some(Self::FREE));
+        nearest::with_first_from(self, target, q_ref, held, all, |t| self.ik_all_free(t, q_free)).nearest_of(self, q_ref, held)
     }
 }
 
@@ -358,7 +361,9 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
         target: &Matrix4<T>,
         q_ref: &SVector<T, N>,
     ) -> Result<Option<SVector<T, N>>, ClosedFormIkError> {
-        Ok(self.ik_all(target)?.nearest_of(self, q_ref, None))
+        let all = self.ik_all(target)?;
+        let all = nearest::with_first_from(self, target, q_ref, None, all, |t| self.ik_all(t).unwrap_or_else(|_| IkSolutions::new(self.joints.map(|j| j.kind))));
+        Ok(all.nearest_of(self, q_ref, None))
     }
 }
 

@@ -1,9 +1,11 @@
 //! The solution nearest to a reference, with the free angle of a singularity taken from
 //! it: where two revolute axes are one line (the spherical wrist at q5 = 0, axes 4 and
 //! 6), only a combination of their angles is determined, and `ik_all` gives the other
-//! as 0; `ik_nearest` moves along that exact null motion toward `q_ref`.
+//! as 0; `ik_nearest` moves along that exact null motion toward `q_ref`. Where joint 1
+//! is free (the wrist centre on its axis), `ik_nearest` also solves the target turned
+//! back by q_ref's q1, so that q1 comes from `q_ref`.
 
-use nalgebra::{RealField, SVector};
+use nalgebra::{Matrix4, RealField, SVector};
 
 use super::accept::within_limits;
 use super::{wrap_angle, IkSolutions};
@@ -64,4 +66,35 @@ impl<T: RealField + Copy, const N: usize> IkSolutions<T, N> {
         }
         moved.nearest(q_ref)
     }
+}
+
+/// `all` (the solutions of `target`) with the solutions of Δ_1(r)⁻¹ `target` turned
+/// back by r = `q_ref[0]` on joint 1, those within the limits (`solve` is the robot's
+/// solver): K(q + r e_1) = Δ_1(r) K(q), so each is a solution of `target` too, and where
+/// joint 1 is free (the wrist centre on axis 1, where the solver takes q1 = 0) they have
+/// q1 = r. Δ_1(r) = K(r e_1) K(0)⁻¹. Joint `held` (if 0) is not turned.
+pub(crate) fn with_first_from<K: Kinematics<T, N> + ?Sized, T: RealField + Copy, const N: usize>(
+    robot: &K,
+    target: &Matrix4<T>,
+    q_ref: &SVector<T, N>,
+    held: Option<usize>,
+    mut all: IkSolutions<T, N>,
+    solve: impl FnOnce(&Matrix4<T>) -> IkSolutions<T, N>,
+) -> IkSolutions<T, N> {
+    if N == 0 || held == Some(0) {
+        return all;
+    }
+    let mut turn = SVector::<T, N>::zeros();
+    turn[0] = q_ref[0];
+    let Some(back) = robot.fk(&SVector::zeros()).try_inverse().map(|k0_inv| robot.fk(&turn) * k0_inv).and_then(|d| d.try_inverse()) else {
+        return all;
+    };
+    let limits = robot.joint_limits();
+    let kinds = *all.kinds();
+    for s in solve(&(back * target)).iter() {
+        if let Some(q) = within_limits(&limits, &kinds, s + turn) {
+            all.push(q, T::default_epsilon().sqrt() * nalgebra::convert(10.0));
+        }
+    }
+    all
 }
