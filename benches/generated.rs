@@ -145,6 +145,7 @@ fn bench_robot<R, const N: usize>(
     bench_cycled(&mut group, f32_id("inverse_dynamics"), &xs32, |x| {
         Dynamics::<f32, N>::inverse_dynamics(robot, &x.q, &x.qd, &x.qdd)
     });
+    timing::time_batches(&mut group, "generated_f32", robot, &xs32);
     group.finish();
 }
 

@@ -62,3 +62,30 @@ pub(crate) fn bench_cycled<I, O>(
         })
     });
 }
+
+/// Times the batch `f` as `id` in `group`, per configuration: an iteration is one
+/// configuration, so criterion's time per iteration compares with [`bench_cycled`]'s
+/// time per call. `f(n, out)` computes the first n of the `len` configurations into
+/// `out[..n]`; the iterations go through them in batches of `len` (the last shorter).
+pub(crate) fn bench_batched<O: Clone>(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    id: BenchmarkId,
+    len: usize,
+    blank: O,
+    mut f: impl FnMut(usize, &mut [O]),
+) {
+    let mut out = vec![blank; len];
+    group.bench_function(id, |b| {
+        b.iter_custom(|iterations| {
+            let start = std::time::Instant::now();
+            let mut left = usize::try_from(iterations).unwrap_or(usize::MAX);
+            while left > 0 {
+                let n = left.min(len);
+                f(std::hint::black_box(n), &mut out[..n]);
+                std::hint::black_box(&mut out);
+                left -= n;
+            }
+            start.elapsed()
+        });
+    });
+}

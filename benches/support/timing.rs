@@ -8,10 +8,10 @@ use std::f64::consts::PI;
 
 use criterion::measurement::WallTime;
 use criterion::{BenchmarkGroup, BenchmarkId};
-use denavit::nalgebra::{Matrix4, RealField, SVector};
+use denavit::nalgebra::{Matrix4, RealField, SMatrix, SVector};
 use denavit::{DhChain, DhTable, Dynamics, IkOptions, JointKind, Kinematics};
 
-use crate::cycle::{self, bench_cycled, CYCLE, SEED};
+use crate::cycle::{self, bench_batched, bench_cycled, CYCLE, SEED};
 
 /// The arguments of one call of each function.
 #[derive(Clone, Debug)]
@@ -73,7 +73,8 @@ impl<const N: usize> Inputs<f64, N> {
 
 /// Times fk, jacobian, fk_jacobian, jacobian_dot_qd, mass_matrix, coriolis, gravity,
 /// inverse_dynamics, bias, forward_dynamics and ik (default options, from q0) of `robot` as
-/// `<function>/<implementation>` in `group`, each cycled over `xs`.
+/// `<function>/<implementation>` in `group`, each cycled over `xs`, and the batches
+/// fk_many, jacobian_many and inverse_dynamics_many over `xs` ([`time_batches`]).
 pub(crate) fn time_all<T: RealField + Copy, R: Dynamics<T, N>, const N: usize>(
     group: &mut BenchmarkGroup<'_, WallTime>,
     implementation: &str,
@@ -93,4 +94,23 @@ pub(crate) fn time_all<T: RealField + Copy, R: Dynamics<T, N>, const N: usize>(
     bench_cycled(group, id("bias"), xs, |x| robot.bias(&x.q, &x.qd));
     bench_cycled(group, id("forward_dynamics"), xs, |x| robot.forward_dynamics(&x.q, &x.qd, &x.tau));
     bench_cycled(group, id("ik"), xs, |x| robot.ik(&x.target, &x.q0, &options));
+    time_batches(group, implementation, robot, xs);
+}
+
+/// Times fk_many, jacobian_many and inverse_dynamics_many of `robot` over `xs`, per
+/// configuration, as `<function>/<implementation>` in `group`.
+pub(crate) fn time_batches<T: RealField + Copy, R: Dynamics<T, N>, const N: usize>(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    implementation: &str,
+    robot: &R,
+    xs: &[Inputs<T, N>],
+) {
+    let id = |function: &str| BenchmarkId::new(function, implementation);
+    let column = |f: fn(&Inputs<T, N>) -> SVector<T, N>| xs.iter().map(f).collect::<Vec<_>>();
+    let (q, qd, qdd) = (column(|x| x.q), column(|x| x.qd), column(|x| x.qdd));
+    bench_batched(group, id("fk_many"), xs.len(), Matrix4::zeros(), |n, out| robot.fk_many(&q[..n], out));
+    bench_batched(group, id("jacobian_many"), xs.len(), SMatrix::zeros(), |n, out| robot.jacobian_many(&q[..n], out));
+    bench_batched(group, id("inverse_dynamics_many"), xs.len(), SVector::zeros(), |n, out| {
+        robot.inverse_dynamics_many(&q[..n], &qd[..n], &qdd[..n], out);
+    });
 }

@@ -9,9 +9,12 @@ fn expansion(name: &str) -> String {
     expand_file(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots").join(format!("{name}.toml"))).unwrap()
 }
 
-/// The body of `fn name` in the formatted text (up to the next `fn`).
+/// The body of `fn name` in the formatted text (up to the next `fn`); generic or not.
 fn function<'a>(text: &'a str, name: &str) -> &'a str {
-    let start = text.find(&format!("fn {name}(")).unwrap_or_else(|| panic!("fn {name} in {text}"));
+    let start = text
+        .find(&format!("fn {name}("))
+        .or_else(|| text.find(&format!("fn {name}<")))
+        .unwrap_or_else(|| panic!("fn {name} in {text}"));
     let rest = &text[start + 3..];
     &text[start..start + 3 + rest.find("\n    fn ").unwrap_or(rest.len())]
 }
@@ -26,7 +29,7 @@ fn line_after<'a>(body: &'a str, label: &str) -> &'a str {
 #[test]
 fn scara_fk_comments_rotation_then_position() {
     let text = expansion("scara");
-    let fk = function(&text, "fk");
+    let fk = function(&text, "fk_lanes");
     let (rot, pos) = (fk.find("// K(q): rotation").unwrap(), fk.find("// K(q): position").unwrap());
     assert!(rot < pos, "{fk}");
     // The sines and cosines of every angle come first, in one call after the angle
@@ -34,7 +37,7 @@ fn scara_fk_comments_rotation_then_position() {
     let trig = fk.find("// sin and cos of the joint angles").unwrap();
     assert!(trig < rot, "{fk}");
     assert_eq!(line_after(fk, "sin and cos of the joint angles"), "let q12 = q[0] + q[1];");
-    assert!(fk[trig..rot].contains("let ([s124, s1, s12], [c124, c1, c12]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all(["), "{fk}");
+    assert!(fk[trig..rot].contains("let ([s124, s1, s12, _], [c124, c1, c12, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all(["), "{fk}");
     assert_eq!(line_after(fk, "K(q): rotation"), "let r12 = -s124;");
     assert_eq!(line_after(fk, "K(q): position"), "let px = a1 * c1 + a2 * c12;");
     assert!(!fk.contains(".sin_cos()"), "{fk}");
@@ -47,13 +50,13 @@ fn every_quantity_of_the_puma_is_marked_once_in_its_function() {
         ("frames", "⁰T_2: rotation"),
         ("frames", "⁰T_4: position"),
         ("frames", "⁰T_6: rotation"),
-        ("jacobian", "J: column 1"),
-        ("jacobian", "J: column 3"),
+        ("jacobian_lanes", "J: column 1"),
+        ("jacobian_lanes", "J: column 3"),
         ("mass_matrix", "D(q)"),
         ("coriolis", "Christoffel symbols c_ijk"),
         ("coriolis", "C(q, q̇): C_ij = Σ_k c_ijk q̇_k"),
         ("gravity", "G(q)"),
-        ("inverse_dynamics", "τ = D q̈ + C q̇ + G, by Newton–Euler"),
+        ("inverse_dynamics_lanes", "τ = D q̈ + C q̇ + G, by Newton–Euler"),
         ("try_forward_dynamics", "q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ"),
     ];
     for (f, label) in marks {
@@ -94,7 +97,7 @@ fn a_small_change_of_the_table_is_a_small_diff_of_the_expansion() {
     for (a, b) in before.lines().zip(after.lines()).filter(|(a, b)| a != b) {
         assert_eq!(masked(a), masked(b), "{a}\n{b}");
     }
-    let fk = |text: &str| function(text, "fk").lines().map(str::to_owned).collect::<Vec<_>>();
+    let fk = |text: &str| function(text, "fk_lanes").lines().map(str::to_owned).collect::<Vec<_>>();
     let differ: Vec<(String, String)> = fk(&before).into_iter().zip(fk(&after)).filter(|(a, b)| a != b).collect();
     let a2 = "let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.22";
     assert!(differ.len() == 1 && differ[0].0.trim().starts_with(a2), "{differ:?}");
@@ -114,7 +117,7 @@ fn every_generated_method_has_a_doc_comment_with_its_counts() {
 
 #[test]
 fn the_scara_fk_reads_as_the_lecture() {
-    let fk = function(&expansion("scara"), "fk").to_owned();
+    let fk = function(&expansion("scara"), "fk_lanes").to_owned();
     for line in ["let px = a1 * c1 + a2 * c12;", "let py = a1 * s1 + a2 * s12;", "let pz = d1 + q[2];", "let r12 = -s124;"] {
         assert!(fk.contains(line), "{line} in {fk}");
     }
@@ -129,7 +132,7 @@ fn no_name_is_bound_twice_in_a_generated_function() {
             let mut names = std::collections::HashSet::new();
             for line in f.lines().map(str::trim).filter(|l| l.starts_with("let ")) {
                 let pattern = line["let ".len()..].split([':', '=']).next().unwrap_or("");
-                for n in pattern.trim_matches(|c| c == '(' || c == ')' || c == ' ').split(", ").filter(|n| *n != "_") {
+                for n in pattern.split(", ").map(|n| n.trim_matches(|c| "()[] ".contains(c))).filter(|n| *n != "_") {
                     assert!(names.insert(n.trim().to_owned()), "{name}: `{n}` bound twice in fn {}", &f[..f.find('(').unwrap_or(0)]);
                 }
             }

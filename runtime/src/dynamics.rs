@@ -91,6 +91,17 @@ pub trait Dynamics<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
     /// Inverse dynamics τ = D(q) q̈ + C(q, q̇) q̇ + G(q).
     fn inverse_dynamics(&self, q: &SVector<T, N>, qd: &SVector<T, N>, qdd: &SVector<T, N>) -> SVector<T, N>;
 
+    /// τ of each configuration: `out[k] = inverse_dynamics(q[k], qd[k], qdd[k])` for k
+    /// below the shortest of the four lengths (entries of `out` beyond it are left as
+    /// they are). The generated code computes 4 f64 (8 f32) configurations at once in
+    /// SIMD lanes ([`crate::batch`]), each exactly as `inverse_dynamics`; no heap.
+    #[inline]
+    fn inverse_dynamics_many(&self, q: &[SVector<T, N>], qd: &[SVector<T, N>], qdd: &[SVector<T, N>], out: &mut [SVector<T, N>]) {
+        for (((q, qd), qdd), out) in q.iter().zip(qd).zip(qdd).zip(out) {
+            *out = self.inverse_dynamics(q, qd, qdd);
+        }
+    }
+
     /// The bias b(q, q̇) = C(q, q̇) q̇ + G(q) = τ(q, q̇, 0), the torques at q̈ = 0 (what a
     /// computed-torque controller adds to D(q) q̈_ref). The generated code has it as its
     /// own body, the one its forward dynamics reads.

@@ -58,6 +58,25 @@ pub trait Kinematics<T: RealField + Copy, const N: usize> {
         jacobian_dot::jacobian_dot_qd(&self.jacobian(q), qd)
     }
 
+    /// K(q) of each configuration: `out[k] = fk(q[k])` for k below the shorter of the two
+    /// lengths (entries of `out` beyond it are left as they are). The generated code
+    /// computes 4 f64 (8 f32) configurations at once in SIMD lanes ([`crate::batch`]),
+    /// each exactly as `fk`; no heap.
+    #[inline]
+    fn fk_many(&self, q: &[SVector<T, N>], out: &mut [Matrix4<T>]) {
+        for (q, out) in q.iter().zip(out) {
+            *out = self.fk(q);
+        }
+    }
+
+    /// J(q) of each configuration: `out[k] = jacobian(q[k])`, as [`Kinematics::fk_many`].
+    #[inline]
+    fn jacobian_many(&self, q: &[SVector<T, N>], out: &mut [SMatrix<T, 6, N>]) {
+        for (q, out) in q.iter().zip(out) {
+            *out = self.jacobian(q);
+        }
+    }
+
     /// The joint limits `[lower, upper]` of each q_i, where the table gives them.
     ///
     /// Generic in `T`, so a call on a concrete robot names it:

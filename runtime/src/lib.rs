@@ -10,6 +10,7 @@
 // (the provided methods of `Kinematics` on a `#[robot]` struct), go to docs.rs.
 #![doc(html_root_url = "https://docs.rs/denavit-runtime/0.1.0")]
 
+pub mod batch;
 pub mod chain;
 mod chain_dynamics;
 pub mod closed_form;
@@ -20,6 +21,7 @@ pub mod ik;
 pub mod inertial;
 pub mod jacobian_dot;
 pub mod kinematics;
+pub mod lanes;
 pub mod lagrange;
 #[cfg(feature = "std")]
 pub mod load;

@@ -350,15 +350,10 @@ impl Puma560 {
     }
 }
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
-impl<
-    T: ::denavit::__private::nalgebra::RealField + Copy,
-> ::denavit::__private::denavit_runtime::Kinematics<T, 6> for Puma560 {
-    /// K(q) = base · A_1(q_1) ⋯ A_N(q_N) · tool: the pose of the tool frame in the world frame, a 4×4 homogeneous matrix (position in metres).
-    ///
-    /// Straight-line code: 48 mul, 23 add, 4 neg, 0 div, 0 sqrt, 6 sin_cos.
+impl Puma560 {
+    /// The body of `fk` and `fk_many`, on one configuration (`T: RealField`) or on lanes of configurations.
     #[inline]
-    fn fk(
-        &self,
+    fn fk_lanes<T: ::denavit::__private::denavit_runtime::lanes::Real>(
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::Matrix4<T> {
         let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
@@ -421,6 +416,114 @@ impl<
             T::zero(),
             T::one(),
         )
+    }
+    /// The body of `jacobian` and `jacobian_many`, on one configuration (`T: RealField`) or on lanes of configurations.
+    #[inline]
+    fn jacobian_lanes<T: ::denavit::__private::denavit_runtime::lanes::Real>(
+        q: &::denavit::__private::nalgebra::SVector<T, 6>,
+    ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 6> {
+        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
+        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
+        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
+        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
+        // sin and cos of the joint angles
+        let q23 = q[1] + q[2];
+        let ([s1, s2, s23, s4, s5, _], [c1, c2, c23, c4, c5, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[0],
+            q[1],
+            q23,
+            q[3],
+            q[4],
+            q[4],
+        ]);
+        // J: column 1
+        let t1 = a3 * c23 + k1 * s23;
+        let t2 = a2_d4 * c2 + t1;
+        let t3 = c1 * t2 - k2 * s1;
+        let t4 = -(k2 * c1 + s1 * t2);
+        // J: column 2
+        let t5 = -c1;
+        let t6 = a3 * s23 + a2_d4 * c23;
+        let t7 = a2_d4 * s2 + t6;
+        let t8 = -(c1 * t7);
+        let t9 = -(s1 * t7);
+        // J: column 3
+        let t10 = -(c1 * t6);
+        let t11 = -(s1 * t6);
+        // J: column 4
+        let t12 = -(c1 * s23);
+        let t13 = -(s1 * s23);
+        // J: column 5
+        let t14 = s23 * s4;
+        let t15 = c23 * s4;
+        let t16 = s1 * c4 + c1 * t15;
+        let t17 = s1 * t15 - c1 * c4;
+        // J: column 6
+        let t18 = c4 * s5;
+        let t19 = s4 * s5;
+        let t20 = c23 * t18 + s23 * c5;
+        let t21 = c23 * c5 - s23 * t18;
+        let t22 = s1 * t19 - c1 * t20;
+        let t23 = -(s1 * t20 + c1 * t19);
+        ::denavit::__private::nalgebra::SMatrix::<
+            T,
+            6,
+            6,
+        >::from_column_slice(
+            &[
+                t4,
+                t3,
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                T::one(),
+                t8,
+                t9,
+                t2,
+                s1,
+                t5,
+                T::zero(),
+                t10,
+                t11,
+                t1,
+                s1,
+                t5,
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                t12,
+                t13,
+                c23,
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                t16,
+                t17,
+                t14,
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                t22,
+                t23,
+                t21,
+            ],
+        )
+    }
+}
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+impl<
+    T: ::denavit::__private::nalgebra::RealField + Copy,
+> ::denavit::__private::denavit_runtime::Kinematics<T, 6> for Puma560 {
+    /// K(q) = base · A_1(q_1) ⋯ A_N(q_N) · tool: the pose of the tool frame in the world frame, a 4×4 homogeneous matrix (position in metres).
+    ///
+    /// Straight-line code: 48 mul, 23 add, 4 neg, 0 div, 0 sqrt, 6 sin_cos.
+    #[inline]
+    fn fk(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 6>,
+    ) -> ::denavit::__private::nalgebra::Matrix4<T> {
+        Self::fk_lanes(q)
     }
     /// The link frames base · A_1 ⋯ A_i, i = 1..N (without the tool), in the world frame, positions in metres.
     ///
@@ -617,91 +720,36 @@ impl<
         &self,
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 6> {
-        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
-        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
-        // sin and cos of the joint angles
-        let q23 = q[1] + q[2];
-        let ([s1, s2, s23, s4, s5], [c1, c2, c23, c4, c5]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            q[0],
-            q[1],
-            q23,
-            q[3],
-            q[4],
-        ]);
-        // J: column 1
-        let t1 = a3 * c23 + k1 * s23;
-        let t2 = a2_d4 * c2 + t1;
-        let t3 = c1 * t2 - k2 * s1;
-        let t4 = -(k2 * c1 + s1 * t2);
-        // J: column 2
-        let t5 = -c1;
-        let t6 = a3 * s23 + a2_d4 * c23;
-        let t7 = a2_d4 * s2 + t6;
-        let t8 = -(c1 * t7);
-        let t9 = -(s1 * t7);
-        // J: column 3
-        let t10 = -(c1 * t6);
-        let t11 = -(s1 * t6);
-        // J: column 4
-        let t12 = -(c1 * s23);
-        let t13 = -(s1 * s23);
-        // J: column 5
-        let t14 = s23 * s4;
-        let t15 = c23 * s4;
-        let t16 = s1 * c4 + c1 * t15;
-        let t17 = s1 * t15 - c1 * c4;
-        // J: column 6
-        let t18 = c4 * s5;
-        let t19 = s4 * s5;
-        let t20 = c23 * t18 + s23 * c5;
-        let t21 = c23 * c5 - s23 * t18;
-        let t22 = s1 * t19 - c1 * t20;
-        let t23 = -(s1 * t20 + c1 * t19);
-        ::denavit::__private::nalgebra::SMatrix::<
-            T,
-            6,
-            6,
-        >::from_column_slice(
-            &[
-                t4,
-                t3,
-                T::zero(),
-                T::zero(),
-                T::zero(),
-                T::one(),
-                t8,
-                t9,
-                t2,
-                s1,
-                t5,
-                T::zero(),
-                t10,
-                t11,
-                t1,
-                s1,
-                t5,
-                T::zero(),
-                T::zero(),
-                T::zero(),
-                T::zero(),
-                t12,
-                t13,
-                c23,
-                T::zero(),
-                T::zero(),
-                T::zero(),
-                t16,
-                t17,
-                t14,
-                T::zero(),
-                T::zero(),
-                T::zero(),
-                t22,
-                t23,
-                t21,
-            ],
+        Self::jacobian_lanes(q)
+    }
+    /// K(q) of each configuration, `out[k] = fk(q[k])` for k below the shorter length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `fk`.
+    #[inline]
+    fn fk_many(
+        &self,
+        q: &[::denavit::__private::nalgebra::SVector<T, 6>],
+        out: &mut [::denavit::__private::nalgebra::Matrix4<T>],
+    ) {
+        ::denavit::__private::denavit_runtime::batch::many(
+            [q],
+            out,
+            |[q]| Self::fk_lanes(q),
+            |[q]| Self::fk_lanes(q),
+            |[q]| Self::fk_lanes(q),
+        )
+    }
+    /// J(q) of each configuration, `out[k] = jacobian(q[k])` for k below the shorter length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `jacobian`.
+    #[inline]
+    fn jacobian_many(
+        &self,
+        q: &[::denavit::__private::nalgebra::SVector<T, 6>],
+        out: &mut [::denavit::__private::nalgebra::SMatrix<T, 6, 6>],
+    ) {
+        ::denavit::__private::denavit_runtime::batch::many(
+            [q],
+            out,
+            |[q]| Self::jacobian_lanes(q),
+            |[q]| Self::jacobian_lanes(q),
+            |[q]| Self::jacobian_lanes(q),
         )
     }
     /// (K(q), J(q)), as `fk` and `jacobian` return them, from one body: each `sin_cos` and every subexpression they share computed once.
@@ -865,11 +913,12 @@ impl<
         let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let ([s1, s2, s23, s4, s5], [c1, c2, c23, c4, c5]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s1, s2, s23, s4, s5, _], [c1, c2, c23, c4, c5, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[0],
             q[1],
             q23,
             q[3],
+            q[4],
             q[4],
         ]);
         // J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i]
@@ -967,6 +1016,201 @@ impl<
             ),
             ::denavit::__private::nalgebra::convert::<f64, T>(1.0150169491833725),
         ))
+    }
+}
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+impl Puma560 {
+    /// The body of `inverse_dynamics` and `inverse_dynamics_many`, on one configuration (`T: RealField`) or on lanes of configurations.
+    #[inline]
+    fn inverse_dynamics_lanes<T: ::denavit::__private::denavit_runtime::lanes::Real>(
+        q: &::denavit::__private::nalgebra::SVector<T, 6>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 6>,
+        qdd: &::denavit::__private::nalgebra::SVector<T, 6>,
+    ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
+        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
+        let k2: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.6903913435000002);
+        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
+        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
+        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
+        let k6: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(1.7481140020000003);
+        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
+        let k7: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
+        let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
+        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
+        let k9: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.32511984550000006);
+        let k10: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.011273199000000001);
+        let k11: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0047376);
+        let k12: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.35865007050000003);
+        let k13: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0203);
+        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
+        let k14: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0002999999999999999);
+        let k15: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0015999999999999999);
+        let k16: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0028799999999999997);
+        let k17: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.0028799999999999997);
+        let k18: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00024216);
+        let k19: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
+        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00004);
+        let k21: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.8913300000000002);
+        let k22: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.025374999999999998);
+        let k23: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.025374999999999998);
+        let k24: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.8913300000000002);
+        let k25: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(3.7955899999999994);
+        let k26: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.10439999999999999);
+        let k27: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(3.1535422856250004);
+        // sin and cos of the joint angles
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            q[5],
+        ]);
+        // τ = D q̈ + C q̇ + G, by Newton–Euler
+        let t1 = k1 * s2;
+        let t2 = k1 * c2;
+        let t3 = s2 * qd[0];
+        let t4 = c2 * qd[0];
+        let t5 = qd[1] * t4;
+        let t6 = qd[1] * t3;
+        let t7 = s2 * qdd[0] + t5;
+        let t8 = c2 * qdd[0] - t6;
+        let t9 = t4 * t4;
+        let t10 = k2 * qd[1] + (k3 * t3 + k4 * t4);
+        let t11 = k4 * t3 + k5 * qd[1];
+        let t12 = k6 * qd[1] + (k2 * t3 + k5 * t4);
+        let t13 = a2_d4 * (t6 - t8) + k7 * (t3 * t3 + t9);
+        let t14 = t1 + (k8 * (t9 + qd[1] * qd[1]) + d3 * (t6 + t8));
+        let t15 = t2 + (a2_d4 * (qdd[1] + t3 * t4) + d3 * (t5 - t7));
+        let t16 = c3 * t14 + s3 * t15;
+        let t17 = c3 * t15 - s3 * t14;
+        let t18 = c3 * t3 + s3 * t4;
+        let t19 = c3 * t4 - s3 * t3;
+        let t20 = qd[1] + qd[2];
+        let t21 = c3 * t7 + s3 * t8 + qd[2] * t19;
+        let t22 = c3 * t8 - s3 * t7 - qd[2] * t18;
+        let t23 = qdd[1] + qdd[2];
+        let t24 = t20 * t20;
+        let t25 = t19 * t19 + t24;
+        let t26 = t18 * t19;
+        let t27 = t26 - t23;
+        let t28 = t23 + t26;
+        let t29 = t18 * t18 + t24;
+        let t30 = t18 * t20 - t22;
+        let t31 = t21 + t19 * t20;
+        let t32 = k9 * t18 + k10 * t19;
+        let t33 = k10 * t18 + k11 * t20;
+        let t34 = k11 * t19 + k12 * t20;
+        let t35 = t16 + (k13 * t25 + a2_d4 * t27);
+        let t36 = t13 + (a3 * t30 + a2_d4 * t31);
+        let t37 = c4 * t18 - s4 * t20;
+        let t38 = s4 * t18 + c4 * t20;
+        let t39 = qd[3] + t19;
+        let t40 = c4 * t21 - s4 * t23 - qd[3] * t38;
+        let t41 = qdd[3] + t22;
+        let t42 = k14 * t37;
+        let t43 = k15 * t39;
+        let t44 = c5 * t37 + s5 * t39;
+        let t45 = c5 * t39 - s5 * t37;
+        let t46 = qd[4] + t38;
+        let t47 = c5 * t40 + s5 * t41 + qd[4] * t45;
+        let t48 = qdd[4] + (s4 * t21 + c4 * t23 + qd[3] * t37);
+        let t49 = k16 * (t44 * t45 - t48);
+        let t50 = k17 * (t44 * t44 + t46 * t46);
+        let t51 = k18 * t44;
+        let t52 = k19 * t46;
+        let t53 = k20 * (qdd[5] + (c5 * t41 - s5 * t40 - qd[4] * t44));
+        let t54 = k20 * (qd[5] + t45);
+        let t55 = (s6 * t44 + c6 * t46) * t54;
+        let t56 = (c6 * t44 - s6 * t46) * t54;
+        let t57 = k16 * (s4 * t35 + c4 * t36) + (k18 * t47 + t45 * t52)
+            + (s6 * t56 - c6 * t55);
+        let t58 = t46 * t51 - t44 * t52 + t53;
+        let t59 = k17 * (c5 * (c4 * t35 - s4 * t36) + s5 * (t17 + (a3 * t28 + k8 * t29)))
+            + (k19 * t48 - t45 * t51) + (s6 * t55 + c6 * t56);
+        let t60 = c5 * t49 - s5 * t50;
+        let t61 = k17 * (t47 + t45 * t46);
+        let t62 = s5 * t49 + c5 * t50;
+        let t63 = k14 * t40 - t38 * t43 + (c5 * t57 - s5 * t58);
+        let t64 = t39 * t42 - t37 * t43 - t59;
+        let t65 = k15 * t41 + t38 * t42 + (s5 * t57 + c5 * t58);
+        let t66 = c4 * t60 - s4 * t61;
+        let t67 = s4 * t60 + c4 * t61;
+        let t68 = k8 * t67
+            + (k21 * t13 + (k9 * t21 + k10 * t22 + (t19 * t34 - t20 * t33))
+                + (c4 * t63 - s4 * t64));
+        let t69 = a3 * t67
+            + (k22 * t13 + (k10 * t21 + k11 * t23 + (t20 * t32 - t18 * t34)) + t65);
+        let t70 = a3 * t62 - a2_d4 * t66
+            + (k23 * t17 - k21 * t16 + (k11 * t22 + k12 * t23 + (t18 * t33 - t19 * t32))
+                - (s4 * t63 + c4 * t64));
+        let t71 = k22 * t25 + k21 * t27 + t66;
+        let t72 = k23 * t28 + k24 * t29 + t62;
+        let t73 = s3 * t71 + c3 * t72;
+        let t74 = a2_d4 * t73
+            + (k25 * t2 - k26 * t1
+                + (k6 * qdd[1] + (k2 * t7 + k5 * t8) + (t3 * t11 - t4 * t10)) + t70);
+        let t75 = k27 * qdd[0]
+            + (s2
+                * (k7 * t73
+                    + (k2 * qdd[1] + (k3 * t7 + k4 * t8) + (t4 * t12 - qd[1] * t11)
+                        + (c3 * t68 - s3 * t69)))
+                + c2
+                    * (d3 * (c3 * t71 - s3 * t72) - a2_d4 * (k23 * t30 + k21 * t31 - t67)
+                        + (k4 * t7 + k5 * qdd[1] + (qd[1] * t10 - t3 * t12)
+                            + (s3 * t68 + c3 * t69))));
+        ::denavit::__private::nalgebra::SVector::<
+            T,
+            6,
+        >::from_column_slice(&[t75, t74, t70, t65, t59, t53])
     }
 }
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
@@ -1097,11 +1341,12 @@ impl<
         let k36: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.010956925);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let ([s2, s3, s4, s5, s23], [c2, c3, c4, c5, c23]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s2, s3, s4, s5, s23, _], [c2, c3, c4, c5, c23, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[1],
             q[2],
             q[3],
             q[4],
+            q23,
             q23,
         ]);
         // D(q)
@@ -1309,13 +1554,33 @@ impl<
         let q23 = q[1] + q[2];
         let t45 = q[2] + k11 * q[1];
         let q233 = q[2] + q23;
-        let ([s2, s3, s4, s5, s23, st45, s233], [c2, c3, c4, c5, c23, ct45, c233]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let (
+            [s2,
+            s3,
+            s4,
+            s5,
+            s23,
+            st45,
+            s233,
+            _,
+            ],
+            [c2,
+            c3,
+            c4,
+            c5,
+            c23,
+            ct45,
+            c233,
+            _,
+            ],
+        ) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[1],
             q[2],
             q[3],
             q[4],
             q23,
             t45,
+            q233,
             q233,
         ]);
         // Christoffel symbols c_ijk
@@ -1594,189 +1859,24 @@ impl<
         qd: &::denavit::__private::nalgebra::SVector<T, 6>,
         qdd: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
-        let k2: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.6903913435000002);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
-        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
-        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
-        let k6: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.7481140020000003);
-        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let k7: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
-        let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
-        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
-        let k9: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.32511984550000006);
-        let k10: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.011273199000000001);
-        let k11: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0047376);
-        let k12: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.35865007050000003);
-        let k13: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0203);
-        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let k14: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0002999999999999999);
-        let k15: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0015999999999999999);
-        let k16: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0028799999999999997);
-        let k17: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.0028799999999999997);
-        let k18: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00024216);
-        let k19: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
-        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00004);
-        let k21: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.8913300000000002);
-        let k22: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.025374999999999998);
-        let k23: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.025374999999999998);
-        let k24: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.8913300000000002);
-        let k25: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(3.7955899999999994);
-        let k26: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.10439999999999999);
-        let k27: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(3.1535422856250004);
-        // sin and cos of the joint angles
-        let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            q[1],
-            q[2],
-            q[3],
-            q[4],
-            q[5],
-        ]);
-        // τ = D q̈ + C q̇ + G, by Newton–Euler
-        let t1 = k1 * s2;
-        let t2 = k1 * c2;
-        let t3 = s2 * qd[0];
-        let t4 = c2 * qd[0];
-        let t5 = qd[1] * t4;
-        let t6 = qd[1] * t3;
-        let t7 = s2 * qdd[0] + t5;
-        let t8 = c2 * qdd[0] - t6;
-        let t9 = t4 * t4;
-        let t10 = k2 * qd[1] + (k3 * t3 + k4 * t4);
-        let t11 = k4 * t3 + k5 * qd[1];
-        let t12 = k6 * qd[1] + (k2 * t3 + k5 * t4);
-        let t13 = a2_d4 * (t6 - t8) + k7 * (t3 * t3 + t9);
-        let t14 = t1 + (k8 * (t9 + qd[1] * qd[1]) + d3 * (t6 + t8));
-        let t15 = t2 + (a2_d4 * (qdd[1] + t3 * t4) + d3 * (t5 - t7));
-        let t16 = c3 * t14 + s3 * t15;
-        let t17 = c3 * t15 - s3 * t14;
-        let t18 = c3 * t3 + s3 * t4;
-        let t19 = c3 * t4 - s3 * t3;
-        let t20 = qd[1] + qd[2];
-        let t21 = c3 * t7 + s3 * t8 + qd[2] * t19;
-        let t22 = c3 * t8 - s3 * t7 - qd[2] * t18;
-        let t23 = qdd[1] + qdd[2];
-        let t24 = t20 * t20;
-        let t25 = t19 * t19 + t24;
-        let t26 = t18 * t19;
-        let t27 = t26 - t23;
-        let t28 = t23 + t26;
-        let t29 = t18 * t18 + t24;
-        let t30 = t18 * t20 - t22;
-        let t31 = t21 + t19 * t20;
-        let t32 = k9 * t18 + k10 * t19;
-        let t33 = k10 * t18 + k11 * t20;
-        let t34 = k11 * t19 + k12 * t20;
-        let t35 = t16 + (k13 * t25 + a2_d4 * t27);
-        let t36 = t13 + (a3 * t30 + a2_d4 * t31);
-        let t37 = c4 * t18 - s4 * t20;
-        let t38 = s4 * t18 + c4 * t20;
-        let t39 = qd[3] + t19;
-        let t40 = c4 * t21 - s4 * t23 - qd[3] * t38;
-        let t41 = qdd[3] + t22;
-        let t42 = k14 * t37;
-        let t43 = k15 * t39;
-        let t44 = c5 * t37 + s5 * t39;
-        let t45 = c5 * t39 - s5 * t37;
-        let t46 = qd[4] + t38;
-        let t47 = c5 * t40 + s5 * t41 + qd[4] * t45;
-        let t48 = qdd[4] + (s4 * t21 + c4 * t23 + qd[3] * t37);
-        let t49 = k16 * (t44 * t45 - t48);
-        let t50 = k17 * (t44 * t44 + t46 * t46);
-        let t51 = k18 * t44;
-        let t52 = k19 * t46;
-        let t53 = k20 * (qdd[5] + (c5 * t41 - s5 * t40 - qd[4] * t44));
-        let t54 = k20 * (qd[5] + t45);
-        let t55 = (s6 * t44 + c6 * t46) * t54;
-        let t56 = (c6 * t44 - s6 * t46) * t54;
-        let t57 = k16 * (s4 * t35 + c4 * t36) + (k18 * t47 + t45 * t52)
-            + (s6 * t56 - c6 * t55);
-        let t58 = t46 * t51 - t44 * t52 + t53;
-        let t59 = k17 * (c5 * (c4 * t35 - s4 * t36) + s5 * (t17 + (a3 * t28 + k8 * t29)))
-            + (k19 * t48 - t45 * t51) + (s6 * t55 + c6 * t56);
-        let t60 = c5 * t49 - s5 * t50;
-        let t61 = k17 * (t47 + t45 * t46);
-        let t62 = s5 * t49 + c5 * t50;
-        let t63 = k14 * t40 - t38 * t43 + (c5 * t57 - s5 * t58);
-        let t64 = t39 * t42 - t37 * t43 - t59;
-        let t65 = k15 * t41 + t38 * t42 + (s5 * t57 + c5 * t58);
-        let t66 = c4 * t60 - s4 * t61;
-        let t67 = s4 * t60 + c4 * t61;
-        let t68 = k8 * t67
-            + (k21 * t13 + (k9 * t21 + k10 * t22 + (t19 * t34 - t20 * t33))
-                + (c4 * t63 - s4 * t64));
-        let t69 = a3 * t67
-            + (k22 * t13 + (k10 * t21 + k11 * t23 + (t20 * t32 - t18 * t34)) + t65);
-        let t70 = a3 * t62 - a2_d4 * t66
-            + (k23 * t17 - k21 * t16 + (k11 * t22 + k12 * t23 + (t18 * t33 - t19 * t32))
-                - (s4 * t63 + c4 * t64));
-        let t71 = k22 * t25 + k21 * t27 + t66;
-        let t72 = k23 * t28 + k24 * t29 + t62;
-        let t73 = s3 * t71 + c3 * t72;
-        let t74 = a2_d4 * t73
-            + (k25 * t2 - k26 * t1
-                + (k6 * qdd[1] + (k2 * t7 + k5 * t8) + (t3 * t11 - t4 * t10)) + t70);
-        let t75 = k27 * qdd[0]
-            + (s2
-                * (k7 * t73
-                    + (k2 * qdd[1] + (k3 * t7 + k4 * t8) + (t4 * t12 - qd[1] * t11)
-                        + (c3 * t68 - s3 * t69)))
-                + c2
-                    * (d3 * (c3 * t71 - s3 * t72) - a2_d4 * (k23 * t30 + k21 * t31 - t67)
-                        + (k4 * t7 + k5 * qdd[1] + (qd[1] * t10 - t3 * t12)
-                            + (s3 * t68 + c3 * t69))));
-        ::denavit::__private::nalgebra::SVector::<
-            T,
-            6,
-        >::from_column_slice(&[t75, t74, t70, t65, t59, t53])
+        Self::inverse_dynamics_lanes(q, qd, qdd)
+    }
+    /// τ of each configuration, `out[k] = inverse_dynamics(q[k], qd[k], qdd[k])` for k below the shortest length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `inverse_dynamics`.
+    #[inline]
+    fn inverse_dynamics_many(
+        &self,
+        q: &[::denavit::__private::nalgebra::SVector<T, 6>],
+        qd: &[::denavit::__private::nalgebra::SVector<T, 6>],
+        qdd: &[::denavit::__private::nalgebra::SVector<T, 6>],
+        out: &mut [::denavit::__private::nalgebra::SVector<T, 6>],
+    ) {
+        ::denavit::__private::denavit_runtime::batch::many(
+            [q, qd, qdd],
+            out,
+            |[q, qd, qdd]| Self::inverse_dynamics_lanes(q, qd, qdd),
+            |[q, qd, qdd]| Self::inverse_dynamics_lanes(q, qd, qdd),
+            |[q, qd, qdd]| Self::inverse_dynamics_lanes(q, qd, qdd),
+        )
     }
     /// The bias b = C(q, q̇) q̇ + G(q) = τ(q, q̇, 0) by the customized Newton–Euler recursion at q̈ = 0, in N·m (N at prismatic joints): the b that `try_forward_dynamics` solves D q̈ = τ − b with.
     ///
@@ -1875,11 +1975,12 @@ impl<
         let k33: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0070992);
         let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
         // sin and cos of the joint angles
-        let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[1],
             q[2],
             q[3],
             q[4],
+            q[5],
             q[5],
         ]);
         // b = C q̇ + G = τ(q, q̇, 0), by Newton–Euler

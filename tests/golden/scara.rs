@@ -260,15 +260,10 @@ impl Scara {
     }
 }
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
-impl<
-    T: ::denavit::__private::nalgebra::RealField + Copy,
-> ::denavit::__private::denavit_runtime::Kinematics<T, 4> for Scara {
-    /// K(q) = base · A_1(q_1) ⋯ A_N(q_N) · tool: the pose of the tool frame in the world frame, a 4×4 homogeneous matrix (position in metres).
-    ///
-    /// Straight-line code: 4 mul, 5 add, 1 neg, 0 div, 0 sqrt, 3 sin_cos.
+impl Scara {
+    /// The body of `fk` and `fk_many`, on one configuration (`T: RealField`) or on lanes of configurations.
     #[inline]
-    fn fk(
-        &self,
+    fn fk_lanes<T: ::denavit::__private::denavit_runtime::lanes::Real>(
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::Matrix4<T> {
         let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
@@ -277,9 +272,10 @@ impl<
         // sin and cos of the joint angles
         let q12 = q[0] + q[1];
         let q124 = q12 + q[3];
-        let ([s124, s1, s12], [c124, c1, c12]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s124, s1, s12, _], [c124, c1, c12, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q124,
             q[0],
+            q12,
             q12,
         ]);
         // K(q): rotation
@@ -307,6 +303,74 @@ impl<
             T::one(),
         )
     }
+    /// The body of `jacobian` and `jacobian_many`, on one configuration (`T: RealField`) or on lanes of configurations.
+    #[inline]
+    fn jacobian_lanes<T: ::denavit::__private::denavit_runtime::lanes::Real>(
+        q: &::denavit::__private::nalgebra::SVector<T, 4>,
+    ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 4> {
+        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
+        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
+        // sin and cos of the joint angles
+        let q12 = q[0] + q[1];
+        let ([s1, s12], [c1, c12]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[0],
+            q12,
+        ]);
+        // J: column 1
+        let t1 = a2 * c12;
+        let t2 = a2 * s12;
+        let t3 = a1 * c1 + t1;
+        let t4 = -(a1 * s1 + t2);
+        // J: column 2
+        let t5 = -t2;
+        ::denavit::__private::nalgebra::SMatrix::<
+            T,
+            6,
+            4,
+        >::from_column_slice(
+            &[
+                t4,
+                t3,
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                T::one(),
+                t5,
+                t1,
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                T::one(),
+                T::zero(),
+                T::zero(),
+                T::one(),
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                T::zero(),
+                T::one(),
+            ],
+        )
+    }
+}
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+impl<
+    T: ::denavit::__private::nalgebra::RealField + Copy,
+> ::denavit::__private::denavit_runtime::Kinematics<T, 4> for Scara {
+    /// K(q) = base · A_1(q_1) ⋯ A_N(q_N) · tool: the pose of the tool frame in the world frame, a 4×4 homogeneous matrix (position in metres).
+    ///
+    /// Straight-line code: 4 mul, 5 add, 1 neg, 0 div, 0 sqrt, 3 sin_cos.
+    #[inline]
+    fn fk(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 4>,
+    ) -> ::denavit::__private::nalgebra::Matrix4<T> {
+        Self::fk_lanes(q)
+    }
     /// The link frames base · A_1 ⋯ A_i, i = 1..N (without the tool), in the world frame, positions in metres.
     ///
     /// Straight-line code: 4 mul, 5 add, 3 neg, 0 div, 0 sqrt, 3 sin_cos.
@@ -321,9 +385,10 @@ impl<
         // sin and cos of the joint angles
         let q12 = q[0] + q[1];
         let q124 = q12 + q[3];
-        let ([s1, s12, s124], [c1, c12, c124]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s1, s12, s124, _], [c1, c12, c124, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[0],
             q12,
+            q124,
             q124,
         ]);
         // ⁰T_1: rotation
@@ -423,52 +488,36 @@ impl<
         &self,
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 4> {
-        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
-        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        // sin and cos of the joint angles
-        let q12 = q[0] + q[1];
-        let ([s1, s12], [c1, c12]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            q[0],
-            q12,
-        ]);
-        // J: column 1
-        let t1 = a2 * c12;
-        let t2 = a2 * s12;
-        let t3 = a1 * c1 + t1;
-        let t4 = -(a1 * s1 + t2);
-        // J: column 2
-        let t5 = -t2;
-        ::denavit::__private::nalgebra::SMatrix::<
-            T,
-            6,
-            4,
-        >::from_column_slice(
-            &[
-                t4,
-                t3,
-                T::zero(),
-                T::zero(),
-                T::zero(),
-                T::one(),
-                t5,
-                t1,
-                T::zero(),
-                T::zero(),
-                T::zero(),
-                T::one(),
-                T::zero(),
-                T::zero(),
-                T::one(),
-                T::zero(),
-                T::zero(),
-                T::zero(),
-                T::zero(),
-                T::zero(),
-                T::zero(),
-                T::zero(),
-                T::zero(),
-                T::one(),
-            ],
+        Self::jacobian_lanes(q)
+    }
+    /// K(q) of each configuration, `out[k] = fk(q[k])` for k below the shorter length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `fk`.
+    #[inline]
+    fn fk_many(
+        &self,
+        q: &[::denavit::__private::nalgebra::SVector<T, 4>],
+        out: &mut [::denavit::__private::nalgebra::Matrix4<T>],
+    ) {
+        ::denavit::__private::denavit_runtime::batch::many(
+            [q],
+            out,
+            |[q]| Self::fk_lanes(q),
+            |[q]| Self::fk_lanes(q),
+            |[q]| Self::fk_lanes(q),
+        )
+    }
+    /// J(q) of each configuration, `out[k] = jacobian(q[k])` for k below the shorter length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `jacobian`.
+    #[inline]
+    fn jacobian_many(
+        &self,
+        q: &[::denavit::__private::nalgebra::SVector<T, 4>],
+        out: &mut [::denavit::__private::nalgebra::SMatrix<T, 6, 4>],
+    ) {
+        ::denavit::__private::denavit_runtime::batch::many(
+            [q],
+            out,
+            |[q]| Self::jacobian_lanes(q),
+            |[q]| Self::jacobian_lanes(q),
+            |[q]| Self::jacobian_lanes(q),
         )
     }
     /// (K(q), J(q)), as `fk` and `jacobian` return them, from one body: each `sin_cos` and every subexpression they share computed once.
@@ -488,9 +537,10 @@ impl<
         // sin and cos of the joint angles
         let q12 = q[0] + q[1];
         let q124 = q12 + q[3];
-        let ([s124, s1, s12], [c124, c1, c12]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s124, s1, s12, _], [c124, c1, c12, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q124,
             q[0],
+            q12,
             q12,
         ]);
         // K(q): rotation
@@ -624,6 +674,58 @@ impl<
     }
 }
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+impl Scara {
+    /// The body of `inverse_dynamics` and `inverse_dynamics_many`, on one configuration (`T: RealField`) or on lanes of configurations.
+    #[inline]
+    fn inverse_dynamics_lanes<T: ::denavit::__private::denavit_runtime::lanes::Real>(
+        q: &::denavit::__private::nalgebra::SVector<T, 4>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 4>,
+        qdd: &::denavit::__private::nalgebra::SVector<T, 4>,
+    ) -> ::denavit::__private::nalgebra::SVector<T, 4> {
+        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.125);
+        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
+        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
+        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
+        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00009);
+        let k4: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.08887130000000001);
+        let k5: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.43500000000000005);
+        let k6: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.43500000000000005);
+        let k7: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.225);
+        let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0798417);
+        // sin and cos of the joint angles
+        let ([s2], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[1],
+        ]);
+        // τ = D q̈ + C q̇ + G, by Newton–Euler
+        let t1 = k1 * (qd[0] * qd[0]);
+        let t2 = a1 * qdd[0];
+        let t3 = c2 * t2 - s2 * t1;
+        let t4 = qd[0] + qd[1];
+        let t5 = qdd[0] + qdd[1];
+        let t6 = t4 * t4;
+        let t7 = t3 + a2 * t5;
+        let t8 = qdd[2] + k2;
+        let t9 = k3 * (qdd[3] + t5);
+        let t10 = a2 * t7 + (k4 * t5 + k5 * t3 + t9);
+        let t11 = a1
+            * (s2 * (k6 * t6 + (c2 * t1 + s2 * t2 + k7 * t6)) + c2 * (k5 * t5 + t7))
+            + (k8 * qdd[0] + t10);
+        ::denavit::__private::nalgebra::SVector::<
+            T,
+            4,
+        >::from_column_slice(&[t11, t10, t8, t9])
+    }
+}
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
 impl<
     T: ::denavit::__private::nalgebra::RealField + Copy,
 > ::denavit::__private::denavit_runtime::Dynamics<T, 4> for Scara {
@@ -746,47 +848,24 @@ impl<
         qd: &::denavit::__private::nalgebra::SVector<T, 4>,
         qdd: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 4> {
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.125);
-        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00009);
-        let k4: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.08887130000000001);
-        let k5: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.43500000000000005);
-        let k6: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.43500000000000005);
-        let k7: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.225);
-        let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0798417);
-        // sin and cos of the joint angles
-        let ([s2], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            q[1],
-        ]);
-        // τ = D q̈ + C q̇ + G, by Newton–Euler
-        let t1 = k1 * (qd[0] * qd[0]);
-        let t2 = a1 * qdd[0];
-        let t3 = c2 * t2 - s2 * t1;
-        let t4 = qd[0] + qd[1];
-        let t5 = qdd[0] + qdd[1];
-        let t6 = t4 * t4;
-        let t7 = t3 + a2 * t5;
-        let t8 = qdd[2] + k2;
-        let t9 = k3 * (qdd[3] + t5);
-        let t10 = a2 * t7 + (k4 * t5 + k5 * t3 + t9);
-        let t11 = a1
-            * (s2 * (k6 * t6 + (c2 * t1 + s2 * t2 + k7 * t6)) + c2 * (k5 * t5 + t7))
-            + (k8 * qdd[0] + t10);
-        ::denavit::__private::nalgebra::SVector::<
-            T,
-            4,
-        >::from_column_slice(&[t11, t10, t8, t9])
+        Self::inverse_dynamics_lanes(q, qd, qdd)
+    }
+    /// τ of each configuration, `out[k] = inverse_dynamics(q[k], qd[k], qdd[k])` for k below the shortest length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `inverse_dynamics`.
+    #[inline]
+    fn inverse_dynamics_many(
+        &self,
+        q: &[::denavit::__private::nalgebra::SVector<T, 4>],
+        qd: &[::denavit::__private::nalgebra::SVector<T, 4>],
+        qdd: &[::denavit::__private::nalgebra::SVector<T, 4>],
+        out: &mut [::denavit::__private::nalgebra::SVector<T, 4>],
+    ) {
+        ::denavit::__private::denavit_runtime::batch::many(
+            [q, qd, qdd],
+            out,
+            |[q, qd, qdd]| Self::inverse_dynamics_lanes(q, qd, qdd),
+            |[q, qd, qdd]| Self::inverse_dynamics_lanes(q, qd, qdd),
+            |[q, qd, qdd]| Self::inverse_dynamics_lanes(q, qd, qdd),
+        )
     }
     /// The bias b = C(q, q̇) q̇ + G(q) = τ(q, q̇, 0) by the customized Newton–Euler recursion at q̈ = 0, in N·m (N at prismatic joints): the b that `try_forward_dynamics` solves D q̈ = τ − b with.
     ///

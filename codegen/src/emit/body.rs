@@ -419,11 +419,16 @@ impl<'a> Body<'a> {
     }
 
     /// `let ([s1, s23], [c1, c23]) = trig::sin_cos_all([q[0], q23]);` of `angles` (`_`
-    /// for a sine or cosine no one reads).
+    /// for a sine or cosine no one reads). An odd count of three or more gets its last
+    /// angle a second time, as `_`: LLVM vectorises the lanes in pairs and leaves an
+    /// odd count's polynomials scalar (the 7-joint arms' K(q) took twice as long).
     fn sin_cos_batch(&self, angles: &[Id]) -> TokenStream {
         let used = |node| self.dag.find(node).and_then(|x| self.names.get(&x)).map_or(quote!(_), ToTokens::to_token_stream);
-        let (s, c): (Vec<_>, Vec<_>) = angles.iter().map(|&a| (used(Node::Sin(a)), used(Node::Cos(a)))).unzip();
-        let args = angles.iter().map(|&a| self.operand(a));
+        let (mut s, mut c): (Vec<_>, Vec<_>) = angles.iter().map(|&a| (used(Node::Sin(a)), used(Node::Cos(a)))).unzip();
+        let mut args: Vec<TokenStream> = angles.iter().map(|&a| self.operand(a)).collect();
+        if let Some(last) = args.last().filter(|_| args.len() % 2 == 1 && args.len() > 1).cloned() {
+            (s.push(quote!(_)), c.push(quote!(_)), args.push(last));
+        }
         quote!(let ([#(#s),*], [#(#c),*]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([#(#args),*]);)
     }
 

@@ -32,12 +32,25 @@ pub fn markdown(counts: &[(&'static str, OpCounts)]) -> String {
     s
 }
 
-/// The emitted method of a function: `try_forward_dynamics` for `forward_dynamics`.
+/// The emitted function of a function's body: `try_forward_dynamics` for
+/// `forward_dynamics`, the kernel `…_lanes` of a function that batches have.
 fn method(function: &Function) -> &'static str {
     match function.name {
         "forward_dynamics" => "try_forward_dynamics",
+        "fk" => "fk_lanes",
+        "jacobian" => "jacobian_lanes",
+        "inverse_dynamics" => "inverse_dynamics_lanes",
         name => name,
     }
+}
+
+/// `Self::#kernel` of every scalar of `batch::many` (T, lanes of f64 and of f32) over
+/// the parameters `params`: the body of a `…_many` method.
+fn batch(kernel: &str, params: &[&str]) -> TokenStream {
+    let kernel = Ident::new(kernel, proc_macro2::Span::call_site());
+    let params: Vec<Ident> = params.iter().map(|p| Ident::new(p, proc_macro2::Span::call_site())).collect();
+    let call = quote!(|[#(#params),*]| Self::#kernel(#(#params),*));
+    quote!(::denavit::__private::denavit_runtime::batch::many([#(#params),*], out, #call, #call, #call))
 }
 
 /// What a generated method returns, its units and frame, as doc lines.
@@ -127,14 +140,32 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
     let ((fk, fk_doc), (frames, frames_doc), (jac, jac_doc)) = (fk, frames, jac);
     let ((fk_jac, fk_jac_doc), (jdq, jdq_doc)) = (fk_jac, jdq);
     let reach = reach(table);
+    let real = quote!(::denavit::__private::denavit_runtime::lanes::Real);
+    let (fk_many, jacobian_many) = (batch("fk_lanes", &["q"]), batch("jacobian_lanes", &["q"]));
     let items = quote! {
+        #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+        impl #ident {
+            /// The body of `fk` and `fk_many`, on one configuration (`T: RealField`) or on lanes of configurations.
+            #[inline]
+            fn fk_lanes<T: #real>(q: &#na::SVector<T, #n>) -> #na::Matrix4<T> {
+                #fk
+                #fk_value
+            }
+
+            /// The body of `jacobian` and `jacobian_many`, on one configuration (`T: RealField`) or on lanes of configurations.
+            #[inline]
+            fn jacobian_lanes<T: #real>(q: &#na::SVector<T, #n>) -> #na::SMatrix<T, 6, #n> {
+                #jac
+                #jac_value
+            }
+        }
+
         #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
         impl<T: #na::RealField + Copy> ::denavit::__private::denavit_runtime::Kinematics<T, #n> for #ident {
             #fk_doc
             #[inline]
             fn fk(&self, q: &#na::SVector<T, #n>) -> #na::Matrix4<T> {
-                #fk
-                #fk_value
+                Self::fk_lanes(q)
             }
 
             #frames_doc
@@ -147,8 +178,19 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
             #jac_doc
             #[inline]
             fn jacobian(&self, q: &#na::SVector<T, #n>) -> #na::SMatrix<T, 6, #n> {
-                #jac
-                #jac_value
+                Self::jacobian_lanes(q)
+            }
+
+            /// K(q) of each configuration, `out[k] = fk(q[k])` for k below the shorter length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `fk`.
+            #[inline]
+            fn fk_many(&self, q: &[#na::SVector<T, #n>], out: &mut [#na::Matrix4<T>]) {
+                #fk_many
+            }
+
+            /// J(q) of each configuration, `out[k] = jacobian(q[k])` for k below the shorter length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `jacobian`.
+            #[inline]
+            fn jacobian_many(&self, q: &[#na::SVector<T, #n>], out: &mut [#na::SMatrix<T, 6, #n>]) {
+                #jacobian_many
             }
 
             #fk_jac_doc
@@ -248,7 +290,18 @@ pub fn dynamics_impl(model: &DynamicsModel, ident: &Ident) -> Emitted {
     let vec = quote!(#na::SVector<T, #nn>);
     let ((d_doc, d), (c_doc, c), (g_doc, g), (tau_doc, tau), (fd_doc, fd)) = (d, c, g, tau, fd);
     let (bias_doc, bias) = bias;
+    let real = quote!(::denavit::__private::denavit_runtime::lanes::Real);
+    let tau_many = batch("inverse_dynamics_lanes", &["q", "qd", "qdd"]);
     let items = quote! {
+        #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+        impl #ident {
+            /// The body of `inverse_dynamics` and `inverse_dynamics_many`, on one configuration (`T: RealField`) or on lanes of configurations.
+            #[inline]
+            fn inverse_dynamics_lanes<T: #real>(q: &#vec, qd: &#vec, qdd: &#vec) -> #vec {
+                #tau
+            }
+        }
+
         #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
         impl<T: #na::RealField + Copy> ::denavit::__private::denavit_runtime::Dynamics<T, #nn> for #ident {
             #d_doc
@@ -272,7 +325,13 @@ pub fn dynamics_impl(model: &DynamicsModel, ident: &Ident) -> Emitted {
             #tau_doc
             #[inline]
             fn inverse_dynamics(&self, q: &#vec, qd: &#vec, qdd: &#vec) -> #vec {
-                #tau
+                Self::inverse_dynamics_lanes(q, qd, qdd)
+            }
+
+            /// τ of each configuration, `out[k] = inverse_dynamics(q[k], qd[k], qdd[k])` for k below the shortest length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `inverse_dynamics`.
+            #[inline]
+            fn inverse_dynamics_many(&self, q: &[#vec], qd: &[#vec], qdd: &[#vec], out: &mut [#vec]) {
+                #tau_many
             }
 
             #bias_doc

@@ -26,7 +26,7 @@ const C: [f32; 3] = [4.1666646e-02, -1.3887316e-03, 2.4433157e-05];
 /// sin and cos of each angle: [`lane`] for all, then [`large`] for those beyond the
 /// fast range (NaN for NaN and ±∞).
 #[inline]
-pub(super) fn sin_cos_all<const K: usize>(x: [f32; K]) -> ([f32; K], [f32; K]) {
+pub(crate) fn sin_cos_all<const K: usize>(x: [f32; K]) -> ([f32; K], [f32; K]) {
     let (mut s, mut c) = ([0.0; K], [0.0; K]);
     for i in 0..K {
         let a = f32::from_bits(x[i].to_bits() & !SIGN);

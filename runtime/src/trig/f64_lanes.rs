@@ -41,7 +41,7 @@ const C: [f64; 6] = [
 /// sin and cos of each angle: [`lane`] for all, then the scalar libm path for those
 /// outside the fast range (and NaN, ±∞, which it makes NaN).
 #[inline]
-pub(super) fn sin_cos_all<const K: usize>(x: [f64; K]) -> ([f64; K], [f64; K]) {
+pub(crate) fn sin_cos_all<const K: usize>(x: [f64; K]) -> ([f64; K], [f64; K]) {
     let (mut s, mut c) = ([0.0; K], [0.0; K]);
     for i in 0..K {
         (s[i], c[i]) = lane(x[i]);

@@ -22,8 +22,8 @@
 mod atan2;
 #[cfg(test)]
 mod atan2_tests;
-mod f32_lanes;
-mod f64_lanes;
+pub(crate) mod f32_lanes;
+pub(crate) mod f64_lanes;
 #[cfg(test)]
 mod tests;
 
@@ -32,13 +32,16 @@ use core::ops::{Add, BitAnd, BitOr, BitXor, Mul, Not, Shl};
 
 use nalgebra::RealField;
 
+use crate::lanes::Real;
+
 pub use atan2::{atan2_all, atan2_or_zero_all};
 
 /// `(sin x_i, cos x_i)` of every angle, as two arrays in the order of `x`.
 ///
 /// For f64 and f32 a lane-parallel polynomial (within 1 ulp of libm, `docs/trig.md`);
 /// for another `RealField` type its own `sin_cos` per angle. The choice is made on the
-/// concrete type at compile time.
+/// concrete type at compile time. [`Lanes`](crate::lanes::Lanes) of f64 or f32 (the
+/// batches' L configurations) take the same polynomial, lane by lane.
 ///
 /// ```
 /// use denavit_runtime::trig::sin_cos_all;
@@ -47,7 +50,13 @@ pub use atan2::{atan2_all, atan2_or_zero_all};
 /// ```
 #[inline]
 #[must_use]
-pub fn sin_cos_all<T: RealField + Copy, const K: usize>(x: [T; K]) -> ([T; K], [T; K]) {
+pub fn sin_cos_all<T: Real, const K: usize>(x: [T; K]) -> ([T; K], [T; K]) {
+    T::sin_cos_each(x)
+}
+
+/// [`sin_cos_all`] of a `RealField` type.
+#[inline]
+pub(crate) fn sin_cos_scalars<T: RealField + Copy, const K: usize>(x: [T; K]) -> ([T; K], [T; K]) {
     let any: &dyn Any = &x;
     if let Some(x) = any.downcast_ref::<[f64; K]>() {
         if let Some(out) = cast(f64_lanes::sin_cos_all(*x)) {
