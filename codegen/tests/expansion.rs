@@ -87,11 +87,15 @@ fn a_small_change_of_the_table_is_a_small_diff_of_the_expansion() {
         expand_file(&path).unwrap()
     };
     let (before, after) = (expand(&source), expand(&changed));
-    assert_eq!(before.lines().count(), after.lines().count(), "the same statements");
-    // Line by line the same code: only numbers differ (a2, and the inertial constants
-    // derived from it), and in K(q) only the line of a2.
+    // Statement by statement the same code (the formatter may wrap a statement whose
+    // constant prints longer, −7.999999999999999 for −8.0): only numbers differ (a2,
+    // and the constants derived from it), and in K(q) only the line of a2.
+    // (A wrapped list ends with a comma.)
+    let statements = |text: &str| text.split(';').map(|s| s.split_whitespace().collect::<String>().replace(",>", ">").replace(",)", ")")).collect::<Vec<_>>();
+    let (sb, sa) = (statements(&before), statements(&after));
+    assert_eq!(sb.len(), sa.len(), "the same statements");
     let masked = |l: &str| l.split(|c: char| c.is_ascii_digit() || c == '.').filter(|s| !s.is_empty()).collect::<Vec<_>>().join("#");
-    for (a, b) in before.lines().zip(after.lines()).filter(|(a, b)| a != b) {
+    for (a, b) in sb.iter().zip(&sa).filter(|(a, b)| a != b) {
         assert_eq!(masked(a), masked(b), "{a}\n{b}");
     }
     let fk = |text: &str| function(text, "fk").lines().map(str::to_owned).collect::<Vec<_>>();

@@ -72,12 +72,16 @@ fn one_zero_and_minus_one_fold() {
     assert_builds("(- (- q1))", "q1");
 }
 
+/// `a` and `b`, built in that order, are one node.
+fn assert_one_node(a: &str, b: &str) {
+    let mut dag = Dag::new();
+    let (x, y) = (dag.parse(a).unwrap(), dag.parse(b).unwrap());
+    assert_eq!(x, y, "{a} and {b}: rules fired: {:?}", dag.fired());
+}
+
 #[test]
 fn equal_subexpressions_are_one_node() {
-    let mut dag = Dag::new();
-    let a = dag.parse("(* (cos q1) (+ q2 q3))").unwrap();
-    let b = dag.parse("(* (+ q3 q2) (cos q1))").unwrap();
-    assert_eq!(a, b);
+    assert_one_node("(* (cos q1) (+ q2 q3))", "(* (+ q3 q2) (cos q1))");
 }
 
 #[test]
@@ -98,4 +102,41 @@ fn bad_input_is_an_error() {
     assert!(dag.parse("(sin q1 q2)").is_err());
     assert!(dag.parse("(frob q1)").is_err());
     assert!(dag.parse("q1 q2").is_err());
+}
+
+#[test]
+fn a_term_added_and_taken_away_cancels() {
+    assert_builds("(+ q1 (- q2 q1))", "q2");
+    assert_builds("(- (+ q1 q2) q2)", "q1");
+    assert_builds("(- q1 (+ q1 q2))", "(- q2)");
+    assert_builds("(- q1 (- q1 q2))", "q2");
+    assert_builds("(- (- q1 q2) q1)", "(- q2)");
+}
+
+#[test]
+fn squares_of_a_vector_turned_by_an_angle_sum_to_its_square() {
+    // (z s)² + (z c)² = z², the squared norm of (z s, z c): Newton–Euler's ω_x² + ω_y²
+    // after a quarter-turn twist.
+    assert_builds("(+ (* (* (sin q1) qd1) (* (sin q1) qd1)) (* (* (cos q1) qd1) (* (cos q1) qd1)))", "(* qd1 qd1)");
+    assert_builds("(+ (* (cos q2) (cos q2)) (* (sin q2) (sin q2)))", "1");
+}
+
+#[test]
+fn a_product_with_the_opposite_constant_is_a_negation() {
+    let mut dag = Dag::new();
+    let a = dag.parse("(* -0.25 q1)").unwrap();
+    let b = dag.parse("(* 0.25 q1)").unwrap();
+    assert_eq!(dag.node(b), denavit_codegen::expr::Node::Neg(a), "rules fired: {:?}", dag.fired());
+    assert!(dag.fired().contains(&"mul-is-neg-of-opposite-constant"));
+}
+
+#[test]
+fn a_scaled_product_regrouped_is_the_same_node() {
+    assert_one_node("(* (sin q6) (* 0.5 (cos q6)))", "(* (cos q6) (* 0.5 (sin q6)))");
+}
+
+#[test]
+fn constants_meet_on_either_side_of_a_product() {
+    // q1 comes before the constant 5, so 5 is the second child of q1·5.
+    assert_builds("(* 2 (* q1 5))", "(* q1 10)");
 }

@@ -36,13 +36,13 @@
 /// | `jacobian` | 13 | 32 | 9 | 0 | 0 | 5 | 0 |
 /// | `fk_jacobian` | 29 | 64 | 13 | 0 | 0 | 6 | 0 |
 /// | `jacobian_dot_qd` | 59 | 85 | 3 | 0 | 0 | 5 | 0 |
-/// | `mass_matrix` | 86 | 109 | 7 | 0 | 0 | 5 | 0 |
-/// | `coriolis` | 240 | 307 | 3 | 0 | 0 | 7 | 0 |
+/// | `mass_matrix` | 87 | 109 | 0 | 0 | 0 | 4 | 0 |
+/// | `coriolis` | 245 | 297 | 4 | 0 | 0 | 5 | 0 |
 /// | `gravity` | 8 | 12 | 3 | 0 | 0 | 4 | 0 |
-/// | `inverse_dynamics` | 145 | 194 | 0 | 0 | 0 | 5 | 0 |
-/// | `bias` | 123 | 183 | 0 | 0 | 0 | 5 | 0 |
-/// | `forward_dynamics` | 278 | 378 | 0 | 6 | 0 | 6 | 0 |
-/// | `ik_all` | 254 | 472 | 75 | 24 | 35 | 8 | 30 |
+/// | `inverse_dynamics` | 142 | 194 | 0 | 0 | 0 | 5 | 0 |
+/// | `bias` | 122 | 182 | 1 | 0 | 0 | 5 | 0 |
+/// | `forward_dynamics` | 278 | 377 | 0 | 6 | 0 | 5 | 0 |
+/// | `ik_all` | 246 | 452 | 78 | 24 | 35 | 8 | 30 |
 pub struct Puma560;
 #[allow(clippy::approx_constant, clippy::unreadable_literal)]
 impl Puma560 {
@@ -363,8 +363,7 @@ impl<
     ) -> ::denavit::__private::nalgebra::Matrix4<T> {
         let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
         let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
+        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
         let ([s1, s23, s4, s5, s6, s2], [c1, c23, c4, c5, c6, c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
@@ -399,10 +398,10 @@ impl<
         let r22 = t9 * c6 - t12 * s6;
         let r32 = -(t10 * c6 + t13 * s6);
         // K(q): position
-        let t14 = a2_d4 * c2 + (a3 * c23 + k1 * s23);
+        let t14 = a2_d4 * c2 + (a3 * c23 - a2_d4 * s23);
         let pz = a2_d4 * s2 + (a3 * s23 + a2_d4 * c23);
-        let px = c1 * t14 - k2 * s1;
-        let py = k2 * c1 + s1 * t14;
+        let px = d3 * s1 + c1 * t14;
+        let py = s1 * t14 - d3 * c1;
         ::denavit::__private::nalgebra::Matrix4::new(
             r11,
             r12,
@@ -433,8 +432,6 @@ impl<
         let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
         let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
         let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
         let ([s1, s2, s23, s4, s5, s6], [c1, c2, c23, c4, c5, c6]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
@@ -468,7 +465,7 @@ impl<
         // ⁰T_3: position
         let t17 = a3 * c23;
         let t18 = t8 + d3 * s1 + c1 * t17;
-        let t19 = t9 + k1 * c1 + s1 * t17;
+        let t19 = t9 - d3 * c1 + s1 * t17;
         let t20 = t7 + a3 * s23;
         // ⁰T_4: rotation
         let t21 = t11 * c4 - s1 * s4;
@@ -479,8 +476,8 @@ impl<
         let t26 = s23 * s4;
         let t27 = -t25;
         // ⁰T_4: position
-        let t28 = t18 + k2 * t13;
-        let t29 = t19 + k2 * t15;
+        let t28 = t18 - a2_d4 * t13;
+        let t29 = t19 - a2_d4 * t15;
         let t30 = t20 + a2_d4 * c23;
         // ⁰T_5: rotation
         let t31 = -t24;
@@ -618,9 +615,8 @@ impl<
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 6> {
         let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
         let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
+        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
         let ([s1, s2, s23, s4, s5], [c1, c2, c23, c4, c5]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
@@ -631,10 +627,10 @@ impl<
             q[4],
         ]);
         // J: column 1
-        let t1 = a3 * c23 + k1 * s23;
+        let t1 = a3 * c23 - a2_d4 * s23;
         let t2 = a2_d4 * c2 + t1;
-        let t3 = c1 * t2 - k2 * s1;
-        let t4 = -(k2 * c1 + s1 * t2);
+        let t3 = d3 * s1 + c1 * t2;
+        let t4 = -(s1 * t2 - d3 * c1);
         // J: column 2
         let t5 = -c1;
         let t6 = a3 * s23 + a2_d4 * c23;
@@ -716,9 +712,8 @@ impl<
         ::denavit::__private::nalgebra::SMatrix<T, 6, 6>,
     ) {
         let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
         let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
+        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
         let ([s1, s23, s4, s5, s6, s2], [c1, c23, c4, c5, c6, c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
@@ -756,12 +751,12 @@ impl<
         let r22 = t11 * c6 - t14 * s6;
         let r32 = -(t12 * c6 + t15 * s6);
         // K(q): position
-        let t17 = a3 * c23 + k1 * s23;
+        let t17 = a3 * c23 - a2_d4 * s23;
         let t18 = a3 * s23 + a2_d4 * c23;
         let t19 = a2_d4 * c2 + t17;
         let pz = a2_d4 * s2 + t18;
-        let px = c1 * t19 - k2 * s1;
-        let py = k2 * c1 + s1 * t19;
+        let px = d3 * s1 + c1 * t19;
+        let py = s1 * t19 - d3 * c1;
         // J: column 1
         let t20 = -py;
         // J: column 2
@@ -860,9 +855,8 @@ impl<
         qd: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
         let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
         let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
+        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
         let ([s1, s2, s23, s4, s5], [c1, c2, c23, c4, c5]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
@@ -873,7 +867,7 @@ impl<
             q[4],
         ]);
         // J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i]
-        let t1 = a3 * c23 + k1 * s23;
+        let t1 = a3 * c23 - a2_d4 * s23;
         let t2 = a3 * s23 + a2_d4 * c23;
         let t3 = a2_d4 * c2 + t1;
         let t4 = a2_d4 * s2 + t2;
@@ -912,9 +906,9 @@ impl<
         let t37 = t17 * t25 - t16 * t26 - (t19 * t23 + t20 * t22)
             + (t14 * t29 + t15 * t28) + (t9 * t32 + t10 * t31);
         let t38 = -(t13 * t15 + t10 * t35
-            + qd[0] * ((c1 * t3 - k2 * s1) * qd[0] - t34 - t34));
+            + qd[0] * ((d3 * s1 + c1 * t3) * qd[0] - t34 - t34));
         let t39 = -(t13 * t14 + t9 * t35
-            + qd[0] * (t33 + ((k2 * c1 + s1 * t3) * qd[0] + t33)));
+            + qd[0] * (t33 + ((s1 * t3 - d3 * c1) * qd[0] + t33)));
         let t40 = t20 * t24 + t21 * t23 - (t17 * t27 + t18 * t26) - t15 * t30 - t10 * t30
             - qd[0] * (t32 - t10);
         let t41 = t21 * t22 - t19 * t24 + (t18 * t25 + t16 * t27) - t14 * t30 - t9 * t30
@@ -975,230 +969,196 @@ impl<
 > ::denavit::__private::denavit_runtime::Dynamics<T, 6> for Puma560 {
     /// D(q), the symmetric positive definite mass matrix of D q̈ + C q̇ + G = τ (kg·m² between revolute joints, kg between prismatic ones).
     ///
-    /// Straight-line code: 109 mul, 86 add, 7 neg, 0 div, 0 sqrt, 5 sin_cos.
+    /// Straight-line code: 109 mul, 87 add, 0 neg, 0 div, 0 sqrt, 4 sin_cos.
     #[inline]
     fn mass_matrix(
         &self,
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 6> {
         let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00004);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00020216);
-        let k3: T = ::denavit::__private::nalgebra::convert::<
+        let k2: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0012435839999999998);
+        >(-0.0028799999999999997);
+        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.00064216);
+        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
+        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
         let k4: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.00005846399999999999);
-        let k5: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0003021600000000001);
+        >(-0.00005846399999999999);
+        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
+        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00024216);
         let k6: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.13848166650000002);
+        >(0.0002999999999999999);
         let k7: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0004321439999999999);
+        >(0.0015999999999999999);
         let k8: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0038075187499999994);
-        let k9: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0018421599999999998);
+        >(0.0012435839999999998);
+        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0203);
         let k10: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-0.0004321439999999999);
-        let k11: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.00004);
-        let k12: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
-        let k13: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00040432);
-        let k14: T = ::denavit::__private::nalgebra::convert::<
+        >(0.025374999999999998);
+        let k11: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0024871679999999997);
+        >(0.8913300000000002);
+        let k12: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.32511984550000006);
+        let k13: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.011273199000000001);
+        let k14: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0047376);
         let k15: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.00011692799999999998);
+        >(0.35865007050000003);
         let k16: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.004974335999999999);
+        >(1.7481140020000003);
         let k17: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.00023385599999999995);
-        let k18: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.008347998000000002);
+        >(-0.6903913435000002);
+        let k18: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
         let k19: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(1.9257810475000001);
-        let k20: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.7697525880000002);
-        let k21: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.02191385);
-        let k22: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.045092796000000004);
-        let k23: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.6478396910000002);
-        let k24: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00080864);
-        let k25: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0006043200000000002);
-        let k26: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0008642879999999998);
-        let k27: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.5535232436250004);
-        let k28: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.3239198455000001);
-        let k29: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.022546398000000002);
-        let k30: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.6903913435000002);
-        let k31: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.023751);
-        let k32: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.00064216);
-        let k33: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(2.1071040725000003);
-        let k34: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.35899007050000004);
-        let k35: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.3848762940000001);
-        let k36: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.010956925);
+        >(3.1535422856250004);
+        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
+        let k21: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
+        let k22: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
         // sin and cos of the joint angles
-        let q23 = q[1] + q[2];
-        let ([s2, s3, s4, s5, s23], [c2, c3, c4, c5, c23]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s2, s3, s4, s5], [c2, c3, c4, c5]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[1],
             q[2],
             q[3],
             q[4],
-            q23,
         ]);
         // D(q)
-        let t1 = c4 * s5;
+        let t1 = k1 * s5;
         let t2 = k1 * c5;
-        let t3 = c5 * c5;
-        let t4 = k2 * t3;
-        let t5 = k2 * c5;
-        let t6 = k3 + t5;
-        let t7 = c23 * t6;
-        let t8 = k4 * s23;
-        let t9 = k5 - t4;
-        let t10 = c4 * t9;
-        let t11 = c23 * (k6 + k7 * c5);
-        let t12 = s23 * (k8 - k7 * t1);
-        let t13 = k3 * c2;
-        let t14 = k4 * c23;
-        let t15 = k9 - t4;
-        let t16 = -(s5 * (c4 * (t13 + t14 - s23 * t6) + k10 * (s4 * c23)) - c23 * t15);
-        let t17 = k11 * (s23 * t1 - c5 * c23);
-        let t18 = k3 * s3;
-        let t19 = k3 * c3;
-        let t20 = -(s5 * (k4 + t19) - c4 * (k12 + c5 * (k3 * (T::one() - s3))));
-        let t21 = k1 * (s4 * s5);
-        let t22 = c4 * (k12 + k3 * c5) - k4 * s5;
-        let t23 = k13 * c5;
-        let t24 = k14 + t23;
-        let t25 = k14 + t5;
-        let t26 = c4 * (t10 - k15 * s5);
-        let t27 = c5 * t25;
-        let t28 = c2
-            * (c5
-                * (c2 * t25 + (k15 * s2 - k14 * s23)
-                    - c3 * (c23 * (k16 + t23) + k17 * s23))
-                + (k18 * s2 + k19 * c2 - k20 * s23 + k21 * c23
-                    - c3 * (k22 * s23 + k23 * c23))
-                - c4
-                    * (s5
-                        * (s2 * t24 - (k15 * c2 - k14 * c23)
-                            - c3 * (s23 * (k16 + k24 * c5) - k17 * c23))
-                        + c4 * (c2 * t9 - c3 * (c23 * (k25 - k13 * t3)))))
-            + (s5 * (k26 * s4 - k15 * c4) + (k27 - t4)
-                + c3
-                    * (c3 * (k28 + t27 - t26)
-                        + s3 * (k29 + k15 * c5 - c4 * (s5 * t24))));
-        let t29 = c4 * (s23 * t9);
-        let t30 = -(s4 * (s5 * (t7 + (k3 * s2 + t8)) - t29)
-            + (t12 + (t11 + (k30 * s2 + k31 * c2))));
-        let t31 = -(s4 * (s5 * (t7 + t8) - t29) + (t11 + t12));
-        let t32 = -(s4 * (c5 * (t14 + (t13 - k3 * s23)) + k32 * s23)
-            + k7 * (c23 * (c4 * c5) - s5 * s23));
-        let t33 = k33 - k20 * s3 + k21 * c3 + c5 * (t5 + (k14 - k14 * s3))
-            - c4 * (s5 * (k15 + k14 * c3) - t10);
-        let t34 = k34 - k35 * s3 + k36 * c3 + c5 * (t5 + (k14 - t18))
-            - c4 * (s5 * (k15 + t19) - t10);
-        let t35 = -(s4 * (s5 * (t5 + (k3 - t18))));
-        let t36 = t26 + (k34 + t27);
-        let t37 = -(s4 * (s5 * t6));
+        let t3 = c4 * t1;
+        let t4 = s4 * t1;
+        let t5 = c2 * (c3 * t2 - s3 * t3) - s2 * (c3 * t3 + s3 * t2);
+        let t6 = k2 * c5;
+        let t7 = k2 * s5;
+        let t8 = c4 * t6;
+        let t9 = s4 * t6;
+        let t10 = k3 * s4;
+        let t11 = k3 * c4;
+        let t12 = a2_d4 * t9;
+        let t13 = a3 * t9;
+        let t14 = t10 + t12;
+        let t15 = k4 * s5 - a2_d4 * t8 - t11;
+        let t16 = s3 * t8 + c3 * t7;
+        let t17 = t15 + a2_d4 * t16;
+        let t18 = c2 * (c3 * t13 - s3 * t14 + (t12 + d3 * (c3 * t8 - s3 * t7)))
+            - s2 * (c3 * t14 + s3 * t13 + d3 * t16);
+        let t19 = k5 * c5;
+        let t20 = s5 * t19 - c5 * t1;
+        let t21 = k6 + (c5 * t19 + s5 * t1);
+        let t22 = k7 + (s5 * (k5 * s5) + c5 * t2);
+        let t23 = s4 * t7;
+        let t24 = c4 * t7;
+        let t25 = c4 * t20;
+        let t26 = a2_d4 * t24;
+        let t27 = a3 * t24;
+        let t28 = a2_d4 * t23;
+        let t29 = t25 - t26;
+        let t30 = t22 + t27;
+        let t31 = t28 - s4 * t20;
+        let t32 = s3 * t23;
+        let t33 = t31 - a2_d4 * t32;
+        let t34 = s2 * (c3 * t29 - s3 * t30 + d3 * t32)
+            + c2 * (s3 * t29 + c3 * t30 + (t26 - d3 * (c3 * t23)));
+        let t35 = c4 * t21;
+        let t36 = k8 * c5;
+        let t37 = k4 * c5;
+        let t38 = t27 + t36;
+        let t39 = s4 * t35 + c4 * t10 + k9 * t23;
+        let t40 = t27 + t30;
+        let t41 = k10 + t24;
+        let t42 = k11 - t6;
+        let t43 = k12 + (t36 + (c4 * t35 - s4 * t10 + t36));
+        let t44 = k13 + (t25 + t37 - t26);
+        let t45 = k13 + (t29 + t37);
+        let t46 = k14 + t31;
+        let t47 = k15 + (t38 + (s4 * (s4 * t21) - c4 * t11 + t38));
+        let t48 = c3 * t42 + s3 * t41;
+        let t49 = c3 * t41 - s3 * t42;
+        let t50 = c3 * t39 + s3 * t46;
+        let t51 = d3 * t49;
+        let t52 = a2_d4 * t49;
+        let t53 = c3 * t46 - s3 * t39 - d3 * t48;
+        let t54 = t47 + t52;
+        let t55 = c2 * t53 - s2 * (t50 + t51);
+        let t56 = c3 * t43 - s3 * t45;
+        let t57 = c3 * t44 - s3 * t40;
+        let t58 = s3 * t43 + c3 * t45;
+        let t59 = s3 * t44 + c3 * t40;
+        let t60 = d3 * t23;
+        let t61 = a2_d4 * t48;
+        let t62 = t60 - t52;
+        let t63 = k16 + (t52 + t54);
+        let t64 = s2 * (k17 + (t28 - t50 - t51)) + c2 * (k18 + t53);
+        let t65 = k19
+            + (s2
+                * (s2 * (k20 + (c3 * t56 - s3 * t57 - t60 - t60))
+                    + c2 * (k21 + (c3 * t58 - s3 * t59 - t61)))
+                + c2
+                    * (s2 * (k21 + (s3 * t56 + c3 * t57 - t61))
+                        + c2 * (s3 * t58 + c3 * t59 - t62 - t62)));
         ::denavit::__private::nalgebra::SMatrix::<
             T,
             6,
             6,
         >::from_row_slice(
             &[
-                t28,
-                t30,
-                t31,
-                t16,
-                t32,
-                t17,
-                t30,
+                t65,
+                t64,
+                t55,
+                t34,
+                t18,
+                t5,
+                t64,
+                t63,
+                t54,
                 t33,
-                t34,
-                t35,
-                t20,
-                t21,
+                t17,
+                t4,
+                t55,
+                t54,
+                t47,
                 t31,
-                t34,
-                t36,
-                t37,
-                t22,
-                t21,
-                t16,
-                t35,
-                t37,
                 t15,
+                t4,
+                t34,
+                t33,
+                t31,
+                t22,
                 T::zero(),
                 t2,
-                t32,
-                t20,
-                t22,
-                T::zero(),
-                k12,
-                T::zero(),
+                t18,
                 t17,
-                t21,
-                t21,
+                t15,
+                T::zero(),
+                k22,
+                T::zero(),
+                t5,
+                t4,
+                t4,
                 t2,
                 T::zero(),
                 k1,
@@ -1207,7 +1167,7 @@ impl<
     }
     /// C(q, q̇) in the Christoffel form, C_ij = Σ_k c_ijk q̇_k with c_ijk = ½ (∂D_ij/∂q_k + ∂D_ik/∂q_j − ∂D_jk/∂q_i), so that Ḋ − 2C is skew-symmetric; C q̇ in N·m (N at prismatic joints).
     ///
-    /// Straight-line code: 307 mul, 240 add, 3 neg, 0 div, 0 sqrt, 7 sin_cos.
+    /// Straight-line code: 297 mul, 245 add, 4 neg, 0 div, 0 sqrt, 5 sin_cos.
     #[inline]
     fn coriolis(
         &self,
@@ -1217,331 +1177,346 @@ impl<
         let k1: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.00005846399999999999);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00020216);
-        let k3: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0012435839999999998);
-        let k4: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0003021600000000001);
-        let k5: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0004321439999999999);
-        let k6: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00040432);
-        let k7: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0024871679999999997);
-        let k8: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0038075187499999994);
-        let k9: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.13848166650000002);
-        let k10: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00002);
-        let k11: T = ::denavit::__private::nalgebra::convert::<f64, T>(2.0);
-        let k12: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00042216);
-        let k13: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0007699999999999999);
-        let k14: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00022);
-        let k15: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.3848762940000001);
-        let k16: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.010956925);
-        let k17: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.00020216);
-        let k18: T = ::denavit::__private::nalgebra::convert::<
+        >(-0.00005846399999999999);
+        let k2: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.00011692799999999998);
-        let k19: T = ::denavit::__private::nalgebra::convert::<
+        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00020216);
+        let k4: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-0.00011692799999999998);
-        let k20: T = ::denavit::__private::nalgebra::convert::<
+        >(0.0012435839999999998);
+        let k5: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.004173999000000001);
-        let k21: T = ::denavit::__private::nalgebra::convert::<
+        >(0.00005846399999999999);
+        let k6: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.3239198455000001);
-        let k22: T = ::denavit::__private::nalgebra::convert::<
+        >(0.0003021600000000001);
+        let k7: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.022546398000000002);
-        let k23: T = ::denavit::__private::nalgebra::convert::<
+        >(0.0004321439999999999);
+        let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00080864);
+        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00040432);
+        let k10: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.008347998000000002);
-        let k24: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.9257810475000001);
-        let k25: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.011273199000000001);
-        let k26: T = ::denavit::__private::nalgebra::convert::<
+        >(0.0024871679999999997);
+        let k11: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.0006043200000000002);
+        let k12: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00002);
+        let k13: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0038075187499999994);
+        let k14: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.13848166650000002);
+        let k15: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00042216);
+        let k16: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0007699999999999999);
+        let k17: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00022);
+        let k18: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.3848762940000001);
+        let k19: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.010956925);
+        let k20: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.00023385599999999995);
+        let k21: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.004974335999999999);
+        let k22: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.6478396910000002);
+        let k23: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.045092796000000004);
+        let k24: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.3239198455000001);
+        let k25: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.022546398000000002);
+        let k26: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(1.9257810475000001);
         let k27: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-0.0012435839999999998);
-        let k28: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00080864);
+        >(0.008347998000000002);
+        let k28: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.02191385);
         let k29: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
+        >(0.7697525880000002);
+        let k30: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.004173999000000001);
+        let k31: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.011273199000000001);
+        let k32: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.023751);
+        let k33: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
         >(0.6903913435000002);
-        let k30: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.023751);
-        let k31: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00107216);
+        let k34: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00107216);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let t45 = q[2] + k11 * q[1];
-        let q233 = q[2] + q23;
-        let ([s2, s3, s4, s5, s23, st45, s233], [c2, c3, c4, c5, c23, ct45, c233]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s2, s3, s4, s5, s23], [c2, c3, c4, c5, c23]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[1],
             q[2],
             q[3],
             q[4],
             q23,
-            t45,
-            q233,
         ]);
         // Christoffel symbols c_ijk
         let t1 = c4 * s5;
         let t2 = s4 * s5;
         let t3 = c4 * c5;
         let t4 = s23 * t3 + s5 * c23;
-        let t5 = k1 * c5;
-        let t6 = c5 * c5;
-        let t7 = k2 * t6;
-        let t8 = k2 * c5;
-        let t9 = k3 + t8;
-        let t10 = c23 * t9;
-        let t11 = k3 * s2;
-        let t12 = k1 * s23;
-        let t13 = k4 - t7;
-        let t14 = c4 * t13;
-        let t15 = k5 * t1;
-        let t16 = s23 * t9;
-        let t17 = k3 * c2;
-        let t18 = k1 * c23;
-        let t19 = t17 + t18 - t16;
-        let t20 = k3 * s23;
-        let t21 = k5 * (c4 * c23);
-        let t22 = c5 * (k2 * (T::one() - c4 * c4));
-        let t23 = T::one() - s3;
-        let t24 = k1 + k3 * c3;
-        let t25 = k1 * s5;
-        let t26 = k6 * c5;
-        let t27 = k7 + t26;
-        let t28 = c2 * t13;
-        let t29 = k7 + t8;
-        let t30 = c4 * (s23 * t13);
-        let t31 = s5 * t9;
-        let t32 = s5 * c5;
-        let t33 = c4 * (c23 * t13);
-        let t34 = c23 * (k8 - t15);
-        let t35 = s23 * (k9 + k5 * c5);
-        let t36 = k3 * c23;
-        let t37 = c5 * s23;
-        let t38 = c5 * t24;
-        let t39 = c4 * t31;
-        let t40 = k10 * (s23 * t2);
-        let t41 = k10 * (c23 * t1 + t37);
-        let t42 = k10 * t1;
-        let t43 = k10 * (s4 * c5);
-        let t44 = k10 * t4;
-        let t46 = k3 * t1;
-        let t47 = k1 - k2 * t1;
-        let t48 = k3 + t26;
-        let t49 = k5 * s4;
-        let t50 = k12 - t7;
-        let t51 = s4 * t50;
-        let t52 = s5 * (t21 + s4 * t19);
-        let t53 = s5 * (s4 * (t18 + (t17 - t20)) + t21) + k5 * t37;
-        let t54 = k13 * s23;
-        let t55 = s23 * t47;
-        let t56 = k14 * c23;
-        let t57 = c3 * (k15 + k3 * c5) + s3 * (k16 - t46);
-        let t58 = s4 * (s5 * t24 - t14);
-        let t59 = t14 - t25;
-        let t60 = s4 * (t56 + c5 * (t10 + t55));
-        let t61 = s4 * t59;
-        let t62 = k2 * t32;
-        let t63 = k10 * s5;
-        let t64 = k17 * t32;
-        let t65 = c5
-            * (c2 * (s2 * t29 - k18 * c2)
-                + (k1 + k3 * ct45 - c3 * (t29 * st45 + k19 * ct45)))
-            + (k20 + k16 * st45 + k15 * ct45 - c3 * (k21 * st45 - k22 * ct45)
-                - c2 * (k23 * c2 - k24 * s2))
-            - c4
-                * (s5
-                    * (c3 * (t27 * ct45 + k18 * st45) + (t9 + k3 * st45)
-                        - c2 * (k18 * s2 + c2 * t27))
-                    + c4 * (s2 * t28 - c3 * (t13 * st45)));
-        let t66 = k25 + t5 - t39
-            - c3
-                * (c3 * (k22 + k18 * c5 - c4 * (s5 * t27))
-                    - s3 * (k21 + c5 * t29 - c4 * (t14 - k18 * s5)))
-            - c2
-                * (c4 * (s5 * (t27 * c233 + (t20 + k18 * s233)) - c4 * (t13 * s233))
-                    - (k16 * s23 + k15 * c23 - k21 * s233 + k22 * c233
-                        - c5 * (t29 * s233 - (t36 + k18 * c233))));
-        let t67 = t15
+        let t5 = k1 * s5;
+        let t6 = k1 * c5;
+        let t7 = k2 * c2;
+        let t8 = c5 * c5;
+        let t9 = k3 * t8;
+        let t10 = k3 * c5;
+        let t11 = k4 + t10;
+        let t12 = c23 * t11;
+        let t13 = k4 * s2;
+        let t14 = k5 * s23;
+        let t15 = k6 - t9;
+        let t16 = c4 * t15;
+        let t17 = k7 * t1;
+        let t18 = s23 * t11;
+        let t19 = k4 * c2;
+        let t20 = k5 * c23;
+        let t21 = t19 + t20 - t18;
+        let t22 = k4 * s23;
+        let t23 = k7 * (c4 * c23);
+        let t24 = c5 * (k3 * (T::one() - c4 * c4));
+        let t25 = T::one() - s3;
+        let t26 = t10 + (k4 - k4 * s3);
+        let t27 = k5 + k4 * c3;
+        let t28 = k8 * c5;
+        let t29 = k9 * c5;
+        let t30 = k10 + t29;
+        let t31 = k10 * c23;
+        let t32 = k11 - k9 * t8;
+        let t33 = k10 + t10;
+        let t34 = k2 * s2;
+        let t35 = c4 * (s23 * t15);
+        let t36 = s5 * t11;
+        let t37 = k12 * s5;
+        let t38 = k4 * c23;
+        let t39 = k5 - k3 * t1;
+        let t40 = k4 * t1;
+        let t41 = k4 + t29;
+        let t42 = k7 * s4;
+        let t43 = c23 * (k13 - t17);
+        let t44 = s23 * (k14 + k7 * c5);
+        let t45 = k15 - t9;
+        let t46 = s4 * t45;
+        let t47 = c5 * s23;
+        let t48 = k12 * (c23 * t1 + t47);
+        let t49 = s5 * (t23 + s4 * t21);
+        let t50 = k12 * (s23 * t2);
+        let t51 = s5 * (s4 * (t20 + (t19 - t22)) + t23) + k7 * t47;
+        let t52 = k12 * t4;
+        let t53 = k16 * s23;
+        let t54 = s23 * t39;
+        let t55 = k17 * c23;
+        let t56 = k4 * c5 + k18;
+        let t57 = c3 * t56 + s3 * (k19 - t40);
+        let t58 = s4 * (s5 * t27 - t16);
+        let t59 = k12 * t1;
+        let t60 = c5 * t27;
+        let t61 = k12 * (s4 * c5);
+        let t62 = t5 + t16;
+        let t63 = s4 * (t55 + c5 * (t12 + t54));
+        let t64 = s4 * t62;
+        let t65 = s5 * c5;
+        let t66 = k3 * t65;
+        let t67 = c3 * (k20 * s23 + c23 * (k21 + t28));
+        let t68 = c2 * t30;
+        let t69 = c4 * (s2 * t15 - c3 * (s23 * t32));
+        let t70 = c3 * (s23 * (k21 + t29) - k20 * c23);
+        let t71 = s2 * t33;
+        let t72 = c3 * (k22 * s23 - k23 * c23);
+        let t73 = s3 * (k24 + c5 * t33 - c4 * (t16 - k2 * s5));
+        let t74 = c3 * (k25 + k2 * c5 - c4 * (s5 * t30));
+        let t75 = c4 * (s5 * t26);
+        let t76 = c2
+            * (c5 * (t71 - (t7 - t31) - t70)
+                + (k26 * s2 - k27 * c2 + k28 * s23 + k29 * c23 - t72)
+                - c4 * (t69 - s5 * (t34 - k10 * s23 + t68 - t67)))
+            + (k30 - k19 * s3 - t6 - t75 - c3 * (t56 + t74 - t73));
+        let t77 = c4 * t36;
+        let t78 = c2
+            * (c5 * (t71 - (t7 - t38) - t70)
+                + (k24 * s2 - k25 * c2 + k19 * s23 + k18 * c23 - t72)
+                - c4 * (t69 - s5 * (t68 + (t34 - t22) - t67)))
+            + (c3 * (t73 - t74) + (k31 - t6 - t77));
+        let t79 = t17
             + s4
                 * (c2
-                    * (c4 * (t28 - c3 * (c23 * (k26 - k6 * t6)))
+                    * (c4 * (c2 * t15 - c3 * (c23 * t32))
                         + s5
-                            * (s2 * t9 - (k1 * c2 - t36) - c3 * (s23 * t27 - k18 * c23)))
-                    + (t25 + c3 * (c3 * t59 + s3 * t31)));
-        let t68 = c2
-            * (c4 * (k2 * s2 - k6 * (c3 * s23))
-                - s5 * (t17 + k1 * s2 - t20 - c3 * (k7 * c23 + k18 * s23)))
-            + c3 * (s3 * (k2 * c4 - t25) + k27 * (c3 * s5))
+                            * (s2 * t11 - (k5 * c2 - t38) - c3 * (s23 * t30 - k2 * c23)))
+                    + (c3 * (c3 * t62 + s3 * t36) - t5));
+        let t80 = c2
+            * (c4 * (k3 * s2 - k9 * (c3 * s23))
+                - s5 * (t19 + k5 * s2 - t22 - c3 * (t31 + k2 * s23)))
+            + c3 * (s3 * (t5 + k3 * c4) - k4 * (c3 * s5))
             - c5
                 * (c4
-                    * (k1 + c3 * (s3 * t48 - c3 * t47)
+                    * (k5 + c3 * (s3 * t41 - c3 * t39)
                         + c2
-                            * (s2 * t48 - (c2 * t47 - t36)
-                                - c3 * (s23 * (k7 + k28 * c5) - c23 * (k18 - k6 * t1))))
-                    - (t49
+                            * (s2 * t41 - (c2 * t39 - t38)
+                                - c3 * (s23 * (k10 + t28) - c23 * (k2 - k9 * t1))))
+                    - (t42
                         + s5
-                            * (k2 * (T::one() - c3 * c3)
-                                - c2 * (k2 * c2 - k6 * (c3 * c23)))));
-        let t69 = t35 - (t34 + (k29 * c2 - k30 * s2)) - s4 * (s5 * t19 - t33);
-        let t70 = k5 * t4 + s4 * (c5 * (k2 * (s23 * t1 - c5 * c23)) + k12 * c23);
-        let t71 = c4 * (s5 * (t10 + (t11 + t12)) - t30) - t54;
-        let t72 = s4 * (t56 + c5 * (t55 + (t10 + t11)));
-        let t73 = s5 * (t22 + k3 * t23) + c4 * t38;
-        let t74 = c4 * (k27 * (s5 * t23)) - t38;
-        let t75 = c4 * (s5 * (t10 + t12) - t30) - t54;
-        let t76 = s5 * (k3 + t22) + k1 * t3;
-        let t77 = k2 * (c23 * t32) - c4 * (s23 * t50);
+                            * (k3 * (T::one() - c3 * c3)
+                                - c2 * (k3 * c2 - k9 * (c3 * c23)))));
+        let t81 = c4 * (c23 * t15);
+        let t82 = t44 + (k32 * s2 - k33 * c2 - t43) - s4 * (s5 * t21 - t81);
+        let t83 = s4 * (t81 + s5 * (t18 - t20)) + (t44 - t43);
+        let t84 = s4 * (c5 * (k3 * (s23 * t1 - c5 * c23)) + k15 * c23) + k7 * t4;
+        let t85 = c4 * (s5 * (t12 + (t13 + t14)) - t35) - t53;
+        let t86 = s4 * (t55 + c5 * (t54 + (t12 + t13)));
+        let t87 = s5 * (t24 + k4 * t25) + c4 * t60;
+        let t88 = c4 * (s5 * (t12 + t14) - t35) - t53;
+        let t89 = s5 * (k4 + t24) + k5 * t3;
+        let t90 = k3 * (c23 * t65) - c4 * (s23 * t45);
         // C(q, q̇): C_ij = Σ_k c_ijk q̇_k
-        let t78 = t8 + (k3 - k3 * s3);
-        let t79 = s4 * (s5 * (t18 - t16) - t33) + (t34 - t35);
-        let t80 = c5 * (c4 * t19 - c23 * (k2 * s5 + t49)) - k14 * (c4 * s23);
-        let t81 = s4 * (c5 * t78 + k14);
-        let t82 = s4 * (c5 * t9 + k14);
-        let t83 = s23 * (k5 * t2 + k31 - t7 - c4 * t14);
-        let t84 = qd[3] * t67 - (qd[1] * t65 + qd[2] * t66) + qd[4] * t68;
-        let t85 = qd[0] * t65;
-        let t86 = qd[2] * t79;
-        let t87 = qd[3] * t83;
-        let t88 = qd[4] * t70;
-        let t89 = qd[5] * t41;
-        let t90 = qd[1] * t69 - t85 - t86 - t87 + t88 - t89;
-        let t91 = qd[0] * t66;
-        let t92 = t88 - (t87 + (t86 + (t91 + qd[1] * t79))) - t89;
-        let t93 = qd[0] * t67;
-        let t94 = qd[5] * t40;
-        let t95 = t93 - qd[1] * t83 - qd[2] * t83 + qd[3] * t52 - qd[4] * t80 + t94;
-        let t96 = qd[0] * t68;
-        let t97 = qd[5] * t44;
-        let t98 = t96 + qd[1] * t70 + qd[2] * t70 - qd[3] * t80 + qd[4] * t53 - t97;
-        let t99 = qd[3] * t40 - (qd[1] * t41 + qd[2] * t41) - qd[4] * t44;
-        let t100 = t89 + (t85 - qd[3] * t71 - qd[4] * t72);
-        let t101 = qd[2] * t57;
-        let t102 = qd[3] * t58;
-        let t103 = qd[4] * t73;
-        let t104 = t102 - t101 - t103;
-        let t105 = qd[1] * t57;
-        let t106 = t102 - (t101 + t105) - t103;
-        let t107 = qd[1] * t58 - qd[0] * t71;
-        let t108 = qd[5] * t42;
-        let t109 = t107 + qd[2] * t58 - qd[3] * (c4 * (s5 * t78)) - qd[4] * t81 + t108;
-        let t110 = qd[0] * t72 + qd[1] * t73;
-        let t111 = qd[5] * t43;
-        let t112 = qd[4] * t74 - (t110 + qd[2] * t73 + qd[3] * t81) + t111;
-        let t113 = qd[0] * t41;
-        let t114 = qd[3] * t42;
-        let t115 = qd[4] * t43;
-        let t116 = t113 + t114 + t115;
-        let t117 = t89 + (t91 - qd[3] * t75 - qd[4] * t60);
-        let t118 = qd[3] * t61;
-        let t119 = qd[4] * t76;
-        let t120 = t105 - t118 - t119;
-        let t121 = -(t118 + t119);
-        let t122 = qd[2] * t61;
-        let t123 = qd[0] * t75 + qd[1] * t61 + t122;
-        let t124 = t108 - (t123 + qd[3] * t39 + qd[4] * t82);
-        let t125 = qd[2] * t76;
-        let t126 = qd[0] * t60 + qd[1] * t76 + t125;
-        let t127 = t111 - (t126 + qd[3] * t82 + qd[4] * (t5 + t46));
-        let t128 = qd[1] * t71 - t93 + qd[2] * t75 + qd[4] * t77 - t94;
-        let t129 = qd[4] * t51;
-        let t130 = t122 - t107 + t129 - t108;
-        let t131 = t123 + t129 - t108;
-        let t132 = qd[4] * t62;
-        let t133 = qd[0] * t77 + qd[1] * t51 + qd[2] * t51;
-        let t134 = qd[5] * t63;
-        let t135 = t133 + qd[3] * t62 - t134;
-        let t136 = qd[0] * t40 + qd[1] * t42 + qd[2] * t42;
-        let t137 = qd[4] * t63;
-        let t138 = -(t136 + t137);
-        let t139 = t97 + (qd[1] * t72 - t96 + qd[2] * t60 - qd[3] * t77);
-        let t140 = qd[3] * t51;
-        let t141 = t110 + t125 - t140 - t111;
-        let t142 = t126 - t140 - t111;
-        let t143 = t134 + (qd[3] * t64 - t133);
-        let t144 = qd[0] * t44 - qd[1] * t43 - qd[2] * t43 + qd[3] * t63;
-        let t145 = t115 + (t114 - t113);
-        let t146 = t136 - t137;
-        let t147 = -t144;
+        let t91 = c5 * (c4 * t21 - c23 * (t42 + k3 * s5)) - k17 * (c4 * s23);
+        let t92 = s4 * (k17 + c5 * t26);
+        let t93 = s4 * (k17 + c5 * t11);
+        let t94 = s23 * (k34 + k7 * t2 - t9 - c4 * t16);
+        let t95 = qd[3] * t79 - (qd[1] * t76 + qd[2] * t78) + qd[4] * t80;
+        let t96 = qd[0] * t76;
+        let t97 = qd[2] * t83;
+        let t98 = qd[3] * t94;
+        let t99 = qd[4] * t84;
+        let t100 = qd[5] * t48;
+        let t101 = qd[1] * t82 - t96 + t97 - t98 + t99 - t100;
+        let t102 = qd[0] * t78;
+        let t103 = t99 + (t97 + (qd[1] * t83 - t102) - t98) - t100;
+        let t104 = qd[0] * t79;
+        let t105 = qd[5] * t50;
+        let t106 = t104 - qd[1] * t94 - qd[2] * t94 + qd[3] * t49 - qd[4] * t91 + t105;
+        let t107 = qd[0] * t80;
+        let t108 = qd[5] * t52;
+        let t109 = t107 + qd[1] * t84 + qd[2] * t84 - qd[3] * t91 + qd[4] * t51 - t108;
+        let t110 = qd[3] * t50 - (qd[1] * t48 + qd[2] * t48) - qd[4] * t52;
+        let t111 = t100 + (t96 - qd[3] * t85 - qd[4] * t86);
+        let t112 = qd[2] * t57;
+        let t113 = qd[3] * t58;
+        let t114 = qd[4] * t87;
+        let t115 = t113 - t112 - t114;
+        let t116 = qd[1] * t57;
+        let t117 = t113 - (t112 + t116) - t114;
+        let t118 = qd[1] * t58 - qd[0] * t85;
+        let t119 = qd[5] * t59;
+        let t120 = t118 + qd[2] * t58 - qd[3] * t75 - qd[4] * t92 + t119;
+        let t121 = qd[0] * t86 + qd[1] * t87;
+        let t122 = qd[5] * t61;
+        let t123 = t122
+            - (t121 + qd[2] * t87 + qd[3] * t92
+                + qd[4] * (t60 + c4 * (k4 * (s5 * t25))));
+        let t124 = qd[0] * t48;
+        let t125 = qd[3] * t59;
+        let t126 = qd[4] * t61;
+        let t127 = t124 + t125 + t126;
+        let t128 = t100 + (t102 - qd[3] * t88 - qd[4] * t63);
+        let t129 = qd[3] * t64;
+        let t130 = qd[4] * t89;
+        let t131 = t116 - t129 - t130;
+        let t132 = -(t129 + t130);
+        let t133 = qd[2] * t64;
+        let t134 = qd[0] * t88 + qd[1] * t64 + t133;
+        let t135 = t119 - (t134 + qd[3] * t77 + qd[4] * t93);
+        let t136 = qd[2] * t89;
+        let t137 = qd[0] * t63 + qd[1] * t89 + t136;
+        let t138 = t122 - (t137 + qd[3] * t93 + qd[4] * (t40 - t6));
+        let t139 = qd[1] * t85 - t104 + qd[2] * t88 + qd[4] * t90 - t105;
+        let t140 = qd[4] * t46;
+        let t141 = t133 - t118 + t140 - t119;
+        let t142 = t134 + t140 - t119;
+        let t143 = qd[4] * t66;
+        let t144 = qd[0] * t90 + qd[1] * t46 + qd[2] * t46 + qd[3] * t66 - qd[5] * t37;
+        let t145 = qd[0] * t50 + qd[1] * t59 + qd[2] * t59;
+        let t146 = qd[4] * t37;
+        let t147 = -(t145 + t146);
+        let t148 = t108 + (qd[1] * t86 - t107 + qd[2] * t63 - qd[3] * t90);
+        let t149 = qd[3] * t46;
+        let t150 = t121 + t136 - t149 - t122;
+        let t151 = t137 - t149 - t122;
+        let t152 = -t144;
+        let t153 = qd[0] * t52 - qd[1] * t61 - qd[2] * t61 + qd[3] * t37;
+        let t154 = t126 + (t125 - t124);
+        let t155 = t145 - t146;
+        let t156 = -t153;
         ::denavit::__private::nalgebra::SMatrix::<
             T,
             6,
             6,
         >::from_row_slice(
             &[
-                t84,
-                t90,
-                t92,
                 t95,
-                t98,
-                t99,
-                t100,
-                t104,
+                t101,
+                t103,
                 t106,
                 t109,
-                t112,
-                t116,
+                t110,
+                t111,
+                t115,
                 t117,
                 t120,
-                t121,
-                t124,
+                t123,
                 t127,
-                t116,
                 t128,
-                t130,
                 t131,
                 t132,
                 t135,
                 t138,
+                t127,
                 t139,
                 t141,
                 t142,
                 t143,
-                T::zero(),
                 t144,
-                t99,
-                t145,
-                t145,
-                t146,
                 t147,
+                t148,
+                t150,
+                t151,
+                t152,
+                T::zero(),
+                t153,
+                t110,
+                t154,
+                t154,
+                t155,
+                t156,
                 T::zero(),
             ],
         )
@@ -1560,8 +1535,8 @@ impl<
         >(0.028252799999999998);
         let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(8.743947300000002);
         let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.24892875);
-        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(1.024164);
-        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(37.2347379);
+        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(37.2347379);
+        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(1.024164);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
         let ([s2, s4, s5, s23], [c2, c4, c5, c23]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
@@ -1575,7 +1550,7 @@ impl<
         let t2 = k1 * c5;
         let t3 = s23 * (t2 + k2);
         let t4 = c23 * (k3 - c4 * t1);
-        let t5 = -(t3 + (k4 * s2 - k5 * c2) - t4);
+        let t5 = -(t3 - (k4 * c2 - k5 * s2) - t4);
         let t6 = -(t3 - t4);
         let t7 = t1 * (s4 * s23);
         let t8 = -(t2 * (c4 * s23) + c23 * t1);
@@ -1586,7 +1561,7 @@ impl<
     }
     /// τ = D(q) q̈ + C(q, q̇) q̇ + G(q) by the customized Newton–Euler recursion, in N·m (N at prismatic joints).
     ///
-    /// Straight-line code: 194 mul, 145 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos.
+    /// Straight-line code: 194 mul, 142 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos.
     #[inline]
     fn inverse_dynamics(
         &self,
@@ -1594,211 +1569,20 @@ impl<
         qd: &::denavit::__private::nalgebra::SVector<T, 6>,
         qdd: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
-        let k2: T = ::denavit::__private::nalgebra::convert::<
+        let k1: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(-0.6903913435000002);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
-        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
-        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
-        let k6: T = ::denavit::__private::nalgebra::convert::<
+        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
+        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
+        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
+        let k5: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(1.7481140020000003);
         let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let k7: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
-        let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
         let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
-        let k9: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.32511984550000006);
-        let k10: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.011273199000000001);
-        let k11: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0047376);
-        let k12: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.35865007050000003);
-        let k13: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0203);
-        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let k14: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0002999999999999999);
-        let k15: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0015999999999999999);
-        let k16: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0028799999999999997);
-        let k17: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.0028799999999999997);
-        let k18: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00024216);
-        let k19: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
-        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00004);
-        let k21: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.8913300000000002);
-        let k22: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.025374999999999998);
-        let k23: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.025374999999999998);
-        let k24: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.8913300000000002);
-        let k25: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(3.7955899999999994);
-        let k26: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.10439999999999999);
-        let k27: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(3.1535422856250004);
-        // sin and cos of the joint angles
-        let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            q[1],
-            q[2],
-            q[3],
-            q[4],
-            q[5],
-        ]);
-        // τ = D q̈ + C q̇ + G, by Newton–Euler
-        let t1 = k1 * s2;
-        let t2 = k1 * c2;
-        let t3 = s2 * qd[0];
-        let t4 = c2 * qd[0];
-        let t5 = qd[1] * t4;
-        let t6 = qd[1] * t3;
-        let t7 = s2 * qdd[0] + t5;
-        let t8 = c2 * qdd[0] - t6;
-        let t9 = t4 * t4;
-        let t10 = k2 * qd[1] + (k3 * t3 + k4 * t4);
-        let t11 = k4 * t3 + k5 * qd[1];
-        let t12 = k6 * qd[1] + (k2 * t3 + k5 * t4);
-        let t13 = a2_d4 * (t6 - t8) + k7 * (t3 * t3 + t9);
-        let t14 = t1 + (k8 * (t9 + qd[1] * qd[1]) + d3 * (t6 + t8));
-        let t15 = t2 + (a2_d4 * (qdd[1] + t3 * t4) + d3 * (t5 - t7));
-        let t16 = c3 * t14 + s3 * t15;
-        let t17 = c3 * t15 - s3 * t14;
-        let t18 = c3 * t3 + s3 * t4;
-        let t19 = c3 * t4 - s3 * t3;
-        let t20 = qd[1] + qd[2];
-        let t21 = c3 * t7 + s3 * t8 + qd[2] * t19;
-        let t22 = c3 * t8 - s3 * t7 - qd[2] * t18;
-        let t23 = qdd[1] + qdd[2];
-        let t24 = t20 * t20;
-        let t25 = t19 * t19 + t24;
-        let t26 = t18 * t19;
-        let t27 = t26 - t23;
-        let t28 = t23 + t26;
-        let t29 = t18 * t18 + t24;
-        let t30 = t18 * t20 - t22;
-        let t31 = t21 + t19 * t20;
-        let t32 = k9 * t18 + k10 * t19;
-        let t33 = k10 * t18 + k11 * t20;
-        let t34 = k11 * t19 + k12 * t20;
-        let t35 = t16 + (k13 * t25 + a2_d4 * t27);
-        let t36 = t13 + (a3 * t30 + a2_d4 * t31);
-        let t37 = c4 * t18 - s4 * t20;
-        let t38 = s4 * t18 + c4 * t20;
-        let t39 = qd[3] + t19;
-        let t40 = c4 * t21 - s4 * t23 - qd[3] * t38;
-        let t41 = qdd[3] + t22;
-        let t42 = k14 * t37;
-        let t43 = k15 * t39;
-        let t44 = c5 * t37 + s5 * t39;
-        let t45 = c5 * t39 - s5 * t37;
-        let t46 = qd[4] + t38;
-        let t47 = c5 * t40 + s5 * t41 + qd[4] * t45;
-        let t48 = qdd[4] + (s4 * t21 + c4 * t23 + qd[3] * t37);
-        let t49 = k16 * (t44 * t45 - t48);
-        let t50 = k17 * (t44 * t44 + t46 * t46);
-        let t51 = k18 * t44;
-        let t52 = k19 * t46;
-        let t53 = k20 * (qdd[5] + (c5 * t41 - s5 * t40 - qd[4] * t44));
-        let t54 = k20 * (qd[5] + t45);
-        let t55 = (s6 * t44 + c6 * t46) * t54;
-        let t56 = (c6 * t44 - s6 * t46) * t54;
-        let t57 = k16 * (s4 * t35 + c4 * t36) + (k18 * t47 + t45 * t52)
-            + (s6 * t56 - c6 * t55);
-        let t58 = t46 * t51 - t44 * t52 + t53;
-        let t59 = k17 * (c5 * (c4 * t35 - s4 * t36) + s5 * (t17 + (a3 * t28 + k8 * t29)))
-            + (k19 * t48 - t45 * t51) + (s6 * t55 + c6 * t56);
-        let t60 = c5 * t49 - s5 * t50;
-        let t61 = k17 * (t47 + t45 * t46);
-        let t62 = s5 * t49 + c5 * t50;
-        let t63 = k14 * t40 - t38 * t43 + (c5 * t57 - s5 * t58);
-        let t64 = t39 * t42 - t37 * t43 - t59;
-        let t65 = k15 * t41 + t38 * t42 + (s5 * t57 + c5 * t58);
-        let t66 = c4 * t60 - s4 * t61;
-        let t67 = s4 * t60 + c4 * t61;
-        let t68 = k8 * t67
-            + (k21 * t13 + (k9 * t21 + k10 * t22 + (t19 * t34 - t20 * t33))
-                + (c4 * t63 - s4 * t64));
-        let t69 = a3 * t67
-            + (k22 * t13 + (k10 * t21 + k11 * t23 + (t20 * t32 - t18 * t34)) + t65);
-        let t70 = a3 * t62 - a2_d4 * t66
-            + (k23 * t17 - k21 * t16 + (k11 * t22 + k12 * t23 + (t18 * t33 - t19 * t32))
-                - (s4 * t63 + c4 * t64));
-        let t71 = k22 * t25 + k21 * t27 + t66;
-        let t72 = k23 * t28 + k24 * t29 + t62;
-        let t73 = s3 * t71 + c3 * t72;
-        let t74 = a2_d4 * t73
-            + (k25 * t2 - k26 * t1
-                + (k6 * qdd[1] + (k2 * t7 + k5 * t8) + (t3 * t11 - t4 * t10)) + t70);
-        let t75 = k27 * qdd[0]
-            + (s2
-                * (k7 * t73
-                    + (k2 * qdd[1] + (k3 * t7 + k4 * t8) + (t4 * t12 - qd[1] * t11)
-                        + (c3 * t68 - s3 * t69)))
-                + c2
-                    * (d3 * (c3 * t71 - s3 * t72) - a2_d4 * (k23 * t30 + k21 * t31 - t67)
-                        + (k4 * t7 + k5 * qdd[1] + (qd[1] * t10 - t3 * t12)
-                            + (s3 * t68 + c3 * t69))));
-        ::denavit::__private::nalgebra::SVector::<
-            T,
-            6,
-        >::from_column_slice(&[t75, t74, t70, t65, t59, t53])
-    }
-    /// The bias b = C(q, q̇) q̇ + G(q) = τ(q, q̇, 0) by the customized Newton–Euler recursion at q̈ = 0, in N·m (N at prismatic joints): the b that `try_forward_dynamics` solves D q̈ = τ − b with.
-    ///
-    /// Straight-line code: 183 mul, 123 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos.
-    #[inline]
-    fn bias(
-        &self,
-        q: &::denavit::__private::nalgebra::SVector<T, 6>,
-        qd: &::denavit::__private::nalgebra::SVector<T, 6>,
-    ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
-        let k2: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.6903913435000002);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
-        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
-        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
-        let k6: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.7481140020000003);
+        let k6: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
         let k7: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
@@ -1812,6 +1596,7 @@ impl<
             f64,
             T,
         >(0.35865007050000003);
+        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
         let k11: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
@@ -1823,57 +1608,191 @@ impl<
         let k13: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-0.0028799999999999997);
+        >(0.0028799999999999997);
         let k14: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00024216);
         let k15: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
         let k16: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00004);
-        let k17: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
-        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let k18: T = ::denavit::__private::nalgebra::convert::<f64, T>(2.0);
-        let k19: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
-        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0203);
-        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let k21: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0028799999999999997);
-        let k22: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.00004);
-        let k23: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.0015999999999999999);
-        let k24: T = ::denavit::__private::nalgebra::convert::<
+        let k17: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.8913300000000002);
-        let k25: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.011273199000000001);
-        let k26: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.025374999999999998);
-        let k27: T = ::denavit::__private::nalgebra::convert::<
+        let k18: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.025374999999999998);
-        let k28: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0047376);
-        let k29: T = ::denavit::__private::nalgebra::convert::<
+        let k19: T = ::denavit::__private::nalgebra::convert::<f64, T>(37.2347379);
+        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(1.024164);
+        let k21: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-0.8913300000000002);
-        let k30: T = ::denavit::__private::nalgebra::convert::<
+        >(3.1535422856250004);
+        // sin and cos of the joint angles
+        let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+        ]);
+        // τ = D q̈ + C q̇ + G, by Newton–Euler
+        let t1 = s2 * qd[0];
+        let t2 = c2 * qd[0];
+        let t3 = s2 * qdd[0];
+        let t4 = c2 * qdd[0];
+        let t5 = qd[1] * t1;
+        let t6 = t3 + qd[1] * t2;
+        let t7 = t4 - t5;
+        let t8 = k1 * qd[1] + (k2 * t1 + k3 * t2);
+        let t9 = k3 * t1 + k4 * qd[1];
+        let t10 = k5 * qd[1] + (k1 * t1 + k4 * t2);
+        let t11 = a2_d4 * (t5 - t7) - d3 * (qd[0] * qd[0]);
+        let t12 = k6 * s2 + (d3 * t4 - a2_d4 * (t2 * t2 + qd[1] * qd[1]));
+        let t13 = k6 * c2 + (a2_d4 * (qdd[1] + t1 * t2) - d3 * t3);
+        let t14 = c3 * t12 + s3 * t13;
+        let t15 = c3 * t13 - s3 * t12;
+        let t16 = c3 * t1 + s3 * t2;
+        let t17 = c3 * t2 - s3 * t1;
+        let t18 = qd[1] + qd[2];
+        let t19 = c3 * t6 + s3 * t7 + qd[2] * t17;
+        let t20 = c3 * t7 - s3 * t6 - qd[2] * t16;
+        let t21 = qdd[1] + qdd[2];
+        let t22 = t18 * t18;
+        let t23 = t17 * t17 + t22;
+        let t24 = t16 * t17;
+        let t25 = t24 - t21;
+        let t26 = t21 + t24;
+        let t27 = t16 * t16 + t22;
+        let t28 = t16 * t18 - t20;
+        let t29 = t19 + t17 * t18;
+        let t30 = k7 * t16 + k8 * t17;
+        let t31 = k8 * t16 + k9 * t18;
+        let t32 = k9 * t17 + k10 * t18;
+        let t33 = t14 + (a2_d4 * t25 - a3 * t23);
+        let t34 = t11 + (a3 * t28 + a2_d4 * t29);
+        let t35 = c4 * t16 - s4 * t18;
+        let t36 = s4 * t16 + c4 * t18;
+        let t37 = qd[3] + t17;
+        let t38 = c4 * t19 - s4 * t21 - qd[3] * t36;
+        let t39 = qdd[3] + t20;
+        let t40 = k11 * t35;
+        let t41 = k12 * t37;
+        let t42 = c5 * t35 + s5 * t37;
+        let t43 = c5 * t37 - s5 * t35;
+        let t44 = qd[4] + t36;
+        let t45 = c5 * t38 + s5 * t39 + qd[4] * t43;
+        let t46 = qdd[4] + (s4 * t19 + c4 * t21 + qd[3] * t35);
+        let t47 = k13 * (t42 * t43 - t46);
+        let t48 = k13 * (t42 * t42 + t44 * t44);
+        let t49 = k13 * (t45 + t43 * t44);
+        let t50 = k14 * t42;
+        let t51 = k15 * t44;
+        let t52 = k16 * (qdd[5] + (c5 * t39 - s5 * t38 - qd[4] * t42));
+        let t53 = k16 * (qd[5] + t43);
+        let t54 = (s6 * t42 + c6 * t44) * t53;
+        let t55 = (c6 * t42 - s6 * t44) * t53;
+        let t56 = k13 * (s4 * t33 + c4 * t34) + (k14 * t45 + t43 * t51)
+            + (s6 * t55 - c6 * t54);
+        let t57 = t44 * t50 - t42 * t51 + t52;
+        let t58 = k15 * t46 - t43 * t50
+            - k13 * (c5 * (c4 * t33 - s4 * t34) + s5 * (t15 + (a3 * t26 - a2_d4 * t27)))
+            + (s6 * t54 + c6 * t55);
+        let t59 = c5 * t47 + s5 * t48;
+        let t60 = s5 * t47 - c5 * t48;
+        let t61 = k11 * t38 - t36 * t41 + (c5 * t56 - s5 * t57);
+        let t62 = t37 * t40 - t35 * t41 - t58;
+        let t63 = k12 * t39 + t36 * t40 + (s5 * t56 + c5 * t57);
+        let t64 = c4 * t59 + s4 * t49;
+        let t65 = c4 * t49 - s4 * t59;
+        let t66 = a2_d4 * t65
+            + (k17 * t11 + (k7 * t19 + k8 * t20 + (t17 * t32 - t18 * t31))
+                + (c4 * t61 - s4 * t62));
+        let t67 = k8 * t19 + k9 * t21 + (t18 * t30 - t16 * t32) - k18 * t11 + t63
+            - a3 * t65;
+        let t68 = a3 * t60 - a2_d4 * t64
+            + (k18 * t15 - k17 * t14 + (k9 * t20 + k10 * t21 + (t16 * t31 - t17 * t30))
+                - (s4 * t61 + c4 * t62));
+        let t69 = k17 * t25 - k18 * t23 + t64;
+        let t70 = k18 * t26 - k17 * t27 + t60;
+        let t71 = s3 * t69 + c3 * t70;
+        let t72 = a2_d4 * t71
+            + (k19 * c2 - k20 * s2
+                + (k5 * qdd[1] + (k1 * t6 + k4 * t7) + (t1 * t9 - t2 * t8)) + t68);
+        let t73 = k21 * qdd[0]
+            + (s2
+                * (k1 * qdd[1] + (k2 * t6 + k3 * t7) + (t2 * t10 - qd[1] * t9)
+                    + (c3 * t66 - s3 * t67) - d3 * t71)
+                + c2
+                    * (d3 * (c3 * t69 - s3 * t70) - a2_d4 * (k18 * t28 + k17 * t29 + t65)
+                        + (k3 * t6 + k4 * qdd[1] + (qd[1] * t8 - t1 * t10)
+                            + (s3 * t66 + c3 * t67))));
+        ::denavit::__private::nalgebra::SVector::<
+            T,
+            6,
+        >::from_column_slice(&[t73, t72, t68, t63, t58, t52])
+    }
+    /// The bias b = C(q, q̇) q̇ + G(q) = τ(q, q̇, 0) by the customized Newton–Euler recursion at q̈ = 0, in N·m (N at prismatic joints): the b that `try_forward_dynamics` solves D q̈ = τ − b with.
+    ///
+    /// Straight-line code: 182 mul, 122 add, 1 neg, 0 div, 0 sqrt, 5 sin_cos.
+    #[inline]
+    fn bias(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 6>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 6>,
+    ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
+        let k1: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(3.7955899999999994);
-        let k31: T = ::denavit::__private::nalgebra::convert::<
+        >(-0.6903913435000002);
+        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
+        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
+        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
+        let k5: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.10439999999999999);
-        let k32: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.023751);
-        let k33: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0070992);
+        >(1.7481140020000003);
+        let k6: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.32511984550000006);
+        let k7: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(-0.011273199000000001);
+        let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0047376);
+        let k9: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.35865007050000003);
+        let k10: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0002999999999999999);
+        let k11: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0015999999999999999);
+        let k12: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0028799999999999997);
+        let k13: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00024216);
+        let k14: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
+        let k15: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00004);
+        let k16: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.8636);
         let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
+        let k17: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
+        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
+        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
+        let k18: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.8913300000000002);
+        let k19: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.025374999999999998);
+        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(37.2347379);
+        let k21: T = ::denavit::__private::nalgebra::convert::<f64, T>(1.024164);
         // sin and cos of the joint angles
         let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[1],
@@ -1883,96 +1802,96 @@ impl<
             q[5],
         ]);
         // b = C q̇ + G = τ(q, q̇, 0), by Newton–Euler
-        let t1 = k1 * s2;
-        let t2 = k1 * c2;
-        let t3 = s2 * qd[0];
-        let t4 = c2 * qd[0];
-        let t5 = qd[1] * t4;
-        let t6 = qd[1] * t3;
-        let t7 = t4 * t4;
-        let t8 = k2 * qd[1] + (k3 * t3 + k4 * t4);
-        let t9 = k4 * t3 + k5 * qd[1];
-        let t10 = k6 * qd[1] + (k2 * t3 + k5 * t4);
-        let t11 = c3 * t3 + s3 * t4;
-        let t12 = c3 * t4 - s3 * t3;
-        let t13 = qd[1] + qd[2];
-        let t14 = t13 * t13;
-        let t15 = t12 * t12 + t14;
-        let t16 = t11 * t12;
-        let t17 = t11 * t11 + t14;
-        let t18 = k7 * t11 + k8 * t12;
-        let t19 = k8 * t11 + k9 * t13;
-        let t20 = k9 * t12 + k10 * t13;
-        let t21 = c4 * t11 - s4 * t13;
-        let t22 = s4 * t11 + c4 * t13;
-        let t23 = qd[3] + t12;
-        let t24 = k11 * t21;
-        let t25 = k12 * t23;
-        let t26 = c5 * t21 + s5 * t23;
-        let t27 = c5 * t23 - s5 * t21;
-        let t28 = qd[4] + t22;
-        let t29 = k13 * (t26 * t26 + t28 * t28);
-        let t30 = k14 * t26;
-        let t31 = k15 * t28;
-        let t32 = k16 * (qd[5] + t27);
-        let t33 = (s6 * t26 + c6 * t28) * t32;
-        let t34 = (c6 * t26 - s6 * t28) * t32;
-        let t35 = k17 * (t3 * t3 + t7) + a2_d4 * (k18 * t6);
-        let t36 = t1 + k19 * (t7 + qd[1] * qd[1]);
-        let t37 = t2 + a2_d4 * (t3 * t4);
-        let t38 = c3 * t36 + s3 * t37;
-        let t39 = c3 * t37 - s3 * t36;
-        let t40 = qd[2] * t12 + (c3 * t5 - s3 * t6);
-        let t41 = qd[2] * t11 + (s3 * t5 + c3 * t6);
-        let t42 = t11 * t13 + t41;
-        let t43 = t12 * t13 + t40;
-        let t44 = t38 + (k20 * t15 + a2_d4 * t16);
-        let t45 = t35 + (a3 * t42 + a2_d4 * t43);
-        let t46 = c4 * t40 - qd[3] * t22;
-        let t47 = qd[3] * t21 + s4 * t40;
-        let t48 = qd[4] * t27 + (c5 * t46 - s5 * t41);
-        let t49 = k21 * (t26 * t27 - t47);
-        let t50 = k22 * (qd[4] * t26 + (s5 * t46 + c5 * t41));
-        let t51 = s6 * t34 - c6 * t33
-            + (k21 * (s4 * t44 + c4 * t45) + (t27 * t31 + k14 * t48));
-        let t52 = t28 * t30 - t26 * t31 + t50;
-        let t53 = s6 * t33 + c6 * t34
-            + (k13 * (c5 * (c4 * t44 - s4 * t45) + s5 * (t39 + (k19 * t17 + a3 * t16)))
-                + (k15 * t47 - t27 * t30));
-        let t54 = c5 * t49 - s5 * t29;
-        let t55 = k13 * (t27 * t28 + t48);
-        let t56 = c5 * t29 + s5 * t49;
-        let t57 = k11 * t46 - t22 * t25 + (c5 * t51 - s5 * t52);
-        let t58 = t23 * t24 - t21 * t25 - t53;
-        let t59 = t22 * t24 + k23 * t41 + (s5 * t51 + c5 * t52);
-        let t60 = c4 * t54 - s4 * t55;
-        let t61 = s4 * t54 + c4 * t55;
-        let t62 = k19 * t61
-            + (k24 * t35 + (t12 * t20 - t13 * t19 + (k7 * t40 + k25 * t41))
-                + (c4 * t57 - s4 * t58));
-        let t63 = a3 * t61 + (k26 * t35 + (t13 * t18 - t11 * t20 + k8 * t40) + t59);
-        let t64 = a3 * t56 - a2_d4 * t60
-            + (k27 * t39 - k24 * t38 + (t11 * t19 - t12 * t18 + k28 * t41)
-                - (s4 * t57 + c4 * t58));
-        let t65 = k26 * t15 + k24 * t16 + t60;
-        let t66 = k29 * t17 + k27 * t16 + t56;
-        let t67 = s3 * t65 + c3 * t66;
-        let t68 = a2_d4 * t67
-            + (k30 * t2 - k31 * t1 + (t3 * t9 - t4 * t8 + (k2 * t5 + k32 * t6)) + t64);
-        let t69 = s2
-            * (k17 * t67
-                + (t4 * t10 - qd[1] * t9 + (k3 * t5 + k33 * t6) + (c3 * t62 - s3 * t63)))
+        let t1 = s2 * qd[0];
+        let t2 = c2 * qd[0];
+        let t3 = qd[1] * t2;
+        let t4 = qd[1] * t1;
+        let t5 = k1 * qd[1] + (k2 * t1 + k3 * t2);
+        let t6 = k3 * t1 + k4 * qd[1];
+        let t7 = k5 * qd[1] + (k1 * t1 + k4 * t2);
+        let t8 = c3 * t1 + s3 * t2;
+        let t9 = c3 * t2 - s3 * t1;
+        let t10 = qd[1] + qd[2];
+        let t11 = t10 * t10;
+        let t12 = t9 * t9 + t11;
+        let t13 = t8 * t9;
+        let t14 = t8 * t8 + t11;
+        let t15 = k6 * t8 + k7 * t9;
+        let t16 = k7 * t8 + k8 * t10;
+        let t17 = k8 * t9 + k9 * t10;
+        let t18 = c4 * t8 - s4 * t10;
+        let t19 = s4 * t8 + c4 * t10;
+        let t20 = qd[3] + t9;
+        let t21 = k10 * t18;
+        let t22 = k11 * t20;
+        let t23 = c5 * t18 + s5 * t20;
+        let t24 = c5 * t20 - s5 * t18;
+        let t25 = qd[4] + t19;
+        let t26 = k12 * (t23 * t23 + t25 * t25);
+        let t27 = k13 * t23;
+        let t28 = k14 * t25;
+        let t29 = k15 * (qd[5] + t24);
+        let t30 = (s6 * t23 + c6 * t25) * t29;
+        let t31 = (c6 * t23 - s6 * t25) * t29;
+        let t32 = k16 * t4 - d3 * (qd[0] * qd[0]);
+        let t33 = k17 * s2 - a2_d4 * (t2 * t2 + qd[1] * qd[1]);
+        let t34 = k17 * c2 + a2_d4 * (t1 * t2);
+        let t35 = c3 * t33 + s3 * t34;
+        let t36 = c3 * t34 - s3 * t33;
+        let t37 = qd[2] * t9 + (c3 * t3 - s3 * t4);
+        let t38 = qd[2] * t8 + (s3 * t3 + c3 * t4);
+        let t39 = t8 * t10 + t38;
+        let t40 = t9 * t10 + t37;
+        let t41 = t35 + (a2_d4 * t13 - a3 * t12);
+        let t42 = t32 + (a3 * t39 + a2_d4 * t40);
+        let t43 = c4 * t37 - qd[3] * t19;
+        let t44 = qd[3] * t18 + s4 * t37;
+        let t45 = qd[4] * t24 + (c5 * t43 - s5 * t38);
+        let t46 = k12 * (t23 * t24 - t44);
+        let t47 = k12 * (t24 * t25 + t45);
+        let t48 = k15 * (qd[4] * t23 + (s5 * t43 + c5 * t38));
+        let t49 = -t48;
+        let t50 = s6 * t31 - c6 * t30
+            + (k12 * (s4 * t41 + c4 * t42) + (t24 * t28 + k13 * t45));
+        let t51 = t25 * t27 - t23 * t28 - t48;
+        let t52 = s6 * t30 + c6 * t31
+            + (k14 * t44 - t24 * t27
+                - k12
+                    * (c5 * (c4 * t41 - s4 * t42)
+                        + s5 * (t36 + (a3 * t13 - a2_d4 * t14))));
+        let t53 = s5 * t26 + c5 * t46;
+        let t54 = s5 * t46 - c5 * t26;
+        let t55 = k10 * t43 - t19 * t22 + (c5 * t50 - s5 * t51);
+        let t56 = t20 * t21 - t18 * t22 - t52;
+        let t57 = t19 * t21 - k11 * t38 + (s5 * t50 + c5 * t51);
+        let t58 = c4 * t53 + s4 * t47;
+        let t59 = c4 * t47 - s4 * t53;
+        let t60 = a2_d4 * t59
+            + (k18 * t32 + (t9 * t17 - t10 * t16 + (k6 * t37 - k7 * t38))
+                + (c4 * t55 - s4 * t56));
+        let t61 = t10 * t15 - t8 * t17 + k7 * t37 - k19 * t32 + t57 - a3 * t59;
+        let t62 = a3 * t54 - a2_d4 * t58
+            + (k19 * t36 - k18 * t35 + (t8 * t16 - t9 * t15 - k8 * t38)
+                - (s4 * t55 + c4 * t56));
+        let t63 = k18 * t13 - k19 * t12 + t58;
+        let t64 = k19 * t13 - k18 * t14 + t54;
+        let t65 = s3 * t63 + c3 * t64;
+        let t66 = a2_d4 * t65
+            + (k20 * c2 - k21 * s2 + (t1 * t6 - t2 * t5 + (k1 * t3 - k4 * t4)) + t62);
+        let t67 = s2
+            * (t2 * t7 - qd[1] * t6 + (k2 * t3 - k3 * t4) + (c3 * t60 - s3 * t61)
+                - d3 * t65)
             + c2
-                * (d3 * (c3 * t65 - s3 * t66) - a2_d4 * (k27 * t42 + k24 * t43 - t61)
-                    + (qd[1] * t8 - t3 * t10 + k4 * t5 + (s3 * t62 + c3 * t63)));
+                * (d3 * (c3 * t63 - s3 * t64) - a2_d4 * (k19 * t39 + k18 * t40 + t59)
+                    + (qd[1] * t5 - t1 * t7 + k3 * t3 + (s3 * t60 + c3 * t61)));
         ::denavit::__private::nalgebra::SVector::<
             T,
             6,
-        >::from_column_slice(&[t69, t68, t64, t59, t53, t50])
+        >::from_column_slice(&[t67, t66, t62, t57, t52, t49])
     }
     /// q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)) in rad/s² (m/s² at prismatic joints), by an unrolled D = L diag(p) Lᵀ solve; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.
     ///
-    /// Straight-line code: 378 mul, 278 add, 0 neg, 6 div, 0 sqrt, 6 sin_cos.
+    /// Straight-line code: 377 mul, 278 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos.
     #[inline]
     fn try_forward_dynamics(
         &self,
@@ -1984,407 +1903,299 @@ impl<
         ::denavit::__private::denavit_runtime::DynamicsError,
     > {
         let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00004);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00020216);
-        let k3: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0003021600000000001);
-        let k4: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0018421599999999998);
-        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.00004);
-        let k6: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0012435839999999998);
-        let k7: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
-        let k8: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.00005846399999999999);
-        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00040432);
-        let k10: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0024871679999999997);
-        let k11: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.00011692799999999998);
-        let k12: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.004974335999999999);
-        let k13: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.00023385599999999995);
-        let k14: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.008347998000000002);
-        let k15: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.9257810475000001);
-        let k16: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.7697525880000002);
-        let k17: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.02191385);
-        let k18: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.045092796000000004);
-        let k19: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.6478396910000002);
-        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00080864);
-        let k21: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0006043200000000002);
-        let k22: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0008642879999999998);
-        let k23: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.5535232436250004);
-        let k24: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.3239198455000001);
-        let k25: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.022546398000000002);
-        let k26: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(2.1071040725000003);
-        let k27: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.35899007050000004);
-        let k28: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.3848762940000001);
-        let k29: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.010956925);
-        let k30: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
-        let k31: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.6903913435000002);
-        let k32: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
-        let k33: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
-        let k34: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
-        let k35: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.7481140020000003);
-        let k36: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.32511984550000006);
-        let k37: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.011273199000000001);
-        let k38: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0047376);
-        let k39: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.35865007050000003);
-        let k40: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0002999999999999999);
-        let k41: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0015999999999999999);
-        let k42: T = ::denavit::__private::nalgebra::convert::<
+        let k2: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(-0.0028799999999999997);
-        let k43: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00024216);
-        let k44: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
+        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.00064216);
         let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let k45: T = ::denavit::__private::nalgebra::convert::<f64, T>(2.0);
-        let k46: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
-        let k47: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0203);
         let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let k48: T = ::denavit::__private::nalgebra::convert::<
+        let k4: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0028799999999999997);
-        let k49: T = ::denavit::__private::nalgebra::convert::<
+        >(-0.00005846399999999999);
+        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
+        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00024216);
+        let k6: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-0.0015999999999999999);
-        let k50: T = ::denavit::__private::nalgebra::convert::<
+        >(0.0002999999999999999);
+        let k7: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.8913300000000002);
-        let k51: T = ::denavit::__private::nalgebra::convert::<
+        >(0.0015999999999999999);
+        let k8: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.011273199000000001);
-        let k52: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.025374999999999998);
-        let k53: T = ::denavit::__private::nalgebra::convert::<
+        >(0.0012435839999999998);
+        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0203);
+        let k10: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.025374999999999998);
-        let k54: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0047376);
-        let k55: T = ::denavit::__private::nalgebra::convert::<
+        let k11: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-0.8913300000000002);
-        let k56: T = ::denavit::__private::nalgebra::convert::<
+        >(0.8913300000000002);
+        let k12: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(3.7955899999999994);
-        let k57: T = ::denavit::__private::nalgebra::convert::<
+        >(0.32511984550000006);
+        let k13: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.10439999999999999);
-        let k58: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.023751);
-        let k59: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0070992);
-        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
-        let k60: T = ::denavit::__private::nalgebra::convert::<
+        >(-0.011273199000000001);
+        let k14: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0047376);
+        let k15: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.13848166650000002);
-        let k61: T = ::denavit::__private::nalgebra::convert::<
+        >(0.35865007050000003);
+        let k16: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0004321439999999999);
-        let k62: T = ::denavit::__private::nalgebra::convert::<
+        >(1.7481140020000003);
+        let k17: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0038075187499999994);
-        let k63: T = ::denavit::__private::nalgebra::convert::<
+        >(-0.6903913435000002);
+        let k18: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
+        let k19: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-0.0004321439999999999);
-        let k64: T = ::denavit::__private::nalgebra::convert::<
+        >(3.1535422856250004);
+        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
+        let k21: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
+        let k22: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.6903913435000002);
-        let k65: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.00064216);
+        >(0.0028799999999999997);
+        let k23: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
+        let k24: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.8636);
+        let k25: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
+        let k26: T = ::denavit::__private::nalgebra::convert::<f64, T>(37.2347379);
+        let k27: T = ::denavit::__private::nalgebra::convert::<f64, T>(1.024164);
         // sin and cos of the joint angles
-        let q23 = q[1] + q[2];
-        let ([s2, s3, s4, s5, s23, s6], [c2, c3, c4, c5, c23, c6]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[1],
             q[2],
             q[3],
             q[4],
-            q23,
             q[5],
         ]);
         // D(q)
-        let t1 = c4 * s5;
+        let t1 = k1 * s5;
         let t2 = k1 * c5;
-        let t3 = c5 * c5;
-        let t4 = k2 * t3;
-        let t5 = k2 * c5;
-        let t6 = k3 - t4;
-        let t7 = c4 * t6;
-        let t8 = k4 - t4;
-        let t9 = k5 * (s23 * t1 - c5 * c23);
-        let t10 = k6 * s3;
-        let t11 = k6 * c3;
-        let t12 = k1 * (s4 * s5);
-        let t13 = c4 * (k7 + k6 * c5) - k8 * s5;
-        let t14 = k9 * c5;
-        let t15 = k10 + t14;
-        let t16 = k10 + t5;
-        let t17 = c4 * (t7 - k11 * s5);
-        let t18 = c5 * t16;
-        let piv1 = c2
-            * (c5
-                * (c2 * t16 + (k11 * s2 - k10 * s23)
-                    - c3 * (c23 * (k12 + t14) + k13 * s23))
-                + (k14 * s2 + k15 * c2 - k16 * s23 + k17 * c23
-                    - c3 * (k18 * s23 + k19 * c23))
-                - c4
-                    * (s5
-                        * (s2 * t15 - (k11 * c2 - k10 * c23)
-                            - c3 * (s23 * (k12 + k20 * c5) - k13 * c23))
-                        + c4 * (c2 * t6 - c3 * (c23 * (k21 - k9 * t3)))))
-            + (s5 * (k22 * s4 - k11 * c4) + (k23 - t4)
-                + c3
-                    * (c3 * (k24 + t18 - t17)
-                        + s3 * (k25 + k11 * c5 - c4 * (s5 * t15))));
-        let t19 = k26 - k16 * s3 + k17 * c3 + c5 * (t5 + (k10 - k10 * s3))
-            - c4 * (s5 * (k11 + k10 * c3) - t7);
-        let t20 = k27 - k28 * s3 + k29 * c3 + c5 * (t5 + (k10 - t10))
-            - c4 * (s5 * (k11 + t11) - t7);
-        let t21 = t17 + (k27 + t18);
+        let t3 = c4 * t1;
+        let t4 = s4 * t1;
+        let t5 = c2 * (c3 * t2 - s3 * t3) - s2 * (c3 * t3 + s3 * t2);
+        let t6 = k2 * c5;
+        let t7 = k2 * s5;
+        let t8 = c4 * t6;
+        let t9 = s4 * t6;
+        let t10 = k3 * s4;
+        let t11 = k3 * c4;
+        let t12 = a2_d4 * t9;
+        let t13 = a3 * t9;
+        let t14 = t10 + t12;
+        let t15 = k4 * s5 - a2_d4 * t8 - t11;
+        let t16 = s3 * t8 + c3 * t7;
+        let t17 = t15 + a2_d4 * t16;
+        let t18 = c2 * (c3 * t13 - s3 * t14 + (t12 + d3 * (c3 * t8 - s3 * t7)))
+            - s2 * (c3 * t14 + s3 * t13 + d3 * t16);
+        let t19 = k5 * c5;
+        let t20 = s5 * t19 - c5 * t1;
+        let t21 = k6 + (c5 * t19 + s5 * t1);
+        let t22 = k7 + (s5 * (k5 * s5) + c5 * t2);
+        let t23 = s4 * t7;
+        let t24 = c4 * t7;
+        let t25 = c4 * t20;
+        let t26 = a2_d4 * t24;
+        let t27 = a3 * t24;
+        let t28 = a2_d4 * t23;
+        let t29 = t25 - t26;
+        let t30 = t22 + t27;
+        let t31 = t28 - s4 * t20;
+        let t32 = s3 * t23;
+        let t33 = t31 - a2_d4 * t32;
+        let t34 = s2 * (c3 * t29 - s3 * t30 + d3 * t32)
+            + c2 * (s3 * t29 + c3 * t30 + (t26 - d3 * (c3 * t23)));
+        let t35 = c4 * t21;
+        let t36 = k8 * c5;
+        let t37 = k4 * c5;
+        let t38 = t27 + t36;
+        let t39 = s4 * t35 + c4 * t10 + k9 * t23;
+        let t40 = t27 + t30;
+        let t41 = k10 + t24;
+        let t42 = k11 - t6;
+        let t43 = k12 + (t36 + (c4 * t35 - s4 * t10 + t36));
+        let t44 = k13 + (t25 + t37 - t26);
+        let t45 = k13 + (t29 + t37);
+        let t46 = k14 + t31;
+        let t47 = k15 + (t38 + (s4 * (s4 * t21) - c4 * t11 + t38));
+        let t48 = c3 * t42 + s3 * t41;
+        let t49 = c3 * t41 - s3 * t42;
+        let t50 = c3 * t39 + s3 * t46;
+        let t51 = d3 * t49;
+        let t52 = a2_d4 * t49;
+        let t53 = c3 * t46 - s3 * t39 - d3 * t48;
+        let t54 = t47 + t52;
+        let t55 = c2 * t53 - s2 * (t50 + t51);
+        let t56 = c3 * t43 - s3 * t45;
+        let t57 = c3 * t44 - s3 * t40;
+        let t58 = s3 * t43 + c3 * t45;
+        let t59 = s3 * t44 + c3 * t40;
+        let t60 = d3 * t23;
+        let t61 = a2_d4 * t48;
+        let t62 = t60 - t52;
+        let t63 = k16 + (t52 + t54);
+        let t64 = s2 * (k17 + (t28 - t50 - t51)) + c2 * (k18 + t53);
+        let piv1 = k19
+            + (s2
+                * (s2 * (k20 + (c3 * t56 - s3 * t57 - t60 - t60))
+                    + c2 * (k21 + (c3 * t58 - s3 * t59 - t61)))
+                + c2
+                    * (s2 * (k21 + (s3 * t56 + c3 * t57 - t61))
+                        + c2 * (s3 * t58 + c3 * t59 - t62 - t62)));
         // C q̇ + G
-        let t22 = k30 * s2;
-        let t23 = k30 * c2;
-        let t24 = s2 * qd[0];
-        let t25 = c2 * qd[0];
-        let t26 = qd[1] * t25;
-        let t27 = qd[1] * t24;
-        let t28 = t25 * t25;
-        let t29 = k31 * qd[1] + (k32 * t24 + k33 * t25);
-        let t30 = k33 * t24 + k34 * qd[1];
-        let t31 = k35 * qd[1] + (k31 * t24 + k34 * t25);
-        let t32 = c3 * t24 + s3 * t25;
-        let t33 = c3 * t25 - s3 * t24;
-        let t34 = qd[1] + qd[2];
-        let t35 = t34 * t34;
-        let t36 = t33 * t33 + t35;
-        let t37 = t32 * t33;
-        let t38 = t32 * t32 + t35;
-        let t39 = k36 * t32 + k37 * t33;
-        let t40 = k37 * t32 + k38 * t34;
-        let t41 = k38 * t33 + k39 * t34;
-        let t42 = c4 * t32 - s4 * t34;
-        let t43 = s4 * t32 + c4 * t34;
-        let t44 = qd[3] + t33;
-        let t45 = k40 * t42;
-        let t46 = k41 * t44;
-        let t47 = c5 * t42 + s5 * t44;
-        let t48 = c5 * t44 - s5 * t42;
-        let t49 = qd[4] + t43;
-        let t50 = k42 * (t47 * t47 + t49 * t49);
-        let t51 = k43 * t47;
-        let t52 = k7 * t49;
-        let t53 = k1 * (qd[5] + t48);
-        let t54 = (s6 * t47 + c6 * t49) * t53;
-        let t55 = (c6 * t47 - s6 * t49) * t53;
-        let t56 = k44 * (t24 * t24 + t28) + a2_d4 * (k45 * t27);
-        let t57 = t22 + k46 * (t28 + qd[1] * qd[1]);
-        let t58 = t23 + a2_d4 * (t24 * t25);
-        let t59 = c3 * t57 + s3 * t58;
-        let t60 = c3 * t58 - s3 * t57;
-        let t61 = qd[2] * t33 + (c3 * t26 - s3 * t27);
-        let t62 = qd[2] * t32 + (s3 * t26 + c3 * t27);
-        let t63 = t32 * t34 + t62;
-        let t64 = t33 * t34 + t61;
-        let t65 = t59 + (k47 * t36 + a2_d4 * t37);
-        let t66 = t56 + (a3 * t63 + a2_d4 * t64);
-        let t67 = c4 * t61 - qd[3] * t43;
-        let t68 = qd[3] * t42 + s4 * t61;
-        let t69 = qd[4] * t48 + (c5 * t67 - s5 * t62);
-        let t70 = k48 * (t47 * t48 - t68);
-        let t71 = k5 * (qd[4] * t47 + (s5 * t67 + c5 * t62));
-        let t72 = s6 * t55 - c6 * t54
-            + (k48 * (s4 * t65 + c4 * t66) + (t48 * t52 + k43 * t69));
-        let t73 = t49 * t51 - t47 * t52 + t71;
-        let t74 = s6 * t54 + c6 * t55
-            + (k42 * (c5 * (c4 * t65 - s4 * t66) + s5 * (t60 + (k46 * t38 + a3 * t37)))
-                + (k7 * t68 - t48 * t51));
-        let t75 = c5 * t70 - s5 * t50;
-        let t76 = k42 * (t48 * t49 + t69);
-        let t77 = c5 * t50 + s5 * t70;
-        let t78 = k40 * t67 - t43 * t46 + (c5 * t72 - s5 * t73);
-        let t79 = t44 * t45 - t42 * t46 - t74;
-        let t80 = t43 * t45 + k49 * t62 + (s5 * t72 + c5 * t73);
-        let t81 = c4 * t75 - s4 * t76;
-        let t82 = s4 * t75 + c4 * t76;
-        let t83 = k46 * t82
-            + (k50 * t56 + (t33 * t41 - t34 * t40 + (k36 * t61 + k51 * t62))
-                + (c4 * t78 - s4 * t79));
-        let t84 = a3 * t82 + (k52 * t56 + (t34 * t39 - t32 * t41 + k37 * t61) + t80);
-        let t85 = a3 * t77 - a2_d4 * t81
-            + (k53 * t60 - k50 * t59 + (t32 * t40 - t33 * t39 + k54 * t62)
-                - (s4 * t78 + c4 * t79));
-        let t86 = k52 * t36 + k50 * t37 + t81;
-        let t87 = k55 * t38 + k53 * t37 + t77;
-        let t88 = s3 * t86 + c3 * t87;
-        let t89 = a2_d4 * t88
-            + (k56 * t23 - k57 * t22 + (t24 * t30 - t25 * t29 + (k31 * t26 + k58 * t27))
-                + t85);
-        let t90 = s2
-            * (k44 * t88
-                + (t25 * t31 - qd[1] * t30 + (k32 * t26 + k59 * t27)
-                    + (c3 * t83 - s3 * t84)))
+        let t65 = s2 * qd[0];
+        let t66 = c2 * qd[0];
+        let t67 = qd[1] * t66;
+        let t68 = qd[1] * t65;
+        let t69 = k17 * qd[1] + (k20 * t65 + k21 * t66);
+        let t70 = k21 * t65 + k18 * qd[1];
+        let t71 = k16 * qd[1] + (k17 * t65 + k18 * t66);
+        let t72 = c3 * t65 + s3 * t66;
+        let t73 = c3 * t66 - s3 * t65;
+        let t74 = qd[1] + qd[2];
+        let t75 = t74 * t74;
+        let t76 = t73 * t73 + t75;
+        let t77 = t72 * t73;
+        let t78 = t72 * t72 + t75;
+        let t79 = k12 * t72 + k13 * t73;
+        let t80 = k13 * t72 + k14 * t74;
+        let t81 = k14 * t73 + k15 * t74;
+        let t82 = c4 * t72 - s4 * t74;
+        let t83 = s4 * t72 + c4 * t74;
+        let t84 = qd[3] + t73;
+        let t85 = k6 * t82;
+        let t86 = k7 * t84;
+        let t87 = c5 * t82 + s5 * t84;
+        let t88 = c5 * t84 - s5 * t82;
+        let t89 = qd[4] + t83;
+        let t90 = k22 * (t87 * t87 + t89 * t89);
+        let t91 = k5 * t87;
+        let t92 = k23 * t89;
+        let t93 = k1 * (qd[5] + t88);
+        let t94 = (s6 * t87 + c6 * t89) * t93;
+        let t95 = (c6 * t87 - s6 * t89) * t93;
+        let t96 = k24 * t68 - d3 * (qd[0] * qd[0]);
+        let t97 = k25 * s2 - a2_d4 * (t66 * t66 + qd[1] * qd[1]);
+        let t98 = k25 * c2 + a2_d4 * (t65 * t66);
+        let t99 = c3 * t97 + s3 * t98;
+        let t100 = c3 * t98 - s3 * t97;
+        let t101 = qd[2] * t73 + (c3 * t67 - s3 * t68);
+        let t102 = qd[2] * t72 + (s3 * t67 + c3 * t68);
+        let t103 = t72 * t74 + t102;
+        let t104 = t73 * t74 + t101;
+        let t105 = t99 + (a2_d4 * t77 - a3 * t76);
+        let t106 = t96 + (a3 * t103 + a2_d4 * t104);
+        let t107 = c4 * t101 - qd[3] * t83;
+        let t108 = qd[3] * t82 + s4 * t101;
+        let t109 = qd[4] * t88 + (c5 * t107 - s5 * t102);
+        let t110 = k22 * (t87 * t88 - t108);
+        let t111 = k22 * (t88 * t89 + t109);
+        let t112 = k1 * (qd[4] * t87 + (s5 * t107 + c5 * t102));
+        let t113 = s6 * t95 - c6 * t94
+            + (k22 * (s4 * t105 + c4 * t106) + (t88 * t92 + k5 * t109));
+        let t114 = t89 * t91 - t87 * t92 - t112;
+        let t115 = s6 * t94 + c6 * t95
+            + (k23 * t108 - t88 * t91
+                - k22
+                    * (c5 * (c4 * t105 - s4 * t106)
+                        + s5 * (t100 + (a3 * t77 - a2_d4 * t78))));
+        let t116 = s5 * t90 + c5 * t110;
+        let t117 = s5 * t110 - c5 * t90;
+        let t118 = k6 * t107 - t83 * t86 + (c5 * t113 - s5 * t114);
+        let t119 = t84 * t85 - t82 * t86 - t115;
+        let t120 = t83 * t85 - k7 * t102 + (s5 * t113 + c5 * t114);
+        let t121 = c4 * t116 + s4 * t111;
+        let t122 = c4 * t111 - s4 * t116;
+        let t123 = a2_d4 * t122
+            + (k11 * t96 + (t73 * t81 - t74 * t80 + (k12 * t101 - k13 * t102))
+                + (c4 * t118 - s4 * t119));
+        let t124 = t74 * t79 - t72 * t81 + k13 * t101 - k10 * t96 + t120 - a3 * t122;
+        let t125 = a3 * t117 - a2_d4 * t121
+            + (k10 * t100 - k11 * t99 + (t72 * t80 - t73 * t79 - k14 * t102)
+                - (s4 * t118 + c4 * t119));
+        let t126 = k11 * t77 - k10 * t76 + t121;
+        let t127 = k10 * t77 - k11 * t78 + t117;
+        let t128 = s3 * t126 + c3 * t127;
+        let t129 = a2_d4 * t128
+            + (k26 * c2 - k27 * s2 + (t65 * t70 - t66 * t69 + (k17 * t67 - k18 * t68))
+                + t125);
+        let t130 = s2
+            * (t66 * t71 - qd[1] * t70 + (k20 * t67 - k21 * t68)
+                + (c3 * t123 - s3 * t124) - d3 * t128)
             + c2
-                * (d3 * (c3 * t86 - s3 * t87) - a2_d4 * (k53 * t63 + k50 * t64 - t82)
-                    + (qd[1] * t29 - t24 * t31 + k33 * t26 + (s3 * t83 + c3 * t84)));
+                * (d3 * (c3 * t126 - s3 * t127)
+                    - a2_d4 * (k10 * t103 + k11 * t104 + t122)
+                    + (qd[1] * t69 - t65 * t71 + k21 * t67 + (s3 * t123 + c3 * t124)));
         // q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ
-        let t91 = k6 + t5;
-        let t92 = c23 * t91;
-        let t93 = k8 * s23;
-        let t94 = c23 * (k60 + k61 * c5);
-        let t95 = s23 * (k62 - k61 * t1);
-        let t96 = k6 * c2;
-        let t97 = k8 * c23;
-        let t98 = s5 * (c4 * (t96 + t97 - s23 * t91) + k63 * (s4 * c23)) - c23 * t8;
-        let t99 = c4 * (s23 * t6);
-        let t100 = s4 * (s5 * (t92 + (k6 * s2 + t93)) - t99)
-            + (t95 + (t94 + (k64 * s2 + k58 * c2)));
-        let t101 = s4 * (s5 * (t92 + t93) - t99) + (t94 + t95);
-        let t102 = s4 * (c5 * (t97 + (t96 - k6 * s23)) + k65 * s23)
-            + k61 * (c23 * (c4 * c5) - s5 * s23);
-        let t103 = T::one() / piv1;
-        let t104 = t100 * t103;
-        let t105 = t101 * t103;
-        let t106 = t98 * t103;
-        let t107 = t102 * t103;
-        let t108 = t9 * t103;
-        let piv2 = t19 - t100 * t104;
-        let t109 = T::one() / piv2;
-        let t110 = t20 - t101 * t104;
-        let t111 = t109 * t110;
-        let t112 = s4 * (s5 * (t5 + (k6 - t10))) + t98 * t104;
-        let t113 = t109 * t112;
-        let t114 = s5 * (k8 + t11) - c4 * (k7 + c5 * (k6 * (T::one() - s3)))
-            + t102 * t104;
-        let t115 = t109 * t114;
-        let t116 = t12 + t9 * t104;
-        let t117 = t109 * t116;
-        let piv3 = t21 - t101 * t105 - t110 * t111;
-        let t118 = T::one() / piv3;
-        let t119 = t111 * t112 - (s4 * (s5 * t91) + t98 * t105);
-        let t120 = t118 * t119;
-        let t121 = t13 - t102 * t105 + t111 * t114;
-        let t122 = t118 * t121;
-        let t123 = t12 + t9 * t105 - t111 * t116;
-        let t124 = t118 * t123;
-        let piv4 = t8 - t98 * t106 - t112 * t113 - t119 * t120;
-        let t125 = T::one() / piv4;
-        let t126 = t102 * t106 + t113 * t114 + t120 * t121;
-        let t127 = t125 * t126;
-        let t128 = t2 + t9 * t106 + t113 * t116 - t120 * t123;
-        let t129 = t125 * t128;
-        let piv5 = k7 - t102 * t107 - t114 * t115 - t121 * t122 - t126 * t127;
-        let t130 = T::one() / piv5;
-        let t131 = t9 * t107 + t115 * t116 - t122 * t123 + t127 * t128;
-        let t132 = t130 * t131;
-        let piv6 = k1 - t9 * t108 - t116 * t117 - t123 * t124 - t128 * t129
-            - t131 * t132;
-        let t133 = tau[0] - t90;
-        let t134 = tau[1] - t89 + t104 * t133;
-        let t135 = tau[2] - t85 + t105 * t133 - t111 * t134;
-        let t136 = tau[3] - t80 + t106 * t133 + t113 * t134 - t120 * t135;
-        let t137 = tau[4] - t74 + t107 * t133 + t115 * t134 - t122 * t135 + t127 * t136;
+        let t131 = T::one() / piv1;
+        let t132 = t64 * t131;
+        let t133 = t55 * t131;
+        let t134 = t34 * t131;
+        let t135 = t18 * t131;
+        let t136 = t5 * t131;
+        let piv2 = t63 - t64 * t132;
+        let t137 = T::one() / piv2;
+        let t138 = t54 - t55 * t132;
+        let t139 = t137 * t138;
+        let t140 = t33 - t34 * t132;
+        let t141 = t137 * t140;
+        let t142 = t17 - t18 * t132;
+        let t143 = t137 * t142;
+        let t144 = t4 - t5 * t132;
+        let t145 = t137 * t144;
+        let piv3 = t47 - t55 * t133 - t138 * t139;
+        let t146 = T::one() / piv3;
+        let t147 = t31 - t34 * t133 - t139 * t140;
+        let t148 = t146 * t147;
+        let t149 = t15 - t18 * t133 - t139 * t142;
+        let t150 = t146 * t149;
+        let t151 = t4 - t5 * t133 - t139 * t144;
+        let t152 = t146 * t151;
+        let piv4 = t22 - t34 * t134 - t140 * t141 - t147 * t148;
+        let t153 = T::one() / piv4;
+        let t154 = t18 * t134 + t141 * t142 + t148 * t149;
+        let t155 = t153 * t154;
+        let t156 = t2 - t5 * t134 - t141 * t144 - t148 * t151;
+        let t157 = t153 * t156;
+        let piv5 = k23 - t18 * t135 - t142 * t143 - t149 * t150 - t154 * t155;
+        let t158 = T::one() / piv5;
+        let t159 = t155 * t156 - (t5 * t135 + t143 * t144 + t150 * t151);
+        let t160 = t158 * t159;
+        let piv6 = k1 - t5 * t136 - t144 * t145 - t151 * t152 - t156 * t157
+            - t159 * t160;
+        let t161 = tau[0] - t130;
+        let t162 = tau[1] - t129 - t132 * t161;
+        let t163 = tau[2] - t125 - t133 * t161 - t139 * t162;
+        let t164 = tau[3] - t120 - t134 * t161 - t141 * t162 - t148 * t163;
+        let t165 = tau[4] - t115 - t135 * t161 - t143 * t162 - t150 * t163 + t155 * t164;
         let qdd6 = T::one() / piv6
-            * (tau[5] - t71 - t108 * t133 - t117 * t134 - t124 * t135 - t129 * t136
-                - t132 * t137);
-        let qdd5 = t130 * t137 - t132 * qdd6;
-        let qdd4 = t125 * t136 + t127 * qdd5 - t129 * qdd6;
-        let qdd3 = t118 * t135 - t120 * qdd4 - t122 * qdd5 - t124 * qdd6;
-        let qdd2 = t109 * t134 - t111 * qdd3 + t113 * qdd4 + t115 * qdd5 - t117 * qdd6;
-        let qdd1 = t103 * t133 + t104 * qdd2 + t105 * qdd3 + t106 * qdd4 + t107 * qdd5
-            - t108 * qdd6;
+            * (t112 + tau[5] - t136 * t161 - t145 * t162 - t152 * t163 - t157 * t164
+                - t160 * t165);
+        let qdd5 = t158 * t165 - t160 * qdd6;
+        let qdd4 = t153 * t164 + t155 * qdd5 - t157 * qdd6;
+        let qdd3 = t146 * t163 - t148 * qdd4 - t150 * qdd5 - t152 * qdd6;
+        let qdd2 = t137 * t162 - t139 * qdd3 - t141 * qdd4 - t143 * qdd5 - t145 * qdd6;
+        let qdd1 = t131 * t161 - t132 * qdd2 - t133 * qdd3 - t134 * qdd4 - t135 * qdd5
+            - t136 * qdd6;
         let positive = ::denavit::__private::denavit_runtime::dynamics::pivot_is_positive::<
             T,
         >;
-        if !(positive(6, piv1, piv1) && positive(6, piv2, t19) && positive(6, piv3, t21)
-            && positive(6, piv4, t8) && positive(6, piv5, k7) && positive(6, piv6, k1))
+        if !(positive(6, piv1, piv1) && positive(6, piv2, t63) && positive(6, piv3, t47)
+            && positive(6, piv4, t22) && positive(6, piv5, k23) && positive(6, piv6, k1))
         {
             return ::core::result::Result::Err(
                 ::denavit::__private::denavit_runtime::DynamicsError::SingularMassMatrix,
@@ -2404,7 +2215,7 @@ impl<
 > ::denavit::__private::denavit_runtime::closed_form::ClosedFormIk<T, 6> for Puma560 {
     /// Every solution q of K(q) = `target` in closed form (6-DoF with a spherical wrist (task: the full pose)), within the joint limits (revolute angles in (−π, π], or ± 2π to fit the limits), duplicates merged, each reproducing the target's task to 1e4 ε; empty when the pose is out of reach or `target` is no rigid transform.
     ///
-    /// Straight-line code of the 8 candidates with their joints' cosines and sines: 472 mul, 254 add, 75 neg, 24 div, 35 sqrt, 8 sin_cos, 30 atan2; then K(q) of each candidate that exists, from those cosines and sines.
+    /// Straight-line code of the 8 candidates with their joints' cosines and sines: 452 mul, 246 add, 78 neg, 24 div, 35 sqrt, 8 sin_cos, 30 atan2; then K(q) of each candidate that exists, from those cosines and sines.
     fn ik_all(
         &self,
         target: &::denavit::__private::nalgebra::Matrix4<T>,
@@ -2435,173 +2246,171 @@ impl<
         let k5: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-0.008765539999999994);
+        >(-0.004382769999999997);
         let k6: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.18645124000000002);
+        >(0.09322562000000001);
         let k7: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(28.701899543227718);
+        >(-0.008765539999999994);
         let k8: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.020299999999999985);
-        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let k10: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
-        let k11: T = ::denavit::__private::nalgebra::convert::<
+        >(0.18645124000000002);
+        let k9: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.022515002499999996);
-        let k12: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
-        let k13: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-28.701899543227718);
-        let k14: T = ::denavit::__private::nalgebra::convert::<
+        >(28.701899543227718);
+        let k10: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.5826485607275222);
-        let k15: T = ::denavit::__private::nalgebra::convert::<
+        let k11: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(12.39348022276573);
-        let k16: T = ::denavit::__private::nalgebra::convert::<f64, T>(2.0);
-        let k17: T = ::denavit::__private::nalgebra::convert::<f64, T>(-2.0);
+        let k12: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
+        let k13: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.022515002499999996);
+        let k14: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
+        let k15: T = ::denavit::__private::nalgebra::convert::<f64, T>(2.0);
         // every candidate of the 6-DoF with a spherical wrist (task: the full pose) solver
         let t1 = k1 * eps;
         let t2 = target[(2, 3)] * target[(2, 3)];
         let t3 = target[(0, 3)] * target[(0, 3)] + target[(1, 3)] * target[(1, 3)];
         let t4 = t2 + t3;
-        let t5 = k3 * (k2 - t4);
-        let t6 = k4 - t5 * t5;
-        let t7 = t6 + k4 * eps;
-        let t8 = t6.max(T::zero()).sqrt();
-        let t9 = k5 * t5;
-        let t10 = k6 * t5;
-        let t11 = k5 * t8;
-        let t12 = k6 * t8;
-        let t13 = t9 - t12;
-        let t14 = t10 + t11;
-        let t16 = k7 * t13;
-        let t17 = k7 * t14;
-        let t18 = t9 + t12;
-        let t19 = t10 - t11;
-        let t21 = k7 * t18;
-        let t22 = k7 * t19;
-        let t23 = k8 * t17 + k9 * t16;
-        let t24 = k9 + (k8 * t16 + k10 * t17);
-        let t25 = t24 * t24;
-        let t26 = t23 * t23;
-        let t27 = t26 + (k11 + t25);
-        let t28 = t2 + k11;
-        let t29 = t27 - t28;
-        let t30 = t1 + t29;
-        let t31 = t29.max(T::zero()).sqrt();
-        let t32 = eps * eps;
-        let t33 = t3 - t4 * t32;
-        let t34 = t25 + t26 - t27 * t32;
-        let t35 = if t33 > T::zero() {
-            if t34 > T::zero() { t31 } else { t24 }
+        let t5 = k2 - t4;
+        let t6 = k3 * t5;
+        let t7 = k4 - t6 * t6;
+        let t8 = t7 + k4 * eps;
+        let t9 = t7.max(T::zero()).sqrt();
+        let t10 = k5 * t5;
+        let t11 = k6 * t5;
+        let t12 = k7 * t9;
+        let t13 = k8 * t9;
+        let t14 = t10 - t13;
+        let t15 = t11 + t12;
+        let t17 = k9 * t14;
+        let t18 = k9 * t15;
+        let t19 = t10 + t13;
+        let t20 = t11 - t12;
+        let t22 = k9 * t19;
+        let t23 = k9 * t20;
+        let t24 = k10 * t15 + k11 * t14;
+        let t25 = k12 + (k10 * t14 - k11 * t15);
+        let t26 = t25 * t25;
+        let t27 = t24 * t24;
+        let t28 = t27 + (k13 + t26);
+        let t29 = t2 + k13;
+        let t30 = t28 - t29;
+        let t31 = t1 + t30;
+        let t32 = t30.max(T::zero()).sqrt();
+        let t33 = eps * eps;
+        let t34 = t3 - t4 * t33;
+        let t35 = t26 + t27 - t28 * t33;
+        let t36 = if t34 > T::zero() {
+            if t35 > T::zero() { t32 } else { t25 }
         } else {
             target[(0, 3)]
         };
-        let t36 = if t33 > T::zero() { k12 } else { target[(1, 3)] };
-        let t37 = if t33 > T::zero() {
-            if t34 > T::zero() { target[(2, 3)] } else { t23 }
+        let t37 = if t34 > T::zero() { k14 } else { target[(1, 3)] };
+        let t38 = if t34 > T::zero() {
+            if t35 > T::zero() { target[(2, 3)] } else { t24 }
         } else {
             target[(2, 3)]
         };
-        let t38 = t24 * t37;
-        let t39 = t23 * t35 - t38;
-        let t40 = t23 * t37;
-        let t41 = t24 * t35 + t40;
-        let t42 = t35 * t35;
-        let t43 = t37 * t37;
-        let t44 = t36 * t36;
-        let t45 = t42 + t44;
-        let t46 = t32 * (t43 + t45);
-        let t47 = t42 + t43 - t46;
-        let t49 = T::one() / (t41 * t41 + t39 * t39).sqrt();
-        let t50 = if t34 > T::zero() {
-            if t47 > T::zero() { t41 * t49 } else { T::one() }
+        let t39 = t25 * t38;
+        let t40 = t24 * t36 - t39;
+        let t41 = t24 * t38;
+        let t42 = t25 * t36 + t41;
+        let t43 = t36 * t36;
+        let t44 = t38 * t38;
+        let t45 = t37 * t37;
+        let t46 = t43 + t45;
+        let t47 = t33 * (t44 + t46);
+        let t48 = t43 + t44 - t47;
+        let t50 = T::one() / (t42 * t42 + t40 * t40).sqrt();
+        let t51 = if t35 > T::zero() {
+            if t48 > T::zero() { t42 * t50 } else { T::one() }
         } else {
             T::one()
         };
-        let t51 = if t34 > T::zero() {
-            if t47 > T::zero() { -(t39 * t49) } else { T::zero() }
+        let t52 = if t35 > T::zero() {
+            if t48 > T::zero() { -(t40 * t50) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t52 = target[(0, 3)] * t36;
-        let t53 = target[(1, 3)] * t35 - t52;
-        let t54 = target[(1, 3)] * t36;
-        let t55 = target[(0, 3)] * t35 + t54;
-        let t56 = t45 - t46;
-        let t58 = T::one() / (t55 * t55 + t53 * t53).sqrt();
-        let t59 = if t56 > T::zero() {
-            if t33 > T::zero() { t55 * t58 } else { T::one() }
+        let t53 = target[(0, 3)] * t37;
+        let t54 = target[(1, 3)] * t36 - t53;
+        let t55 = target[(1, 3)] * t37;
+        let t56 = target[(0, 3)] * t36 + t55;
+        let t57 = t46 - t47;
+        let t59 = T::one() / (t56 * t56 + t54 * t54).sqrt();
+        let t60 = if t57 > T::zero() {
+            if t34 > T::zero() { t56 * t59 } else { T::one() }
         } else {
             T::one()
         };
-        let t60 = if t56 > T::zero() {
-            if t33 > T::zero() { t53 * t58 } else { T::zero() }
+        let t61 = if t57 > T::zero() {
+            if t34 > T::zero() { t54 * t59 } else { T::zero() }
         } else {
             T::zero()
         };
-        let t61 = if t33 > T::zero() {
-            if t34 > T::zero() { -t31 } else { t24 }
+        let t62 = if t34 > T::zero() {
+            if t35 > T::zero() { -t32 } else { t25 }
         } else {
             target[(0, 3)]
         };
-        let t62 = t23 * t61 - t38;
-        let t63 = t40 + t24 * t61;
-        let t64 = t61 * t61;
-        let t65 = t44 + t64;
-        let t66 = t32 * (t43 + t65);
-        let t67 = t43 + t64 - t66;
-        let t69 = T::one() / (t63 * t63 + t62 * t62).sqrt();
-        let t70 = if t34 > T::zero() {
-            if t67 > T::zero() { t63 * t69 } else { T::one() }
+        let t63 = t24 * t62 - t39;
+        let t64 = t41 + t25 * t62;
+        let t65 = t62 * t62;
+        let t66 = t45 + t65;
+        let t67 = t33 * (t44 + t66);
+        let t68 = t44 + t65 - t67;
+        let t70 = T::one() / (t64 * t64 + t63 * t63).sqrt();
+        let t71 = if t35 > T::zero() {
+            if t68 > T::zero() { t64 * t70 } else { T::one() }
         } else {
             T::one()
         };
-        let t71 = if t34 > T::zero() {
-            if t67 > T::zero() { -(t62 * t69) } else { T::zero() }
+        let t72 = if t35 > T::zero() {
+            if t68 > T::zero() { -(t63 * t70) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t72 = target[(1, 3)] * t61 - t52;
-        let t73 = t54 + target[(0, 3)] * t61;
-        let t74 = t65 - t66;
-        let t76 = T::one() / (t73 * t73 + t72 * t72).sqrt();
-        let t77 = if t74 > T::zero() {
-            if t33 > T::zero() { t73 * t76 } else { T::one() }
+        let t73 = target[(1, 3)] * t62 - t53;
+        let t74 = t55 + target[(0, 3)] * t62;
+        let t75 = t66 - t67;
+        let t77 = T::one() / (t74 * t74 + t73 * t73).sqrt();
+        let t78 = if t75 > T::zero() {
+            if t34 > T::zero() { t74 * t77 } else { T::one() }
         } else {
             T::one()
         };
-        let t78 = if t74 > T::zero() {
-            if t33 > T::zero() { t72 * t76 } else { T::zero() }
+        let t79 = if t75 > T::zero() {
+            if t34 > T::zero() { t73 * t77 } else { T::zero() }
         } else {
             T::zero()
         };
-        let t79 = k13 * t19;
-        let t80 = k14 * t19 + k15 * t18;
-        let t81 = k9 + (k14 * t18 + k9 * t79);
+        let t80 = k10 * t20 + k11 * t19;
+        let t81 = k12 + (k10 * t19 - k11 * t20);
         let t82 = t81 * t81;
         let t83 = t80 * t80;
-        let t84 = t83 + (k11 + t82);
-        let t85 = t84 - t28;
+        let t84 = t83 + (k13 + t82);
+        let t85 = t84 - t29;
         let t86 = t1 + t85;
         let t87 = t85.max(T::zero()).sqrt();
-        let t88 = t82 + t83 - t32 * t84;
-        let t89 = if t33 > T::zero() {
+        let t88 = t82 + t83 - t33 * t84;
+        let t89 = if t34 > T::zero() {
             if t88 > T::zero() { t87 } else { t81 }
         } else {
             target[(0, 3)]
         };
-        let t90 = if t33 > T::zero() {
+        let t90 = if t34 > T::zero() {
             if t88 > T::zero() { target[(2, 3)] } else { t80 }
         } else {
             target[(2, 3)]
@@ -2612,8 +2421,8 @@ impl<
         let t94 = t81 * t89 + t93;
         let t95 = t89 * t89;
         let t96 = t90 * t90;
-        let t97 = t44 + t95;
-        let t98 = t32 * (t96 + t97);
+        let t97 = t45 + t95;
+        let t98 = t33 * (t96 + t97);
         let t99 = t95 + t96 - t98;
         let t101 = T::one() / (t94 * t94 + t92 * t92).sqrt();
         let t102 = if t88 > T::zero() {
@@ -2626,21 +2435,21 @@ impl<
         } else {
             T::zero()
         };
-        let t104 = target[(1, 3)] * t89 - t52;
-        let t105 = t54 + target[(0, 3)] * t89;
+        let t104 = target[(1, 3)] * t89 - t53;
+        let t105 = t55 + target[(0, 3)] * t89;
         let t106 = t97 - t98;
         let t108 = T::one() / (t105 * t105 + t104 * t104).sqrt();
         let t109 = if t106 > T::zero() {
-            if t33 > T::zero() { t105 * t108 } else { T::one() }
+            if t34 > T::zero() { t105 * t108 } else { T::one() }
         } else {
             T::one()
         };
         let t110 = if t106 > T::zero() {
-            if t33 > T::zero() { t104 * t108 } else { T::zero() }
+            if t34 > T::zero() { t104 * t108 } else { T::zero() }
         } else {
             T::zero()
         };
-        let t111 = if t33 > T::zero() {
+        let t111 = if t34 > T::zero() {
             if t88 > T::zero() { -t87 } else { t81 }
         } else {
             target[(0, 3)]
@@ -2648,8 +2457,8 @@ impl<
         let t112 = t80 * t111 - t91;
         let t113 = t93 + t81 * t111;
         let t114 = t111 * t111;
-        let t115 = t44 + t114;
-        let t116 = t32 * (t96 + t115);
+        let t115 = t45 + t114;
+        let t116 = t33 * (t96 + t115);
         let t117 = t96 + t114 - t116;
         let t119 = T::one() / (t113 * t113 + t112 * t112).sqrt();
         let t120 = if t88 > T::zero() {
@@ -2662,36 +2471,36 @@ impl<
         } else {
             T::zero()
         };
-        let t122 = target[(1, 3)] * t111 - t52;
-        let t123 = t54 + target[(0, 3)] * t111;
+        let t122 = target[(1, 3)] * t111 - t53;
+        let t123 = t55 + target[(0, 3)] * t111;
         let t124 = t115 - t116;
         let t126 = T::one() / (t123 * t123 + t122 * t122).sqrt();
         let t127 = if t124 > T::zero() {
-            if t33 > T::zero() { t123 * t126 } else { T::one() }
+            if t34 > T::zero() { t123 * t126 } else { T::one() }
         } else {
             T::one()
         };
         let t128 = if t124 > T::zero() {
-            if t33 > T::zero() { t122 * t126 } else { T::zero() }
+            if t34 > T::zero() { t122 * t126 } else { T::zero() }
         } else {
             T::zero()
         };
-        let t129 = t50 * t59;
-        let t130 = t51 * t59;
-        let t131 = t50 * t60;
-        let t132 = t51 * t60;
-        let t133 = t16 * t129 - t17 * t130;
-        let t134 = t17 * t129 + t16 * t130;
-        let t135 = t16 * t131 - t17 * t132;
-        let t136 = t17 * t131 + t16 * t132;
-        let t137 = t16 * t51 + t17 * t50;
-        let t138 = t16 * t50 - t17 * t51;
+        let t129 = t51 * t60;
+        let t130 = t52 * t60;
+        let t131 = t51 * t61;
+        let t132 = t52 * t61;
+        let t133 = t17 * t129 - t18 * t130;
+        let t134 = t18 * t129 + t17 * t130;
+        let t135 = t17 * t131 - t18 * t132;
+        let t136 = t18 * t131 + t17 * t132;
+        let t137 = t17 * t52 + t18 * t51;
+        let t138 = t17 * t51 - t18 * t52;
         let t139 = target[(2, 1)] * t137
             + (target[(0, 1)] * t133 + target[(1, 1)] * t135);
         let t140 = target[(2, 2)] * t137
             + (target[(0, 2)] * t133 + target[(1, 2)] * t135);
-        let t141 = target[(1, 1)] * t59 - target[(0, 1)] * t60;
-        let t142 = target[(1, 2)] * t59 - target[(0, 2)] * t60;
+        let t141 = target[(1, 1)] * t60 - target[(0, 1)] * t61;
+        let t142 = target[(1, 2)] * t60 - target[(0, 2)] * t61;
         let t143 = target[(2, 1)] * t138
             - (target[(0, 1)] * t134 + target[(1, 1)] * t136);
         let t144 = target[(2, 2)] * t138
@@ -2699,92 +2508,92 @@ impl<
         let t145 = T::one() - t144;
         let t146 = T::one() + t144;
         let t147 = t140 * t140 + t142 * t142;
-        let t155 = t147 - t32 * (t147 + t144 * t144);
-        let t163 = T::one() - t32;
-        let t187 = t70 * t77;
-        let t188 = t71 * t77;
-        let t189 = t70 * t78;
-        let t190 = t71 * t78;
-        let t191 = t16 * t187 - t17 * t188;
-        let t192 = t17 * t187 + t16 * t188;
-        let t193 = t16 * t189 - t17 * t190;
-        let t194 = t17 * t189 + t16 * t190;
-        let t195 = t16 * t71 + t17 * t70;
-        let t196 = t16 * t70 - t17 * t71;
-        let t197 = target[(2, 1)] * t195
-            + (target[(0, 1)] * t191 + target[(1, 1)] * t193);
-        let t198 = target[(2, 2)] * t195
-            + (target[(0, 2)] * t191 + target[(1, 2)] * t193);
-        let t199 = target[(1, 1)] * t77 - target[(0, 1)] * t78;
-        let t200 = target[(1, 2)] * t77 - target[(0, 2)] * t78;
-        let t201 = target[(2, 1)] * t196
-            - (target[(0, 1)] * t192 + target[(1, 1)] * t194);
-        let t202 = target[(2, 2)] * t196
-            - (target[(0, 2)] * t192 + target[(1, 2)] * t194);
-        let t203 = T::one() - t202;
-        let t204 = T::one() + t202;
-        let t205 = t198 * t198 + t200 * t200;
-        let t213 = t205 - t32 * (t205 + t202 * t202);
-        let t244 = t102 * t109;
-        let t245 = t103 * t109;
-        let t246 = t102 * t110;
-        let t247 = t103 * t110;
-        let t248 = t21 * t244 - t22 * t245;
-        let t249 = t79 * t244 - t21 * t245;
-        let t250 = t21 * t246 - t22 * t247;
-        let t251 = t79 * t246 - t21 * t247;
-        let t252 = t21 * t103 + t22 * t102;
-        let t253 = t79 * t103 + t21 * t102;
-        let t254 = target[(2, 1)] * t252
-            + (target[(0, 1)] * t248 + target[(1, 1)] * t250);
-        let t255 = target[(2, 2)] * t252
-            + (target[(0, 2)] * t248 + target[(1, 2)] * t250);
-        let t256 = target[(1, 1)] * t109 - target[(0, 1)] * t110;
-        let t257 = target[(1, 2)] * t109 - target[(0, 2)] * t110;
-        let t258 = target[(2, 1)] * t253
-            + (target[(0, 1)] * t249 + target[(1, 1)] * t251);
-        let t259 = target[(2, 2)] * t253
-            + (target[(0, 2)] * t249 + target[(1, 2)] * t251);
-        let t260 = T::one() - t259;
-        let t261 = T::one() + t259;
-        let t262 = t255 * t255 + t257 * t257;
-        let t270 = t262 - t32 * (t262 + t259 * t259);
-        let t301 = t120 * t127;
-        let t302 = t121 * t127;
-        let t303 = t120 * t128;
-        let t304 = t121 * t128;
-        let t305 = t21 * t301 - t22 * t302;
-        let t306 = t79 * t301 - t21 * t302;
-        let t307 = t21 * t303 - t22 * t304;
-        let t308 = t79 * t303 - t21 * t304;
-        let t309 = t21 * t121 + t22 * t120;
-        let t310 = t79 * t121 + t21 * t120;
-        let t311 = target[(2, 1)] * t309
-            + (target[(0, 1)] * t305 + target[(1, 1)] * t307);
-        let t312 = target[(2, 2)] * t309
-            + (target[(0, 2)] * t305 + target[(1, 2)] * t307);
-        let t313 = target[(1, 1)] * t127 - target[(0, 1)] * t128;
-        let t314 = target[(1, 2)] * t127 - target[(0, 2)] * t128;
-        let t315 = target[(2, 1)] * t310
-            + (target[(0, 1)] * t306 + target[(1, 1)] * t308);
-        let t316 = target[(2, 2)] * t310
-            + (target[(0, 2)] * t306 + target[(1, 2)] * t308);
-        let t317 = T::one() - t316;
-        let t318 = T::one() + t316;
-        let t319 = t312 * t312 + t314 * t314;
-        let t327 = t319 - t32 * (t319 + t316 * t316);
-        let [t15, t20, t48, t57, t68, t75, t100, t107, t118, t125, t148, t206, t263, t320,
+        let t154 = t147 - t33 * (t147 + t144 * t144);
+        let t162 = T::one() - t33;
+        let t185 = t71 * t78;
+        let t186 = t72 * t78;
+        let t187 = t71 * t79;
+        let t188 = t72 * t79;
+        let t189 = t17 * t185 - t18 * t186;
+        let t190 = t18 * t185 + t17 * t186;
+        let t191 = t17 * t187 - t18 * t188;
+        let t192 = t18 * t187 + t17 * t188;
+        let t193 = t17 * t72 + t18 * t71;
+        let t194 = t17 * t71 - t18 * t72;
+        let t195 = target[(2, 1)] * t193
+            + (target[(0, 1)] * t189 + target[(1, 1)] * t191);
+        let t196 = target[(2, 2)] * t193
+            + (target[(0, 2)] * t189 + target[(1, 2)] * t191);
+        let t197 = target[(1, 1)] * t78 - target[(0, 1)] * t79;
+        let t198 = target[(1, 2)] * t78 - target[(0, 2)] * t79;
+        let t199 = target[(2, 1)] * t194
+            - (target[(0, 1)] * t190 + target[(1, 1)] * t192);
+        let t200 = target[(2, 2)] * t194
+            - (target[(0, 2)] * t190 + target[(1, 2)] * t192);
+        let t201 = T::one() - t200;
+        let t202 = T::one() + t200;
+        let t203 = t196 * t196 + t198 * t198;
+        let t210 = t203 - t33 * (t203 + t200 * t200);
+        let t240 = t102 * t109;
+        let t241 = t103 * t109;
+        let t242 = t102 * t110;
+        let t243 = t103 * t110;
+        let t244 = t22 * t240 - t23 * t241;
+        let t245 = t23 * t240 + t22 * t241;
+        let t246 = t22 * t242 - t23 * t243;
+        let t247 = t23 * t242 + t22 * t243;
+        let t248 = t22 * t103 + t23 * t102;
+        let t249 = t22 * t102 - t23 * t103;
+        let t250 = target[(2, 1)] * t248
+            + (target[(0, 1)] * t244 + target[(1, 1)] * t246);
+        let t251 = target[(2, 2)] * t248
+            + (target[(0, 2)] * t244 + target[(1, 2)] * t246);
+        let t252 = target[(1, 1)] * t109 - target[(0, 1)] * t110;
+        let t253 = target[(1, 2)] * t109 - target[(0, 2)] * t110;
+        let t254 = target[(2, 1)] * t249
+            - (target[(0, 1)] * t245 + target[(1, 1)] * t247);
+        let t255 = target[(2, 2)] * t249
+            - (target[(0, 2)] * t245 + target[(1, 2)] * t247);
+        let t256 = T::one() - t255;
+        let t257 = T::one() + t255;
+        let t258 = t251 * t251 + t253 * t253;
+        let t265 = t258 - t33 * (t258 + t255 * t255);
+        let t295 = t120 * t127;
+        let t296 = t121 * t127;
+        let t297 = t120 * t128;
+        let t298 = t121 * t128;
+        let t299 = t22 * t295 - t23 * t296;
+        let t300 = t23 * t295 + t22 * t296;
+        let t301 = t22 * t297 - t23 * t298;
+        let t302 = t23 * t297 + t22 * t298;
+        let t303 = t22 * t121 + t23 * t120;
+        let t304 = t22 * t120 - t23 * t121;
+        let t305 = target[(2, 1)] * t303
+            + (target[(0, 1)] * t299 + target[(1, 1)] * t301);
+        let t306 = target[(2, 2)] * t303
+            + (target[(0, 2)] * t299 + target[(1, 2)] * t301);
+        let t307 = target[(1, 1)] * t127 - target[(0, 1)] * t128;
+        let t308 = target[(1, 2)] * t127 - target[(0, 2)] * t128;
+        let t309 = target[(2, 1)] * t304
+            - (target[(0, 1)] * t300 + target[(1, 1)] * t302);
+        let t310 = target[(2, 2)] * t304
+            - (target[(0, 2)] * t300 + target[(1, 2)] * t302);
+        let t311 = T::one() - t310;
+        let t312 = T::one() + t310;
+        let t313 = t306 * t306 + t308 * t308;
+        let t320 = t313 - t33 * (t313 + t310 * t310);
+        let [t16, t21, t49, t58, t69, t76, t100, t107, t118, t125, t148, t204, t259, t314,
         ] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
-            [t14, t13, T::one(), T::one()],
-            [t19, t18, T::one(), T::one()],
-            [-t39, t41, t34, t47],
-            [t53, t55, t56, t33],
-            [-t62, t63, t34, t67],
-            [t72, t73, t74, t33],
+            [t15, t14, T::one(), T::one()],
+            [t20, t19, T::one(), T::one()],
+            [-t40, t42, t35, t48],
+            [t54, t56, t57, t34],
+            [-t63, t64, t35, t68],
+            [t73, t74, t75, t34],
             [-t92, t94, t88, t99],
-            [t104, t105, t106, t33],
+            [t104, t105, t106, t34],
             [-t112, t113, t88, t117],
-            [t122, t123, t124, t33],
+            [t122, t123, t124, t34],
             [
                 (t145 * t145 + t147).sqrt(),
                 (t147 + t146 * t146).sqrt(),
@@ -2792,332 +2601,324 @@ impl<
                 T::one(),
             ],
             [
-                (t203 * t203 + t205).sqrt(),
-                (t205 + t204 * t204).sqrt(),
+                (t201 * t201 + t203).sqrt(),
+                (t203 + t202 * t202).sqrt(),
                 T::one(),
                 T::one(),
             ],
             [
-                (t260 * t260 + t262).sqrt(),
-                (t262 + t261 * t261).sqrt(),
+                (t256 * t256 + t258).sqrt(),
+                (t258 + t257 * t257).sqrt(),
                 T::one(),
                 T::one(),
             ],
             [
-                (t317 * t317 + t319).sqrt(),
-                (t319 + t318 * t318).sqrt(),
+                (t311 * t311 + t313).sqrt(),
+                (t313 + t312 * t312).sqrt(),
                 T::one(),
                 T::one(),
             ],
         ]);
-        let t149 = k16 * t148;
+        let t149 = k15 * t148;
         let t150 = -t149;
-        let t207 = k16 * t206;
-        let t208 = k17 * t206;
-        let t264 = k16 * t263;
-        let t265 = k17 * t263;
-        let t321 = k16 * t320;
-        let t322 = k17 * t320;
+        let t205 = k15 * t204;
+        let t206 = -t205;
+        let t260 = k15 * t259;
+        let t261 = -t260;
+        let t315 = k15 * t314;
+        let t316 = -t315;
         let (
             [st149,
             st150,
-            st207,
-            st208,
-            st264,
-            st265,
-            st321,
-            st322,
+            st205,
+            st206,
+            st260,
+            st261,
+            st315,
+            st316,
             ],
             [ct149,
             ct150,
-            ct207,
-            ct208,
-            ct264,
-            ct265,
-            ct321,
-            ct322,
+            ct205,
+            ct206,
+            ct260,
+            ct261,
+            ct315,
+            ct316,
             ],
         ) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             t149,
             t150,
-            t207,
-            t208,
-            t264,
-            t265,
-            t321,
-            t322,
+            t205,
+            t206,
+            t260,
+            t261,
+            t315,
+            t316,
         ]);
         let t151 = t142 * st149;
         let t152 = t140 * st149;
-        let t153 = st149 * st149;
-        let t154 = t153 - t32 * (t153 + ct149 * ct149);
-        let t157 = T::one() / (t152 * t152 + t151 * t151).sqrt();
-        let t158 = if t154 > T::zero() {
-            if t155 > T::zero() { -(t152 * t157) } else { T::one() }
+        let t153 = st149 * st149 - t33;
+        let t156 = T::one() / (t152 * t152 + t151 * t151).sqrt();
+        let t157 = if t153 > T::zero() {
+            if t154 > T::zero() { -(t152 * t156) } else { T::one() }
         } else {
             T::one()
         };
-        let t159 = if t154 > T::zero() {
-            if t155 > T::zero() { -(t151 * t157) } else { T::zero() }
+        let t158 = if t153 > T::zero() {
+            if t154 > T::zero() { -(t151 * t156) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t160 = t143 * st149 + (t139 * (ct149 * t158) + t141 * (ct149 * t159));
-        let t161 = t139 * t159 - t141 * t158;
-        let t162 = t139 * (st149 * t158) + t141 * (st149 * t159) - t143 * ct149;
-        let t164 = t160 * t160 + t161 * t161;
-        let t165 = t164 - t32 * (t164 + t162 * t162);
-        let t167 = T::one() / t164.sqrt();
-        let t168 = if t163 > T::zero() {
-            if t165 > T::zero() { -(t161 * t167) } else { T::one() }
+        let t159 = t143 * st149 + (t139 * (ct149 * t157) + t141 * (ct149 * t158));
+        let t160 = t139 * t158 - t141 * t157;
+        let t161 = t139 * (st149 * t157) + t141 * (st149 * t158) - t143 * ct149;
+        let t163 = t159 * t159 + t160 * t160;
+        let t164 = t163 - t33 * (t163 + t161 * t161);
+        let t166 = T::one() / t163.sqrt();
+        let t167 = if t162 > T::zero() {
+            if t164 > T::zero() { -(t160 * t166) } else { T::one() }
         } else {
             T::one()
         };
-        let t169 = if t163 > T::zero() {
-            if t165 > T::zero() { -(t160 * t167) } else { T::zero() }
+        let t168 = if t162 > T::zero() {
+            if t164 > T::zero() { -(t159 * t166) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t170 = t142 * st150;
-        let t171 = t140 * st150;
-        let t172 = st150 * st150;
-        let t173 = t172 - t32 * (t172 + ct150 * ct150);
-        let t175 = T::one() / (t171 * t171 + t170 * t170).sqrt();
-        let t176 = if t173 > T::zero() {
-            if t155 > T::zero() { -(t171 * t175) } else { T::one() }
+        let t169 = t142 * st150;
+        let t170 = t140 * st150;
+        let t171 = st150 * st150 - t33;
+        let t173 = T::one() / (t170 * t170 + t169 * t169).sqrt();
+        let t174 = if t171 > T::zero() {
+            if t154 > T::zero() { -(t170 * t173) } else { T::one() }
         } else {
             T::one()
         };
-        let t177 = if t173 > T::zero() {
-            if t155 > T::zero() { -(t170 * t175) } else { T::zero() }
+        let t175 = if t171 > T::zero() {
+            if t154 > T::zero() { -(t169 * t173) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t178 = t143 * st150 + (t139 * (ct150 * t176) + t141 * (ct150 * t177));
-        let t179 = t139 * t177 - t141 * t176;
-        let t180 = t139 * (st150 * t176) + t141 * (st150 * t177) - t143 * ct150;
-        let t181 = t178 * t178 + t179 * t179;
-        let t182 = t181 - t32 * (t181 + t180 * t180);
-        let t184 = T::one() / t181.sqrt();
-        let t185 = if t163 > T::zero() {
-            if t182 > T::zero() { -(t179 * t184) } else { T::one() }
+        let t176 = t143 * st150 + (t139 * (ct150 * t174) + t141 * (ct150 * t175));
+        let t177 = t139 * t175 - t141 * t174;
+        let t178 = t139 * (st150 * t174) + t141 * (st150 * t175) - t143 * ct150;
+        let t179 = t176 * t176 + t177 * t177;
+        let t180 = t179 - t33 * (t179 + t178 * t178);
+        let t182 = T::one() / t179.sqrt();
+        let t183 = if t162 > T::zero() {
+            if t180 > T::zero() { -(t177 * t182) } else { T::one() }
         } else {
             T::one()
         };
-        let t186 = if t163 > T::zero() {
-            if t182 > T::zero() { -(t178 * t184) } else { T::zero() }
+        let t184 = if t162 > T::zero() {
+            if t180 > T::zero() { -(t176 * t182) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t209 = t200 * st207;
-        let t210 = t198 * st207;
-        let t211 = st207 * st207;
-        let t212 = t211 - t32 * (t211 + ct207 * ct207);
-        let t215 = T::one() / (t210 * t210 + t209 * t209).sqrt();
-        let t216 = if t212 > T::zero() {
-            if t213 > T::zero() { -(t210 * t215) } else { T::one() }
+        let t207 = t198 * st205;
+        let t208 = t196 * st205;
+        let t209 = st205 * st205 - t33;
+        let t212 = T::one() / (t208 * t208 + t207 * t207).sqrt();
+        let t213 = if t209 > T::zero() {
+            if t210 > T::zero() { -(t208 * t212) } else { T::one() }
         } else {
             T::one()
         };
-        let t217 = if t212 > T::zero() {
-            if t213 > T::zero() { -(t209 * t215) } else { T::zero() }
+        let t214 = if t209 > T::zero() {
+            if t210 > T::zero() { -(t207 * t212) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t218 = t201 * st207 + (t197 * (ct207 * t216) + t199 * (ct207 * t217));
-        let t219 = t197 * t217 - t199 * t216;
-        let t220 = t197 * (st207 * t216) + t199 * (st207 * t217) - t201 * ct207;
-        let t221 = t218 * t218 + t219 * t219;
-        let t222 = t221 - t32 * (t221 + t220 * t220);
-        let t224 = T::one() / t221.sqrt();
-        let t225 = if t163 > T::zero() {
-            if t222 > T::zero() { -(t219 * t224) } else { T::one() }
+        let t215 = t199 * st205 + (t195 * (ct205 * t213) + t197 * (ct205 * t214));
+        let t216 = t195 * t214 - t197 * t213;
+        let t217 = t195 * (st205 * t213) + t197 * (st205 * t214) - t199 * ct205;
+        let t218 = t215 * t215 + t216 * t216;
+        let t219 = t218 - t33 * (t218 + t217 * t217);
+        let t221 = T::one() / t218.sqrt();
+        let t222 = if t162 > T::zero() {
+            if t219 > T::zero() { -(t216 * t221) } else { T::one() }
         } else {
             T::one()
         };
-        let t226 = if t163 > T::zero() {
-            if t222 > T::zero() { -(t218 * t224) } else { T::zero() }
+        let t223 = if t162 > T::zero() {
+            if t219 > T::zero() { -(t215 * t221) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t227 = t200 * st208;
-        let t228 = t198 * st208;
-        let t229 = st208 * st208;
-        let t230 = t229 - t32 * (t229 + ct208 * ct208);
-        let t232 = T::one() / (t228 * t228 + t227 * t227).sqrt();
-        let t233 = if t230 > T::zero() {
-            if t213 > T::zero() { -(t228 * t232) } else { T::one() }
+        let t224 = t198 * st206;
+        let t225 = t196 * st206;
+        let t226 = st206 * st206 - t33;
+        let t228 = T::one() / (t225 * t225 + t224 * t224).sqrt();
+        let t229 = if t226 > T::zero() {
+            if t210 > T::zero() { -(t225 * t228) } else { T::one() }
         } else {
             T::one()
         };
-        let t234 = if t230 > T::zero() {
-            if t213 > T::zero() { -(t227 * t232) } else { T::zero() }
+        let t230 = if t226 > T::zero() {
+            if t210 > T::zero() { -(t224 * t228) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t235 = t201 * st208 + (t197 * (ct208 * t233) + t199 * (ct208 * t234));
-        let t236 = t197 * t234 - t199 * t233;
-        let t237 = t197 * (st208 * t233) + t199 * (st208 * t234) - t201 * ct208;
-        let t238 = t235 * t235 + t236 * t236;
-        let t239 = t238 - t32 * (t238 + t237 * t237);
-        let t241 = T::one() / t238.sqrt();
-        let t242 = if t163 > T::zero() {
-            if t239 > T::zero() { -(t236 * t241) } else { T::one() }
+        let t231 = t199 * st206 + (t195 * (ct206 * t229) + t197 * (ct206 * t230));
+        let t232 = t195 * t230 - t197 * t229;
+        let t233 = t195 * (st206 * t229) + t197 * (st206 * t230) - t199 * ct206;
+        let t234 = t231 * t231 + t232 * t232;
+        let t235 = t234 - t33 * (t234 + t233 * t233);
+        let t237 = T::one() / t234.sqrt();
+        let t238 = if t162 > T::zero() {
+            if t235 > T::zero() { -(t232 * t237) } else { T::one() }
         } else {
             T::one()
         };
-        let t243 = if t163 > T::zero() {
-            if t239 > T::zero() { -(t235 * t241) } else { T::zero() }
+        let t239 = if t162 > T::zero() {
+            if t235 > T::zero() { -(t231 * t237) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t266 = t257 * st264;
-        let t267 = t255 * st264;
-        let t268 = st264 * st264;
-        let t269 = t268 - t32 * (t268 + ct264 * ct264);
-        let t272 = T::one() / (t267 * t267 + t266 * t266).sqrt();
-        let t273 = if t269 > T::zero() {
-            if t270 > T::zero() { -(t267 * t272) } else { T::one() }
+        let t262 = t253 * st260;
+        let t263 = t251 * st260;
+        let t264 = st260 * st260 - t33;
+        let t267 = T::one() / (t263 * t263 + t262 * t262).sqrt();
+        let t268 = if t264 > T::zero() {
+            if t265 > T::zero() { -(t263 * t267) } else { T::one() }
         } else {
             T::one()
         };
-        let t274 = if t269 > T::zero() {
-            if t270 > T::zero() { -(t266 * t272) } else { T::zero() }
+        let t269 = if t264 > T::zero() {
+            if t265 > T::zero() { -(t262 * t267) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t275 = t258 * st264 + (t254 * (ct264 * t273) + t256 * (ct264 * t274));
-        let t276 = t254 * t274 - t256 * t273;
-        let t277 = t254 * (st264 * t273) + t256 * (st264 * t274) - t258 * ct264;
-        let t278 = t275 * t275 + t276 * t276;
-        let t279 = t278 - t32 * (t278 + t277 * t277);
-        let t281 = T::one() / t278.sqrt();
-        let t282 = if t163 > T::zero() {
-            if t279 > T::zero() { -(t276 * t281) } else { T::one() }
+        let t270 = t254 * st260 + (t250 * (ct260 * t268) + t252 * (ct260 * t269));
+        let t271 = t250 * t269 - t252 * t268;
+        let t272 = t250 * (st260 * t268) + t252 * (st260 * t269) - t254 * ct260;
+        let t273 = t270 * t270 + t271 * t271;
+        let t274 = t273 - t33 * (t273 + t272 * t272);
+        let t276 = T::one() / t273.sqrt();
+        let t277 = if t162 > T::zero() {
+            if t274 > T::zero() { -(t271 * t276) } else { T::one() }
         } else {
             T::one()
         };
-        let t283 = if t163 > T::zero() {
-            if t279 > T::zero() { -(t275 * t281) } else { T::zero() }
+        let t278 = if t162 > T::zero() {
+            if t274 > T::zero() { -(t270 * t276) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t284 = t257 * st265;
-        let t285 = t255 * st265;
-        let t286 = st265 * st265;
-        let t287 = t286 - t32 * (t286 + ct265 * ct265);
-        let t289 = T::one() / (t285 * t285 + t284 * t284).sqrt();
-        let t290 = if t287 > T::zero() {
-            if t270 > T::zero() { -(t285 * t289) } else { T::one() }
+        let t279 = t253 * st261;
+        let t280 = t251 * st261;
+        let t281 = st261 * st261 - t33;
+        let t283 = T::one() / (t280 * t280 + t279 * t279).sqrt();
+        let t284 = if t281 > T::zero() {
+            if t265 > T::zero() { -(t280 * t283) } else { T::one() }
         } else {
             T::one()
         };
-        let t291 = if t287 > T::zero() {
-            if t270 > T::zero() { -(t284 * t289) } else { T::zero() }
+        let t285 = if t281 > T::zero() {
+            if t265 > T::zero() { -(t279 * t283) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t292 = t258 * st265 + (t254 * (ct265 * t290) + t256 * (ct265 * t291));
-        let t293 = t254 * t291 - t256 * t290;
-        let t294 = t254 * (st265 * t290) + t256 * (st265 * t291) - t258 * ct265;
-        let t295 = t292 * t292 + t293 * t293;
-        let t296 = t295 - t32 * (t295 + t294 * t294);
-        let t298 = T::one() / t295.sqrt();
-        let t299 = if t163 > T::zero() {
-            if t296 > T::zero() { -(t293 * t298) } else { T::one() }
+        let t286 = t254 * st261 + (t250 * (ct261 * t284) + t252 * (ct261 * t285));
+        let t287 = t250 * t285 - t252 * t284;
+        let t288 = t250 * (st261 * t284) + t252 * (st261 * t285) - t254 * ct261;
+        let t289 = t286 * t286 + t287 * t287;
+        let t290 = t289 - t33 * (t289 + t288 * t288);
+        let t292 = T::one() / t289.sqrt();
+        let t293 = if t162 > T::zero() {
+            if t290 > T::zero() { -(t287 * t292) } else { T::one() }
         } else {
             T::one()
         };
-        let t300 = if t163 > T::zero() {
-            if t296 > T::zero() { -(t292 * t298) } else { T::zero() }
+        let t294 = if t162 > T::zero() {
+            if t290 > T::zero() { -(t286 * t292) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t323 = t314 * st321;
-        let t324 = t312 * st321;
-        let t325 = st321 * st321;
-        let t326 = t325 - t32 * (t325 + ct321 * ct321);
-        let t329 = T::one() / (t324 * t324 + t323 * t323).sqrt();
-        let t330 = if t326 > T::zero() {
-            if t327 > T::zero() { -(t324 * t329) } else { T::one() }
+        let t317 = t308 * st315;
+        let t318 = t306 * st315;
+        let t319 = st315 * st315 - t33;
+        let t322 = T::one() / (t318 * t318 + t317 * t317).sqrt();
+        let t323 = if t319 > T::zero() {
+            if t320 > T::zero() { -(t318 * t322) } else { T::one() }
         } else {
             T::one()
         };
-        let t331 = if t326 > T::zero() {
-            if t327 > T::zero() { -(t323 * t329) } else { T::zero() }
+        let t324 = if t319 > T::zero() {
+            if t320 > T::zero() { -(t317 * t322) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t332 = t315 * st321 + (t311 * (ct321 * t330) + t313 * (ct321 * t331));
-        let t333 = t311 * t331 - t313 * t330;
-        let t334 = t311 * (st321 * t330) + t313 * (st321 * t331) - t315 * ct321;
-        let t335 = t332 * t332 + t333 * t333;
-        let t336 = t335 - t32 * (t335 + t334 * t334);
-        let t338 = T::one() / t335.sqrt();
-        let t339 = if t163 > T::zero() {
-            if t336 > T::zero() { -(t333 * t338) } else { T::one() }
+        let t325 = t309 * st315 + (t305 * (ct315 * t323) + t307 * (ct315 * t324));
+        let t326 = t305 * t324 - t307 * t323;
+        let t327 = t305 * (st315 * t323) + t307 * (st315 * t324) - t309 * ct315;
+        let t328 = t325 * t325 + t326 * t326;
+        let t329 = t328 - t33 * (t328 + t327 * t327);
+        let t331 = T::one() / t328.sqrt();
+        let t332 = if t162 > T::zero() {
+            if t329 > T::zero() { -(t326 * t331) } else { T::one() }
         } else {
             T::one()
         };
-        let t340 = if t163 > T::zero() {
-            if t336 > T::zero() { -(t332 * t338) } else { T::zero() }
+        let t333 = if t162 > T::zero() {
+            if t329 > T::zero() { -(t325 * t331) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t341 = t314 * st322;
-        let t342 = t312 * st322;
-        let t343 = st322 * st322;
-        let t344 = t343 - t32 * (t343 + ct322 * ct322);
-        let t346 = T::one() / (t342 * t342 + t341 * t341).sqrt();
-        let t347 = if t344 > T::zero() {
-            if t327 > T::zero() { -(t342 * t346) } else { T::one() }
+        let t334 = t308 * st316;
+        let t335 = t306 * st316;
+        let t336 = st316 * st316 - t33;
+        let t338 = T::one() / (t335 * t335 + t334 * t334).sqrt();
+        let t339 = if t336 > T::zero() {
+            if t320 > T::zero() { -(t335 * t338) } else { T::one() }
         } else {
             T::one()
         };
-        let t348 = if t344 > T::zero() {
-            if t327 > T::zero() { -(t341 * t346) } else { T::zero() }
+        let t340 = if t336 > T::zero() {
+            if t320 > T::zero() { -(t334 * t338) } else { T::zero() }
         } else {
             T::zero()
         };
-        let t349 = t315 * st322 + (t311 * (ct322 * t347) + t313 * (ct322 * t348));
-        let t350 = t311 * t348 - t313 * t347;
-        let t351 = t311 * (st322 * t347) + t313 * (st322 * t348) - t315 * ct322;
-        let t352 = t349 * t349 + t350 * t350;
-        let t353 = t352 - t32 * (t352 + t351 * t351);
-        let t355 = T::one() / t352.sqrt();
-        let t356 = if t163 > T::zero() {
-            if t353 > T::zero() { -(t350 * t355) } else { T::one() }
+        let t341 = t309 * st316 + (t305 * (ct316 * t339) + t307 * (ct316 * t340));
+        let t342 = t305 * t340 - t307 * t339;
+        let t343 = t305 * (st316 * t339) + t307 * (st316 * t340) - t309 * ct316;
+        let t344 = t341 * t341 + t342 * t342;
+        let t345 = t344 - t33 * (t344 + t343 * t343);
+        let t347 = T::one() / t344.sqrt();
+        let t348 = if t162 > T::zero() {
+            if t345 > T::zero() { -(t342 * t347) } else { T::one() }
         } else {
             T::one()
         };
-        let t357 = if t163 > T::zero() {
-            if t353 > T::zero() { -(t349 * t355) } else { T::zero() }
+        let t349 = if t162 > T::zero() {
+            if t345 > T::zero() { -(t341 * t347) } else { T::zero() }
         } else {
             T::zero()
         };
-        let [t156, t166, t174, t183, t214, t223, t231, t240, t271, t280, t288, t297,
-        t328, t337, t345, t354] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
-            [-t151, -t152, t154, t155],
-            [-t160, -t161, t163, t165],
-            [-t170, -t171, t173, t155],
-            [-t178, -t179, t163, t182],
-            [-t209, -t210, t212, t213],
-            [-t218, -t219, t163, t222],
-            [-t227, -t228, t230, t213],
-            [-t235, -t236, t163, t239],
-            [-t266, -t267, t269, t270],
-            [-t275, -t276, t163, t279],
-            [-t284, -t285, t287, t270],
-            [-t292, -t293, t163, t296],
-            [-t323, -t324, t326, t327],
-            [-t332, -t333, t163, t336],
-            [-t341, -t342, t344, t327],
-            [-t349, -t350, t163, t353],
+        let [t155, t165, t172, t181, t211, t220, t227, t236, t266, t275, t282, t291,
+        t321, t330, t337, t346] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
+            [-t151, -t152, t153, t154],
+            [-t159, -t160, t162, t164],
+            [-t169, -t170, t171, t154],
+            [-t176, -t177, t162, t180],
+            [-t207, -t208, t209, t210],
+            [-t215, -t216, t162, t219],
+            [-t224, -t225, t226, t210],
+            [-t231, -t232, t162, t235],
+            [-t262, -t263, t264, t265],
+            [-t270, -t271, t162, t274],
+            [-t279, -t280, t281, t265],
+            [-t286, -t287, t162, t290],
+            [-t317, -t318, t319, t320],
+            [-t325, -t326, t162, t329],
+            [-t334, -t335, t336, t320],
+            [-t341, -t342, t162, t345],
         ]);
         let accept = ::denavit::__private::denavit_runtime::closed_form::Acceptance::full_pose(
             ::denavit::__private::nalgebra::convert::<f64, T>(1.03395),
         );
-        if t7 >= T::zero() && t30 >= T::zero() {
+        if t8 >= T::zero() && t31 >= T::zero() {
             accept
                 .push_with(
                     self,
@@ -3125,22 +2926,22 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t57, t48, t15, t156, t149, t166]),
+                    >::from_column_slice(&[t58, t49, t16, t155, t149, t165]),
                     |q| Self::__fk_cos_sin(
                         q,
                         &[
-                            [t59, t60],
-                            [t50, t51],
-                            [t16, t17],
-                            [t158, t159],
+                            [t60, t61],
+                            [t51, t52],
+                            [t17, t18],
+                            [t157, t158],
                             [ct149, st149],
-                            [t168, t169],
+                            [t167, t168],
                         ],
                     ),
                     &mut out,
                 );
         }
-        if t7 >= T::zero() && t30 >= T::zero() {
+        if t8 >= T::zero() && t31 >= T::zero() {
             accept
                 .push_with(
                     self,
@@ -3148,22 +2949,22 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t57, t48, t15, t174, t150, t183]),
+                    >::from_column_slice(&[t58, t49, t16, t172, t150, t181]),
                     |q| Self::__fk_cos_sin(
                         q,
                         &[
-                            [t59, t60],
-                            [t50, t51],
-                            [t16, t17],
-                            [t176, t177],
+                            [t60, t61],
+                            [t51, t52],
+                            [t17, t18],
+                            [t174, t175],
                             [ct150, st150],
-                            [t185, t186],
+                            [t183, t184],
                         ],
                     ),
                     &mut out,
                 );
         }
-        if t7 >= T::zero() && t30 >= T::zero() {
+        if t8 >= T::zero() && t31 >= T::zero() {
             accept
                 .push_with(
                     self,
@@ -3171,22 +2972,22 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t75, t68, t15, t214, t207, t223]),
+                    >::from_column_slice(&[t76, t69, t16, t211, t205, t220]),
                     |q| Self::__fk_cos_sin(
                         q,
                         &[
-                            [t77, t78],
-                            [t70, t71],
-                            [t16, t17],
-                            [t216, t217],
-                            [ct207, st207],
-                            [t225, t226],
+                            [t78, t79],
+                            [t71, t72],
+                            [t17, t18],
+                            [t213, t214],
+                            [ct205, st205],
+                            [t222, t223],
                         ],
                     ),
                     &mut out,
                 );
         }
-        if t7 >= T::zero() && t30 >= T::zero() {
+        if t8 >= T::zero() && t31 >= T::zero() {
             accept
                 .push_with(
                     self,
@@ -3194,22 +2995,22 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t75, t68, t15, t231, t208, t240]),
+                    >::from_column_slice(&[t76, t69, t16, t227, t206, t236]),
                     |q| Self::__fk_cos_sin(
                         q,
                         &[
-                            [t77, t78],
-                            [t70, t71],
-                            [t16, t17],
-                            [t233, t234],
-                            [ct208, st208],
-                            [t242, t243],
+                            [t78, t79],
+                            [t71, t72],
+                            [t17, t18],
+                            [t229, t230],
+                            [ct206, st206],
+                            [t238, t239],
                         ],
                     ),
                     &mut out,
                 );
         }
-        if t7 >= T::zero() && t86 >= T::zero() {
+        if t8 >= T::zero() && t86 >= T::zero() {
             accept
                 .push_with(
                     self,
@@ -3217,45 +3018,22 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t107, t100, t20, t271, t264, t280]),
-                    |q| Self::__fk_cos_sin(
-                        q,
-                        &[
-                            [t109, t110],
-                            [t102, t103],
-                            [t21, t22],
-                            [t273, t274],
-                            [ct264, st264],
-                            [t282, t283],
-                        ],
-                    ),
-                    &mut out,
-                );
-        }
-        if t7 >= T::zero() && t86 >= T::zero() {
-            accept
-                .push_with(
-                    self,
-                    target,
-                    ::denavit::__private::nalgebra::SVector::<
-                        T,
-                        6,
-                    >::from_column_slice(&[t107, t100, t20, t288, t265, t297]),
+                    >::from_column_slice(&[t107, t100, t21, t266, t260, t275]),
                     |q| Self::__fk_cos_sin(
                         q,
                         &[
                             [t109, t110],
                             [t102, t103],
-                            [t21, t22],
-                            [t290, t291],
-                            [ct265, st265],
-                            [t299, t300],
+                            [t22, t23],
+                            [t268, t269],
+                            [ct260, st260],
+                            [t277, t278],
                         ],
                     ),
                     &mut out,
                 );
         }
-        if t7 >= T::zero() && t86 >= T::zero() {
+        if t8 >= T::zero() && t86 >= T::zero() {
             accept
                 .push_with(
                     self,
@@ -3263,39 +3041,62 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         6,
-                    >::from_column_slice(&[t125, t118, t20, t328, t321, t337]),
+                    >::from_column_slice(&[t107, t100, t21, t282, t261, t291]),
+                    |q| Self::__fk_cos_sin(
+                        q,
+                        &[
+                            [t109, t110],
+                            [t102, t103],
+                            [t22, t23],
+                            [t284, t285],
+                            [ct261, st261],
+                            [t293, t294],
+                        ],
+                    ),
+                    &mut out,
+                );
+        }
+        if t8 >= T::zero() && t86 >= T::zero() {
+            accept
+                .push_with(
+                    self,
+                    target,
+                    ::denavit::__private::nalgebra::SVector::<
+                        T,
+                        6,
+                    >::from_column_slice(&[t125, t118, t21, t321, t315, t330]),
                     |q| Self::__fk_cos_sin(
                         q,
                         &[
                             [t127, t128],
                             [t120, t121],
-                            [t21, t22],
-                            [t330, t331],
-                            [ct321, st321],
+                            [t22, t23],
+                            [t323, t324],
+                            [ct315, st315],
+                            [t332, t333],
+                        ],
+                    ),
+                    &mut out,
+                );
+        }
+        if t8 >= T::zero() && t86 >= T::zero() {
+            accept
+                .push_with(
+                    self,
+                    target,
+                    ::denavit::__private::nalgebra::SVector::<
+                        T,
+                        6,
+                    >::from_column_slice(&[t125, t118, t21, t337, t316, t346]),
+                    |q| Self::__fk_cos_sin(
+                        q,
+                        &[
+                            [t127, t128],
+                            [t120, t121],
+                            [t22, t23],
                             [t339, t340],
-                        ],
-                    ),
-                    &mut out,
-                );
-        }
-        if t7 >= T::zero() && t86 >= T::zero() {
-            accept
-                .push_with(
-                    self,
-                    target,
-                    ::denavit::__private::nalgebra::SVector::<
-                        T,
-                        6,
-                    >::from_column_slice(&[t125, t118, t20, t345, t322, t354]),
-                    |q| Self::__fk_cos_sin(
-                        q,
-                        &[
-                            [t127, t128],
-                            [t120, t121],
-                            [t21, t22],
-                            [t347, t348],
-                            [ct322, st322],
-                            [t356, t357],
+                            [ct316, st316],
+                            [t348, t349],
                         ],
                     ),
                     &mut out,
@@ -3317,8 +3118,7 @@ impl Puma560 {
     ) -> ::denavit::__private::nalgebra::Matrix4<T> {
         let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
         let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.4318);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
+        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
         let q23 = q[1] + q[2];
         let (s1, c1) = (cs[0][1], cs[0][0]);
         let (s23, c23) = (
@@ -3351,10 +3151,10 @@ impl Puma560 {
         let r12 = -(t8 * c6 + t11 * s6);
         let r22 = t9 * c6 - t12 * s6;
         let r32 = -(t10 * c6 + t13 * s6);
-        let t14 = a2_d4 * c2 + (a3 * c23 + k1 * s23);
+        let t14 = a2_d4 * c2 + (a3 * c23 - a2_d4 * s23);
         let pz = a2_d4 * s2 + (a3 * s23 + a2_d4 * c23);
-        let px = c1 * t14 - k2 * s1;
-        let py = k2 * c1 + s1 * t14;
+        let px = d3 * s1 + c1 * t14;
+        let py = s1 * t14 - d3 * c1;
         ::denavit::__private::nalgebra::Matrix4::new(
             r11,
             r12,

@@ -34,7 +34,7 @@
 /// | `inverse_dynamics` | 16 | 20 | 0 | 0 | 0 | 1 | 0 |
 /// | `bias` | 6 | 12 | 0 | 0 | 0 | 1 | 0 |
 /// | `forward_dynamics` | 21 | 30 | 0 | 3 | 0 | 1 | 0 |
-/// | `ik_all` | 39 | 60 | 0 | 3 | 4 | 0 | 5 |
+/// | `ik_all` | 33 | 51 | 2 | 3 | 4 | 0 | 5 |
 pub struct Scara;
 #[allow(clippy::approx_constant, clippy::unreadable_literal)]
 impl Scara {
@@ -635,13 +635,13 @@ impl<
         &self,
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 4, 4> {
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.235053);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.165);
-        let k3: T = ::denavit::__private::nalgebra::convert::<
+        let k1: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.13958630000000002);
-        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0825);
+        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0825);
+        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.235053);
+        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.165);
         let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00009);
         // sin and cos of the joint angles
         let ([_], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
@@ -656,12 +656,12 @@ impl<
             4,
         >::from_row_slice(
             &[
-                t1,
                 t2,
+                t1,
                 T::zero(),
                 k5,
-                t2,
-                k3,
+                t1,
+                k1,
                 T::zero(),
                 k5,
                 T::zero(),
@@ -746,43 +746,37 @@ impl<
         qd: &::denavit::__private::nalgebra::SVector<T, 4>,
         qdd: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 4> {
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.125);
         let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
         let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00009);
-        let k4: T = ::denavit::__private::nalgebra::convert::<
+        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
+        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00009);
+        let k3: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.08887130000000001);
-        let k5: T = ::denavit::__private::nalgebra::convert::<
+        let k4: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.43500000000000005);
-        let k6: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.43500000000000005);
-        let k7: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.225);
-        let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0798417);
+        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0798417);
         // sin and cos of the joint angles
         let ([s2], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[1],
         ]);
         // τ = D q̈ + C q̇ + G, by Newton–Euler
-        let t1 = k1 * (qd[0] * qd[0]);
+        let t1 = a1 * (qd[0] * qd[0]);
         let t2 = a1 * qdd[0];
-        let t3 = c2 * t2 - s2 * t1;
+        let t3 = s2 * t1 + c2 * t2;
         let t4 = qd[0] + qd[1];
         let t5 = qdd[0] + qdd[1];
         let t6 = t4 * t4;
         let t7 = t3 + a2 * t5;
-        let t8 = qdd[2] + k2;
-        let t9 = k3 * (qdd[3] + t5);
-        let t10 = a2 * t7 + (k4 * t5 + k5 * t3 + t9);
+        let t8 = qdd[2] + k1;
+        let t9 = k2 * (qdd[3] + t5);
+        let t10 = a2 * t7 + (k3 * t5 + k4 * t3 + t9);
         let t11 = a1
-            * (s2 * (k6 * t6 + (c2 * t1 + s2 * t2 + k7 * t6)) + c2 * (k5 * t5 + t7))
-            + (k8 * qdd[0] + t10);
+            * (s2 * (s2 * t2 - c2 * t1 - a2 * t6 - k4 * t6) + c2 * (k4 * t5 + t7))
+            + (k5 * qdd[0] + t10);
         ::denavit::__private::nalgebra::SVector::<
             T,
             4,
@@ -797,29 +791,28 @@ impl<
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
         qd: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 4> {
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.125);
-        let k2: T = ::denavit::__private::nalgebra::convert::<
+        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
+        let k1: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-0.43500000000000005);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.225);
-        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
+        >(0.43500000000000005);
+        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
+        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
         // sin and cos of the joint angles
         let ([s2], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[1],
         ]);
         // b = C q̇ + G = τ(q, q̇, 0), by Newton–Euler
-        let t1 = k1 * (qd[0] * qd[0]);
+        let t1 = a1 * (qd[0] * qd[0]);
         let t2 = s2 * t1;
         let t3 = qd[0] + qd[1];
         let t4 = t3 * t3;
-        let t5 = k2 * t2 + k3 * t2;
-        let t6 = t5 + a1 * (s2 * (k2 * t4 + (c2 * t1 + k3 * t4)) - c2 * t2);
+        let t5 = k1 * t2 + a2 * t2;
+        let t6 = t5 + a1 * (c2 * t2 - s2 * (k1 * t4 + (c2 * t1 + a2 * t4)));
         ::denavit::__private::nalgebra::SVector::<
             T,
             4,
-        >::from_column_slice(&[t6, t5, k4, T::zero()])
+        >::from_column_slice(&[t6, t5, k2, T::zero()])
     }
     /// q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)) in rad/s² (m/s² at prismatic joints), by an unrolled D = L diag(p) Lᵀ solve; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.
     ///
@@ -834,60 +827,59 @@ impl<
         ::denavit::__private::nalgebra::SVector<T, 4>,
         ::denavit::__private::denavit_runtime::DynamicsError,
     > {
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.235053);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.165);
-        let k3: T = ::denavit::__private::nalgebra::convert::<
+        let k1: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.13958630000000002);
-        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0825);
-        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.125);
-        let k6: T = ::denavit::__private::nalgebra::convert::<
+        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0825);
+        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.235053);
+        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.165);
+        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
+        let k5: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-0.43500000000000005);
-        let k7: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.225);
-        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00009);
-        let k9: T = ::denavit::__private::nalgebra::convert::<
+        >(0.43500000000000005);
+        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
+        let k6: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00009);
+        let k7: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.000000008100000000000001);
-        let k10: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
+        let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
         // sin and cos of the joint angles
         let ([s2], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[1],
         ]);
         // D(q)
-        let piv1 = k1 + k2 * c2;
-        let t1 = k3 + k4 * c2;
+        let t1 = k1 + k2 * c2;
+        let piv1 = k3 + k4 * c2;
         // C q̇ + G
-        let t2 = k5 * (qd[0] * qd[0]);
+        let t2 = a1 * (qd[0] * qd[0]);
         let t3 = s2 * t2;
         let t4 = qd[0] + qd[1];
         let t5 = t4 * t4;
-        let t6 = k6 * t3 + k7 * t3;
-        let t7 = t6 + a1 * (s2 * (k6 * t5 + (c2 * t2 + k7 * t5)) - c2 * t3);
+        let t6 = k5 * t3 + a2 * t3;
+        let t7 = t6 + a1 * (c2 * t3 - s2 * (k5 * t5 + (c2 * t2 + a2 * t5)));
         // q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ
         let t8 = T::one() / piv1;
         let t9 = t1 * t8;
-        let t10 = k8 * t8;
-        let piv2 = k3 - t1 * t9;
+        let t10 = k6 * t8;
+        let piv2 = k1 - t1 * t9;
         let t11 = T::one() / piv2;
-        let t12 = k8 - k8 * t9;
+        let t12 = k6 - k6 * t9;
         let t13 = t11 * t12;
-        let piv4 = k8 - k9 * t8 - t12 * t13;
+        let piv4 = k6 - k7 * t8 - t12 * t13;
         let t14 = tau[0] - t7;
         let t15 = tau[1] - t6 - t9 * t14;
-        let qdd3 = tau[2] - k10;
+        let qdd3 = tau[2] - k8;
         let qdd4 = T::one() / piv4 * (tau[3] - t10 * t14 - t13 * t15);
         let qdd2 = t11 * t15 - t13 * qdd4;
         let qdd1 = t8 * t14 - t9 * qdd2 - t10 * qdd4;
         let positive = ::denavit::__private::denavit_runtime::dynamics::pivot_is_positive::<
             T,
         >;
-        if !(positive(4, piv1, piv1) && positive(4, piv2, k3)
-            && positive(4, T::one(), T::one()) && positive(4, piv4, k8))
+        if !(positive(4, piv1, piv1) && positive(4, piv2, k1)
+            && positive(4, T::one(), T::one()) && positive(4, piv4, k6))
         {
             return ::core::result::Result::Err(
                 ::denavit::__private::denavit_runtime::DynamicsError::SingularMassMatrix,
@@ -907,7 +899,7 @@ impl<
 > ::denavit::__private::denavit_runtime::closed_form::ClosedFormIk<T, 4> for Scara {
     /// Every solution q of K(q) = `target` in closed form (SCARA (task: x, y, z and the angle about the axes)), within the joint limits (revolute angles in (−π, π], or ± 2π to fit the limits), duplicates merged, each reproducing the target's task to 1e4 ε; empty when the pose is out of reach or `target` is no rigid transform.
     ///
-    /// Straight-line code of the 2 candidates with their joints' cosines and sines: 60 mul, 39 add, 0 neg, 3 div, 4 sqrt, 0 sin_cos, 5 atan2; then K(q) of each candidate that exists, from those cosines and sines.
+    /// Straight-line code of the 2 candidates with their joints' cosines and sines: 51 mul, 33 add, 2 neg, 3 div, 4 sqrt, 0 sin_cos, 5 atan2; then K(q) of each candidate that exists, from those cosines and sines.
     fn ik_all(
         &self,
         target: &::denavit::__private::nalgebra::Matrix4<T>,
@@ -936,32 +928,22 @@ impl<
         let k5: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-0.028124999999999997);
+        >(-0.014062499999999999);
         let k6: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(1264.1975308641977);
+        >(-0.028124999999999997);
         let k7: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(-35.55555555555556);
+        >(-17.77777777777778);
         let k8: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.028124999999999997);
-        let k9: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.22499999999999998);
+        >(-35.55555555555556);
+        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(-8.0);
         let k10: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        let k11: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-1264.1975308641977);
-        let k12: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(284.44444444444446);
+        let k11: T = ::denavit::__private::nalgebra::convert::<f64, T>(-4.0);
         // every candidate of the SCARA (task: x, y, z and the angle about the axes) solver
         let t1 = eps * eps;
         let t2 = T::one() - t1;
@@ -980,72 +962,69 @@ impl<
         };
         let t9 = target[(2, 3)] - k1;
         let t10 = target[(0, 3)] * target[(0, 3)] + target[(1, 3)] * target[(1, 3)];
-        let t11 = k3 * (k2 - t10);
-        let t12 = k4 - t11 * t11;
-        let t13 = t12 + k4 * eps;
-        let t14 = t12.max(T::zero()).sqrt();
-        let t15 = k5 * t11;
+        let t11 = k2 - t10;
+        let t12 = k3 * t11;
+        let t13 = k4 - t12 * t12;
+        let t14 = t13 + k4 * eps;
+        let t15 = t13.max(T::zero()).sqrt();
+        let t16 = k5 * t11;
         let t17 = k6 * t15;
-        let t18 = k7 * t14;
-        let t19 = k8 * t14;
-        let t21 = k6 * t19;
-        let t22 = k9 * t18;
-        let t23 = k10 + k9 * t17;
-        let t24 = k1 + (k1 + t9 - k1);
-        let t25 = target[(1, 3)] * t23;
-        let t26 = t25 - target[(0, 3)] * t22;
-        let t27 = target[(0, 3)] * t23;
-        let t28 = t27 + target[(1, 3)] * t22;
-        let t29 = t23 * t23;
-        let t30 = t29 + t22 * t22;
-        let t31 = t24 * t24;
-        let t32 = t30 - t1 * (t30 + t31);
-        let t33 = t10 - t1 * (t10 + target[(2, 3)] * target[(2, 3)]);
-        let t35 = T::one() / (t28 * t28 + t26 * t26).sqrt();
-        let t36 = if t32 > T::zero() {
-            if t33 > T::zero() { t28 * t35 } else { T::one() }
+        let t19 = k7 * t11;
+        let t20 = k8 * t15;
+        let t22 = -t20;
+        let t23 = k9 * t15;
+        let t24 = k10 + k11 * t11;
+        let t25 = target[(1, 3)] * t24;
+        let t26 = target[(0, 3)] * t23;
+        let t27 = t25 - t26;
+        let t28 = target[(0, 3)] * t24;
+        let t29 = target[(1, 3)] * t23;
+        let t30 = t28 + t29;
+        let t31 = t24 * t24 + t23 * t23;
+        let t32 = target[(2, 3)] * target[(2, 3)];
+        let t33 = t31 - t1 * (t31 + t32);
+        let t34 = t10 - t1 * (t10 + t32);
+        let t36 = T::one() / (t30 * t30 + t27 * t27).sqrt();
+        let t37 = if t33 > T::zero() {
+            if t34 > T::zero() { t30 * t36 } else { T::one() }
         } else {
             T::one()
         };
-        let t37 = if t32 > T::zero() {
-            if t33 > T::zero() { t26 * t35 } else { T::zero() }
+        let t38 = if t33 > T::zero() {
+            if t34 > T::zero() { t27 * t36 } else { T::zero() }
         } else {
             T::zero()
         };
-        let t39 = t7 * t36 + t8 * t37;
-        let t40 = t8 * t36 - t7 * t37;
-        let t41 = t17 * t39 + t18 * t40;
-        let t42 = t17 * t40 - t18 * t39;
-        let t43 = k11 * t19;
-        let t44 = k12 * t19;
-        let t45 = t25 - target[(0, 3)] * t44;
-        let t46 = t27 + target[(1, 3)] * t44;
-        let t47 = t29 + t44 * t44;
-        let t48 = t47 - t1 * (t31 + t47);
-        let t50 = T::one() / (t46 * t46 + t45 * t45).sqrt();
-        let t51 = if t48 > T::zero() {
-            if t33 > T::zero() { t46 * t50 } else { T::one() }
+        let t40 = t7 * t37 + t8 * t38;
+        let t41 = t8 * t37 - t7 * t38;
+        let t42 = t19 * t40 + t20 * t41;
+        let t43 = t19 * t41 - t20 * t40;
+        let t44 = t25 + t26;
+        let t45 = t28 - t29;
+        let t47 = T::one() / (t45 * t45 + t44 * t44).sqrt();
+        let t48 = if t33 > T::zero() {
+            if t34 > T::zero() { t45 * t47 } else { T::one() }
         } else {
             T::one()
         };
-        let t52 = if t48 > T::zero() {
-            if t33 > T::zero() { t45 * t50 } else { T::zero() }
+        let t49 = if t33 > T::zero() {
+            if t34 > T::zero() { t44 * t47 } else { T::zero() }
         } else {
             T::zero()
         };
-        let t54 = t7 * t51 + t8 * t52;
-        let t55 = t8 * t51 - t7 * t52;
-        let t56 = t17 * t54 - t43 * t55;
-        let t57 = t17 * t55 + t43 * t54;
-        let [t5, t16, t20, t34, t49] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
+        let t51 = t7 * t48 + t8 * t49;
+        let t52 = t8 * t48 - t7 * t49;
+        let t53 = t19 * t51 - t20 * t52;
+        let t54 = t19 * t52 + t20 * t51;
+        let [t5, t18, t21, t35, t46] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
             [target[(1, 0)], target[(0, 0)], t2, t4],
-            [k5 * t14, t15, T::one(), T::one()],
-            [t19, t15, T::one(), T::one()],
-            [t26, t28, t32, t33],
-            [t45, t46, t48, t33],
+            [t17, t16, T::one(), T::one()],
+            [-t17, t16, T::one(), T::one()],
+            [t27, t30, t33, t34],
+            [t44, t45, t33, t34],
         ]);
-        let t38 = t5 - t34 - t16;
-        let t53 = t5 - t49 - t20;
+        let t39 = t5 - t35 - t18;
+        let t50 = t5 - t46 - t21;
         let accept = ::denavit::__private::denavit_runtime::closed_form::Acceptance::planar(
             &::denavit::__private::nalgebra::Vector3::new(
                 ::denavit::__private::nalgebra::convert::<f64, T>(0.0),
@@ -1056,7 +1035,7 @@ impl<
             true,
             ::denavit::__private::nalgebra::convert::<f64, T>(0.796),
         );
-        if t13 >= T::zero() {
+        if t14 >= T::zero() {
             accept
                 .push_with(
                     self,
@@ -1064,15 +1043,15 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         4,
-                    >::from_column_slice(&[t34, t16, t9, t38]),
+                    >::from_column_slice(&[t35, t18, t9, t39]),
                     |q| Self::__fk_cos_sin(
                         q,
-                        &[[t36, t37], [t17, t18], [T::one(), T::zero()], [t41, t42]],
+                        &[[t37, t38], [t19, t20], [T::one(), T::zero()], [t42, t43]],
                     ),
                     &mut out,
                 );
         }
-        if t13 >= T::zero() {
+        if t14 >= T::zero() {
             accept
                 .push_with(
                     self,
@@ -1080,10 +1059,10 @@ impl<
                     ::denavit::__private::nalgebra::SVector::<
                         T,
                         4,
-                    >::from_column_slice(&[t49, t20, t9, t53]),
+                    >::from_column_slice(&[t46, t21, t9, t50]),
                     |q| Self::__fk_cos_sin(
                         q,
-                        &[[t51, t52], [t17, t21], [T::one(), T::zero()], [t56, t57]],
+                        &[[t48, t49], [t19, t22], [T::one(), T::zero()], [t53, t54]],
                     ),
                     &mut out,
                 );

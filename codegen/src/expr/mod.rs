@@ -2,8 +2,10 @@
 //! topological order, created through a memo so equal subexpressions are one node.
 //!
 //! The constructors ([`Dag::add`], [`Dag::mul`], …) apply local rewrite rules (constant
-//! folding, x·1, x·0, x + 0, negation into subtraction, exact trig of multiples of
-//! π/2); each rule has a name, recorded in [`Dag::fired`] when it applies.
+//! folding, x·1, x·0, x + 0, negation into subtraction, a + (b − a) = b and its kin,
+//! (z sin θ)² + (z cos θ)² = z², exact trig of multiples of π/2) and find a value
+//! already built in another form (b − a for a − b, −k·x for k·x, b·(k a) for a·(k b));
+//! each rule has a name, recorded in [`Dag::fired`] when it applies.
 //! [`Dag::simplify`] goes further through the canonical polynomial form of `poly`.
 
 use std::collections::HashMap;
@@ -250,6 +252,16 @@ impl Dag {
         self.as_const(id) == Some(x)
     }
 
+    /// (k, x) of a product k·x with a constant k (either child: children are sorted
+    /// by id, not by kind).
+    fn scaled(&self, id: Id) -> Option<(Id, Id)> {
+        match self.node(id) {
+            Node::Mul(a, b) if self.as_const(a).is_some() => Some((a, b)),
+            Node::Mul(a, b) if self.as_const(b).is_some() => Some((b, a)),
+            _ => None,
+        }
+    }
+
     fn negated(&self, id: Id) -> Option<Id> {
         match self.node(id) {
             Node::Neg(x) => Some(x),
@@ -279,6 +291,22 @@ impl Dag {
             self.rule("add-self");
             let two = self.constant(2.0);
             return self.mul(two, a);
+        }
+        // a + (x − a) = x.
+        for (a, b) in [(a, b), (b, a)] {
+            if let Node::Sub(x, y) = self.node(b) {
+                if y == a {
+                    self.rule("add-cancels-sub");
+                    return x;
+                }
+            }
+        }
+        if let Some(z) = self.pythagoras_of_squares(a, b) {
+            self.rule("pythagoras-of-squares");
+            return match z {
+                Some(z) => self.mul(z, z),
+                None => self.constant(1.0),
+            };
         }
         self.intern(Node::Add(a.min(b), a.max(b)))
     }
@@ -310,6 +338,30 @@ impl Dag {
             let s = self.add(x, b);
             return self.neg(s);
         }
+        // (x + y) − y = x, (x − y) − x = −y.
+        match self.node(a) {
+            Node::Add(x, y) if x == b || y == b => {
+                self.rule("sub-cancels-add");
+                return if y == b { x } else { y };
+            }
+            Node::Sub(x, y) if x == b => {
+                self.rule("sub-cancels-sub");
+                return self.neg(y);
+            }
+            _ => {}
+        }
+        // a − (a + y) = −y, a − (a − y) = y.
+        match self.node(b) {
+            Node::Add(x, y) if x == a || y == a => {
+                self.rule("sub-cancels-add");
+                return self.neg(if x == a { y } else { x });
+            }
+            Node::Sub(x, y) if x == a => {
+                self.rule("sub-cancels-sub");
+                return y;
+            }
+            _ => {}
+        }
         // b − a exists: a − b is its negation (interned as is: `neg` would turn it
         // back into a subtraction), which the users' rules fold into theirs.
         if let Some(ba) = self.find(Node::Sub(b, a)) {
@@ -334,12 +386,14 @@ impl Dag {
                 self.rule("neg-sub");
                 self.sub(y, x)
             }
-            Node::Mul(k, x) if self.as_const(k).is_some() => {
-                self.rule("neg-into-constant");
-                let nk = self.neg(k);
-                self.mul(nk, x)
-            }
-            _ => self.intern(Node::Neg(a)),
+            _ => match self.scaled(a) {
+                Some((k, x)) => {
+                    self.rule("neg-into-constant");
+                    let nk = self.neg(k);
+                    self.mul(nk, x)
+                }
+                None => self.intern(Node::Neg(a)),
+            },
         }
     }
 
@@ -371,18 +425,25 @@ impl Dag {
             self.rule("mul-minus-one");
             return self.neg(x);
         }
+        if let Some((c, y)) = self.scaled(x) {
+            self.rule("mul-constants-together");
+            let kc = self.constant(k * self.as_const(c).unwrap_or(1.0));
+            return self.mul(kc, y);
+        }
         match self.node(x) {
-            Node::Mul(c, y) if self.as_const(c).is_some() => {
-                self.rule("mul-constants-together");
-                let kc = self.constant(k * self.as_const(c).unwrap_or(1.0));
-                self.mul(kc, y)
-            }
             Node::Neg(y) => {
                 self.rule("mul-neg-out");
                 let ky = self.mul_constant(k, y);
                 self.neg(ky)
             }
             _ => {
+                // (−k)·x exists: k·x is its negation (interned as is, as for
+                // `sub-is-neg-of-reversed`), which the users' rules fold into theirs.
+                let opposite = self.find(Node::Const((-k).to_bits()));
+                if let Some(m) = opposite.and_then(|nk| self.find(Node::Mul(nk.min(x), nk.max(x)))) {
+                    self.rule("mul-is-neg-of-opposite-constant");
+                    return self.intern(Node::Neg(m));
+                }
                 let kk = self.constant(k);
                 self.intern(Node::Mul(kk.min(x), kk.max(x)))
             }
@@ -400,7 +461,44 @@ impl Dag {
             let m = self.mul(a, y);
             return self.neg(m);
         }
+        // a·(k·y) where y·(k·a) exists: that node (one value, one node).
+        for (x, ky) in [(a, b), (b, a)] {
+            let Some((k, y)) = self.scaled(ky) else { continue };
+            let found = self.find(Node::Mul(k.min(x), k.max(x))).and_then(|kx| self.find(Node::Mul(kx.min(y), kx.max(y))));
+            if let Some(m) = found {
+                self.rule("mul-reassociates-to-existing");
+                return m;
+            }
+        }
         self.intern(Node::Mul(a.min(b), a.max(b)))
+    }
+
+    /// `Some(z)` when a + b is (z sin θ)² + (z cos θ)² (in either order), `Some(None)`
+    /// when it is sin² θ + cos² θ: the squared norm of a vector turned by θ.
+    fn pythagoras_of_squares(&self, a: Id, b: Id) -> Option<Option<Id>> {
+        let square = |x: Id| match self.node(x) {
+            Node::Mul(p, q) if p == q => Some(p),
+            _ => None,
+        };
+        // (angle, is_cos, z) of z·sin θ or z·cos θ, or of sin θ, cos θ alone (z = 1).
+        let part = |x: Id| -> Option<(Id, bool, Option<Id>)> {
+            let trig = |t: Id| match self.node(t) {
+                Node::Sin(th) => Some((th, false)),
+                Node::Cos(th) => Some((th, true)),
+                _ => None,
+            };
+            if let Some((th, c)) = trig(x) {
+                return Some((th, c, None));
+            }
+            let Node::Mul(p, q) = self.node(x) else { return None };
+            trig(p).map(|(th, c)| (th, c, Some(q))).or_else(|| trig(q).map(|(th, c)| (th, c, Some(p))))
+        };
+        let (x, y) = (square(a)?, square(b)?);
+        let ((tx, cx, zx), (ty, cy, zy)) = (part(x)?, part(y)?);
+        if tx != ty || cx == cy || zx != zy {
+            return None;
+        }
+        Some(zx)
     }
 
     /// a / b.
