@@ -264,3 +264,51 @@ fn print_counts() {
         }
     }
 }
+
+/// The live nodes of `roots` that compute a value another live node computes (equal or
+/// opposite at two configurations, to 1e-12 relative), as pairs of printed nodes.
+fn built_twice(model: &DynamicsModel, roots: &[Id]) -> Vec<String> {
+    let dag = &model.dag;
+    let live = dag.live(roots);
+    let at = |seed: f64| {
+        dag.values(&move |v: Var| match v {
+            Var::Q(i) => 0.37 * seed + 0.61 * f64::from(i),
+            Var::Qd(i) => 0.23 * seed - 0.41 * f64::from(i),
+            Var::Qdd(i) => 0.19 * seed + 0.29 * f64::from(i),
+            _ => 0.7 * seed,
+        })
+    };
+    let (v1, v2) = (at(1.0), at(2.3));
+    let arithmetic: Vec<usize> = (0..dag.nodes().len())
+        .filter(|&i| live[i] && !matches!(dag.nodes()[i], denavit_codegen::expr::Node::Const(_) | denavit_codegen::expr::Node::Var(_) | denavit_codegen::expr::Node::Neg(_)))
+        .collect();
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(b.abs()).max(1e-300);
+    let mut found = Vec::new();
+    for (n, &i) in arithmetic.iter().enumerate() {
+        for &j in &arithmetic[n + 1..] {
+            let same = close(v1[i], v1[j]) && close(v2[i], v2[j]);
+            let opposite = close(v1[i], -v1[j]) && close(v2[i], -v2[j]);
+            if same || opposite {
+                found.push(format!("{:?} and {:?}", dag.nodes()[i], dag.nodes()[j]));
+            }
+        }
+    }
+    found
+}
+
+/// Newton–Euler's intermediates and D of the PUMA: no value is built twice (a + (b − a)
+/// is b, (z s)² + (z c)² is z², k·x and −k·x one node, a·(k b) and b·(k a) one node,
+/// the moved inertia's symmetric halves once).
+#[test]
+fn puma_dynamics_build_no_value_twice() {
+    let m = dynamics::model(&robot_file("puma560")).unwrap();
+    for (name, roots) in [("inverse_dynamics", &m.inverse_dynamics), ("mass_matrix", &m.mass_matrix)] {
+        let twice = built_twice(&m, roots);
+        assert!(twice.is_empty(), "{name}: {twice:#?}");
+    }
+}
+
+fn robot_file(name: &str) -> DhTable {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../robots/{name}.toml"));
+    DhTable::from_path(&path).unwrap()
+}

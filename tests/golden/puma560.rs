@@ -36,12 +36,12 @@
 /// | `jacobian` | 13 | 32 | 9 | 0 | 0 | 5 | 0 |
 /// | `fk_jacobian` | 29 | 64 | 13 | 0 | 0 | 6 | 0 |
 /// | `jacobian_dot_qd` | 59 | 85 | 3 | 0 | 0 | 5 | 0 |
-/// | `mass_matrix` | 87 | 109 | 0 | 0 | 0 | 4 | 0 |
+/// | `mass_matrix` | 82 | 105 | 0 | 0 | 0 | 4 | 0 |
 /// | `coriolis` | 245 | 297 | 4 | 0 | 0 | 5 | 0 |
 /// | `gravity` | 8 | 12 | 3 | 0 | 0 | 4 | 0 |
 /// | `inverse_dynamics` | 142 | 194 | 0 | 0 | 0 | 5 | 0 |
 /// | `bias` | 122 | 182 | 1 | 0 | 0 | 5 | 0 |
-/// | `forward_dynamics` | 278 | 377 | 0 | 6 | 0 | 5 | 0 |
+/// | `forward_dynamics` | 273 | 373 | 0 | 6 | 0 | 5 | 0 |
 /// | `ik_all` | 246 | 452 | 78 | 24 | 35 | 8 | 30 |
 pub struct Puma560;
 #[allow(clippy::approx_constant, clippy::unreadable_literal)]
@@ -969,7 +969,7 @@ impl<
 > ::denavit::__private::denavit_runtime::Dynamics<T, 6> for Puma560 {
     /// D(q), the symmetric positive definite mass matrix of D q̈ + C q̇ + G = τ (kg·m² between revolute joints, kg between prismatic ones).
     ///
-    /// Straight-line code: 109 mul, 87 add, 0 neg, 0 div, 0 sqrt, 4 sin_cos.
+    /// Straight-line code: 105 mul, 82 add, 0 neg, 0 div, 0 sqrt, 4 sin_cos.
     #[inline]
     fn mass_matrix(
         &self,
@@ -1023,21 +1023,21 @@ impl<
             f64,
             T,
         >(0.35865007050000003);
-        let k16: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.7481140020000003);
+        let k16: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
         let k17: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
+        >(1.7481140020000003);
+        let k18: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
         >(-0.6903913435000002);
-        let k18: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
-        let k19: T = ::denavit::__private::nalgebra::convert::<
+        let k19: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
+        let k20: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(3.1535422856250004);
-        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
-        let k21: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
+        let k21: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
         let k22: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
         // sin and cos of the joint angles
         let ([s2, s3, s4, s5], [c2, c3, c4, c5]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
@@ -1085,62 +1085,60 @@ impl<
             + c2 * (s3 * t29 + c3 * t30 + (t26 - d3 * (c3 * t23)));
         let t35 = c4 * t21;
         let t36 = k8 * c5;
-        let t37 = k4 * c5;
-        let t38 = t27 + t36;
-        let t39 = s4 * t35 + c4 * t10 + k9 * t23;
-        let t40 = t27 + t30;
-        let t41 = k10 + t24;
-        let t42 = k11 - t6;
-        let t43 = k12 + (t36 + (c4 * t35 - s4 * t10 + t36));
-        let t44 = k13 + (t25 + t37 - t26);
-        let t45 = k13 + (t29 + t37);
-        let t46 = k14 + t31;
-        let t47 = k15 + (t38 + (s4 * (s4 * t21) - c4 * t11 + t38));
-        let t48 = c3 * t42 + s3 * t41;
-        let t49 = c3 * t41 - s3 * t42;
-        let t50 = c3 * t39 + s3 * t46;
-        let t51 = d3 * t49;
-        let t52 = a2_d4 * t49;
-        let t53 = c3 * t46 - s3 * t39 - d3 * t48;
-        let t54 = t47 + t52;
-        let t55 = c2 * t53 - s2 * (t50 + t51);
-        let t56 = c3 * t43 - s3 * t45;
-        let t57 = c3 * t44 - s3 * t40;
-        let t58 = s3 * t43 + c3 * t45;
-        let t59 = s3 * t44 + c3 * t40;
-        let t60 = d3 * t23;
-        let t61 = a2_d4 * t48;
-        let t62 = t60 - t52;
-        let t63 = k16 + (t52 + t54);
-        let t64 = s2 * (k17 + (t28 - t50 - t51)) + c2 * (k18 + t53);
-        let t65 = k19
-            + (s2
-                * (s2 * (k20 + (c3 * t56 - s3 * t57 - t60 - t60))
-                    + c2 * (k21 + (c3 * t58 - s3 * t59 - t61)))
+        let t37 = t27 + t36;
+        let t38 = s4 * t35 + c4 * t10 + k9 * t23;
+        let t39 = t27 + t30;
+        let t40 = k10 + t24;
+        let t41 = k11 - t6;
+        let t42 = k12 + (t36 + (c4 * t35 - s4 * t10 + t36));
+        let t43 = k13 + (t25 + k4 * c5 - t26);
+        let t44 = k14 + t31;
+        let t45 = k15 + (t37 + (s4 * (s4 * t21) - c4 * t11 + t37));
+        let t46 = c3 * t41 + s3 * t40;
+        let t47 = c3 * t40 - s3 * t41;
+        let t48 = c3 * t38 + s3 * t44;
+        let t49 = d3 * t47;
+        let t50 = a2_d4 * t47;
+        let t51 = c3 * t44 - s3 * t38 - d3 * t46;
+        let t52 = t45 + t50;
+        let t53 = c2 * t51 - s2 * (t48 + t49);
+        let t54 = s3 * t43;
+        let t55 = c3 * t42 - t54;
+        let t56 = c3 * t43;
+        let t57 = t56 - s3 * t39;
+        let t58 = d3 * t23;
+        let t59 = t58 - t50;
+        let t60 = k16 + (s3 * t55 + c3 * t57 - a2_d4 * t46);
+        let t61 = k17 + (t50 + t52);
+        let t62 = s2 * (k18 + (t28 - t48 - t49)) + c2 * (k19 + t51);
+        let t63 = k20
+            + (s2 * (c2 * t60 + s2 * (k21 + (c3 * t55 - s3 * t57 - t58 - t58)))
                 + c2
-                    * (s2 * (k21 + (s3 * t56 + c3 * t57 - t61))
-                        + c2 * (s3 * t58 + c3 * t59 - t62 - t62)));
+                    * (s2 * t60
+                        + c2
+                            * (s3 * (t56 + s3 * t42) + c3 * (t54 + c3 * t39) - t59
+                                - t59)));
         ::denavit::__private::nalgebra::SMatrix::<
             T,
             6,
             6,
         >::from_row_slice(
             &[
-                t65,
-                t64,
-                t55,
+                t63,
+                t62,
+                t53,
                 t34,
                 t18,
                 t5,
-                t64,
-                t63,
-                t54,
+                t62,
+                t61,
+                t52,
                 t33,
                 t17,
                 t4,
-                t55,
-                t54,
-                t47,
+                t53,
+                t52,
+                t45,
                 t31,
                 t15,
                 t4,
@@ -1891,7 +1889,7 @@ impl<
     }
     /// q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)) in rad/s² (m/s² at prismatic joints), by an unrolled D = L diag(p) Lᵀ solve; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.
     ///
-    /// Straight-line code: 377 mul, 278 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos.
+    /// Straight-line code: 373 mul, 273 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos.
     #[inline]
     fn try_forward_dynamics(
         &self,
@@ -1950,21 +1948,21 @@ impl<
             f64,
             T,
         >(0.35865007050000003);
-        let k16: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.7481140020000003);
+        let k16: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
         let k17: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
+        >(1.7481140020000003);
+        let k18: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
         >(-0.6903913435000002);
-        let k18: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
-        let k19: T = ::denavit::__private::nalgebra::convert::<
+        let k19: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
+        let k20: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(3.1535422856250004);
-        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
-        let k21: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
+        let k21: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
         let k22: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
@@ -2021,180 +2019,178 @@ impl<
             + c2 * (s3 * t29 + c3 * t30 + (t26 - d3 * (c3 * t23)));
         let t35 = c4 * t21;
         let t36 = k8 * c5;
-        let t37 = k4 * c5;
-        let t38 = t27 + t36;
-        let t39 = s4 * t35 + c4 * t10 + k9 * t23;
-        let t40 = t27 + t30;
-        let t41 = k10 + t24;
-        let t42 = k11 - t6;
-        let t43 = k12 + (t36 + (c4 * t35 - s4 * t10 + t36));
-        let t44 = k13 + (t25 + t37 - t26);
-        let t45 = k13 + (t29 + t37);
-        let t46 = k14 + t31;
-        let t47 = k15 + (t38 + (s4 * (s4 * t21) - c4 * t11 + t38));
-        let t48 = c3 * t42 + s3 * t41;
-        let t49 = c3 * t41 - s3 * t42;
-        let t50 = c3 * t39 + s3 * t46;
-        let t51 = d3 * t49;
-        let t52 = a2_d4 * t49;
-        let t53 = c3 * t46 - s3 * t39 - d3 * t48;
-        let t54 = t47 + t52;
-        let t55 = c2 * t53 - s2 * (t50 + t51);
-        let t56 = c3 * t43 - s3 * t45;
-        let t57 = c3 * t44 - s3 * t40;
-        let t58 = s3 * t43 + c3 * t45;
-        let t59 = s3 * t44 + c3 * t40;
-        let t60 = d3 * t23;
-        let t61 = a2_d4 * t48;
-        let t62 = t60 - t52;
-        let t63 = k16 + (t52 + t54);
-        let t64 = s2 * (k17 + (t28 - t50 - t51)) + c2 * (k18 + t53);
-        let piv1 = k19
-            + (s2
-                * (s2 * (k20 + (c3 * t56 - s3 * t57 - t60 - t60))
-                    + c2 * (k21 + (c3 * t58 - s3 * t59 - t61)))
+        let t37 = t27 + t36;
+        let t38 = s4 * t35 + c4 * t10 + k9 * t23;
+        let t39 = t27 + t30;
+        let t40 = k10 + t24;
+        let t41 = k11 - t6;
+        let t42 = k12 + (t36 + (c4 * t35 - s4 * t10 + t36));
+        let t43 = k13 + (t25 + k4 * c5 - t26);
+        let t44 = k14 + t31;
+        let t45 = k15 + (t37 + (s4 * (s4 * t21) - c4 * t11 + t37));
+        let t46 = c3 * t41 + s3 * t40;
+        let t47 = c3 * t40 - s3 * t41;
+        let t48 = c3 * t38 + s3 * t44;
+        let t49 = d3 * t47;
+        let t50 = a2_d4 * t47;
+        let t51 = c3 * t44 - s3 * t38 - d3 * t46;
+        let t52 = t45 + t50;
+        let t53 = c2 * t51 - s2 * (t48 + t49);
+        let t54 = s3 * t43;
+        let t55 = c3 * t42 - t54;
+        let t56 = c3 * t43;
+        let t57 = t56 - s3 * t39;
+        let t58 = d3 * t23;
+        let t59 = t58 - t50;
+        let t60 = k16 + (s3 * t55 + c3 * t57 - a2_d4 * t46);
+        let t61 = k17 + (t50 + t52);
+        let t62 = s2 * (k18 + (t28 - t48 - t49)) + c2 * (k19 + t51);
+        let piv1 = k20
+            + (s2 * (c2 * t60 + s2 * (k21 + (c3 * t55 - s3 * t57 - t58 - t58)))
                 + c2
-                    * (s2 * (k21 + (s3 * t56 + c3 * t57 - t61))
-                        + c2 * (s3 * t58 + c3 * t59 - t62 - t62)));
+                    * (s2 * t60
+                        + c2
+                            * (s3 * (t56 + s3 * t42) + c3 * (t54 + c3 * t39) - t59
+                                - t59)));
         // C q̇ + G
-        let t65 = s2 * qd[0];
-        let t66 = c2 * qd[0];
-        let t67 = qd[1] * t66;
-        let t68 = qd[1] * t65;
-        let t69 = k17 * qd[1] + (k20 * t65 + k21 * t66);
-        let t70 = k21 * t65 + k18 * qd[1];
-        let t71 = k16 * qd[1] + (k17 * t65 + k18 * t66);
-        let t72 = c3 * t65 + s3 * t66;
-        let t73 = c3 * t66 - s3 * t65;
-        let t74 = qd[1] + qd[2];
-        let t75 = t74 * t74;
-        let t76 = t73 * t73 + t75;
-        let t77 = t72 * t73;
-        let t78 = t72 * t72 + t75;
-        let t79 = k12 * t72 + k13 * t73;
-        let t80 = k13 * t72 + k14 * t74;
-        let t81 = k14 * t73 + k15 * t74;
-        let t82 = c4 * t72 - s4 * t74;
-        let t83 = s4 * t72 + c4 * t74;
-        let t84 = qd[3] + t73;
-        let t85 = k6 * t82;
-        let t86 = k7 * t84;
-        let t87 = c5 * t82 + s5 * t84;
-        let t88 = c5 * t84 - s5 * t82;
-        let t89 = qd[4] + t83;
-        let t90 = k22 * (t87 * t87 + t89 * t89);
-        let t91 = k5 * t87;
-        let t92 = k23 * t89;
-        let t93 = k1 * (qd[5] + t88);
-        let t94 = (s6 * t87 + c6 * t89) * t93;
-        let t95 = (c6 * t87 - s6 * t89) * t93;
-        let t96 = k24 * t68 - d3 * (qd[0] * qd[0]);
-        let t97 = k25 * s2 - a2_d4 * (t66 * t66 + qd[1] * qd[1]);
-        let t98 = k25 * c2 + a2_d4 * (t65 * t66);
-        let t99 = c3 * t97 + s3 * t98;
-        let t100 = c3 * t98 - s3 * t97;
-        let t101 = qd[2] * t73 + (c3 * t67 - s3 * t68);
-        let t102 = qd[2] * t72 + (s3 * t67 + c3 * t68);
-        let t103 = t72 * t74 + t102;
-        let t104 = t73 * t74 + t101;
-        let t105 = t99 + (a2_d4 * t77 - a3 * t76);
-        let t106 = t96 + (a3 * t103 + a2_d4 * t104);
-        let t107 = c4 * t101 - qd[3] * t83;
-        let t108 = qd[3] * t82 + s4 * t101;
-        let t109 = qd[4] * t88 + (c5 * t107 - s5 * t102);
-        let t110 = k22 * (t87 * t88 - t108);
-        let t111 = k22 * (t88 * t89 + t109);
-        let t112 = k1 * (qd[4] * t87 + (s5 * t107 + c5 * t102));
-        let t113 = s6 * t95 - c6 * t94
-            + (k22 * (s4 * t105 + c4 * t106) + (t88 * t92 + k5 * t109));
-        let t114 = t89 * t91 - t87 * t92 - t112;
-        let t115 = s6 * t94 + c6 * t95
-            + (k23 * t108 - t88 * t91
+        let t63 = s2 * qd[0];
+        let t64 = c2 * qd[0];
+        let t65 = qd[1] * t64;
+        let t66 = qd[1] * t63;
+        let t67 = k18 * qd[1] + (k21 * t63 + k16 * t64);
+        let t68 = k16 * t63 + k19 * qd[1];
+        let t69 = k17 * qd[1] + (k18 * t63 + k19 * t64);
+        let t70 = c3 * t63 + s3 * t64;
+        let t71 = c3 * t64 - s3 * t63;
+        let t72 = qd[1] + qd[2];
+        let t73 = t72 * t72;
+        let t74 = t71 * t71 + t73;
+        let t75 = t70 * t71;
+        let t76 = t70 * t70 + t73;
+        let t77 = k12 * t70 + k13 * t71;
+        let t78 = k13 * t70 + k14 * t72;
+        let t79 = k14 * t71 + k15 * t72;
+        let t80 = c4 * t70 - s4 * t72;
+        let t81 = s4 * t70 + c4 * t72;
+        let t82 = qd[3] + t71;
+        let t83 = k6 * t80;
+        let t84 = k7 * t82;
+        let t85 = c5 * t80 + s5 * t82;
+        let t86 = c5 * t82 - s5 * t80;
+        let t87 = qd[4] + t81;
+        let t88 = k22 * (t85 * t85 + t87 * t87);
+        let t89 = k5 * t85;
+        let t90 = k23 * t87;
+        let t91 = k1 * (qd[5] + t86);
+        let t92 = (s6 * t85 + c6 * t87) * t91;
+        let t93 = (c6 * t85 - s6 * t87) * t91;
+        let t94 = k24 * t66 - d3 * (qd[0] * qd[0]);
+        let t95 = k25 * s2 - a2_d4 * (t64 * t64 + qd[1] * qd[1]);
+        let t96 = k25 * c2 + a2_d4 * (t63 * t64);
+        let t97 = c3 * t95 + s3 * t96;
+        let t98 = c3 * t96 - s3 * t95;
+        let t99 = qd[2] * t71 + (c3 * t65 - s3 * t66);
+        let t100 = qd[2] * t70 + (s3 * t65 + c3 * t66);
+        let t101 = t70 * t72 + t100;
+        let t102 = t71 * t72 + t99;
+        let t103 = t97 + (a2_d4 * t75 - a3 * t74);
+        let t104 = t94 + (a3 * t101 + a2_d4 * t102);
+        let t105 = c4 * t99 - qd[3] * t81;
+        let t106 = qd[3] * t80 + s4 * t99;
+        let t107 = qd[4] * t86 + (c5 * t105 - s5 * t100);
+        let t108 = k22 * (t85 * t86 - t106);
+        let t109 = k22 * (t86 * t87 + t107);
+        let t110 = k1 * (qd[4] * t85 + (s5 * t105 + c5 * t100));
+        let t111 = s6 * t93 - c6 * t92
+            + (k22 * (s4 * t103 + c4 * t104) + (t86 * t90 + k5 * t107));
+        let t112 = t87 * t89 - t85 * t90 - t110;
+        let t113 = s6 * t92 + c6 * t93
+            + (k23 * t106 - t86 * t89
                 - k22
-                    * (c5 * (c4 * t105 - s4 * t106)
-                        + s5 * (t100 + (a3 * t77 - a2_d4 * t78))));
-        let t116 = s5 * t90 + c5 * t110;
-        let t117 = s5 * t110 - c5 * t90;
-        let t118 = k6 * t107 - t83 * t86 + (c5 * t113 - s5 * t114);
-        let t119 = t84 * t85 - t82 * t86 - t115;
-        let t120 = t83 * t85 - k7 * t102 + (s5 * t113 + c5 * t114);
-        let t121 = c4 * t116 + s4 * t111;
-        let t122 = c4 * t111 - s4 * t116;
-        let t123 = a2_d4 * t122
-            + (k11 * t96 + (t73 * t81 - t74 * t80 + (k12 * t101 - k13 * t102))
-                + (c4 * t118 - s4 * t119));
-        let t124 = t74 * t79 - t72 * t81 + k13 * t101 - k10 * t96 + t120 - a3 * t122;
-        let t125 = a3 * t117 - a2_d4 * t121
-            + (k10 * t100 - k11 * t99 + (t72 * t80 - t73 * t79 - k14 * t102)
-                - (s4 * t118 + c4 * t119));
-        let t126 = k11 * t77 - k10 * t76 + t121;
-        let t127 = k10 * t77 - k11 * t78 + t117;
-        let t128 = s3 * t126 + c3 * t127;
-        let t129 = a2_d4 * t128
-            + (k26 * c2 - k27 * s2 + (t65 * t70 - t66 * t69 + (k17 * t67 - k18 * t68))
-                + t125);
-        let t130 = s2
-            * (t66 * t71 - qd[1] * t70 + (k20 * t67 - k21 * t68)
-                + (c3 * t123 - s3 * t124) - d3 * t128)
+                    * (c5 * (c4 * t103 - s4 * t104)
+                        + s5 * (t98 + (a3 * t75 - a2_d4 * t76))));
+        let t114 = s5 * t88 + c5 * t108;
+        let t115 = s5 * t108 - c5 * t88;
+        let t116 = k6 * t105 - t81 * t84 + (c5 * t111 - s5 * t112);
+        let t117 = t82 * t83 - t80 * t84 - t113;
+        let t118 = t81 * t83 - k7 * t100 + (s5 * t111 + c5 * t112);
+        let t119 = c4 * t114 + s4 * t109;
+        let t120 = c4 * t109 - s4 * t114;
+        let t121 = a2_d4 * t120
+            + (k11 * t94 + (t71 * t79 - t72 * t78 + (k12 * t99 - k13 * t100))
+                + (c4 * t116 - s4 * t117));
+        let t122 = t72 * t77 - t70 * t79 + k13 * t99 - k10 * t94 + t118 - a3 * t120;
+        let t123 = a3 * t115 - a2_d4 * t119
+            + (k10 * t98 - k11 * t97 + (t70 * t78 - t71 * t77 - k14 * t100)
+                - (s4 * t116 + c4 * t117));
+        let t124 = k11 * t75 - k10 * t74 + t119;
+        let t125 = k10 * t75 - k11 * t76 + t115;
+        let t126 = s3 * t124 + c3 * t125;
+        let t127 = a2_d4 * t126
+            + (k26 * c2 - k27 * s2 + (t63 * t68 - t64 * t67 + (k18 * t65 - k19 * t66))
+                + t123);
+        let t128 = s2
+            * (t64 * t69 - qd[1] * t68 + (k21 * t65 - k16 * t66)
+                + (c3 * t121 - s3 * t122) - d3 * t126)
             + c2
-                * (d3 * (c3 * t126 - s3 * t127)
-                    - a2_d4 * (k10 * t103 + k11 * t104 + t122)
-                    + (qd[1] * t69 - t65 * t71 + k21 * t67 + (s3 * t123 + c3 * t124)));
+                * (d3 * (c3 * t124 - s3 * t125)
+                    - a2_d4 * (k10 * t101 + k11 * t102 + t120)
+                    + (qd[1] * t67 - t63 * t69 + k16 * t65 + (s3 * t121 + c3 * t122)));
         // q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ
-        let t131 = T::one() / piv1;
-        let t132 = t64 * t131;
-        let t133 = t55 * t131;
-        let t134 = t34 * t131;
-        let t135 = t18 * t131;
-        let t136 = t5 * t131;
-        let piv2 = t63 - t64 * t132;
-        let t137 = T::one() / piv2;
-        let t138 = t54 - t55 * t132;
-        let t139 = t137 * t138;
-        let t140 = t33 - t34 * t132;
-        let t141 = t137 * t140;
-        let t142 = t17 - t18 * t132;
-        let t143 = t137 * t142;
-        let t144 = t4 - t5 * t132;
-        let t145 = t137 * t144;
-        let piv3 = t47 - t55 * t133 - t138 * t139;
-        let t146 = T::one() / piv3;
-        let t147 = t31 - t34 * t133 - t139 * t140;
-        let t148 = t146 * t147;
-        let t149 = t15 - t18 * t133 - t139 * t142;
-        let t150 = t146 * t149;
-        let t151 = t4 - t5 * t133 - t139 * t144;
-        let t152 = t146 * t151;
-        let piv4 = t22 - t34 * t134 - t140 * t141 - t147 * t148;
-        let t153 = T::one() / piv4;
-        let t154 = t18 * t134 + t141 * t142 + t148 * t149;
-        let t155 = t153 * t154;
-        let t156 = t2 - t5 * t134 - t141 * t144 - t148 * t151;
-        let t157 = t153 * t156;
-        let piv5 = k23 - t18 * t135 - t142 * t143 - t149 * t150 - t154 * t155;
-        let t158 = T::one() / piv5;
-        let t159 = t155 * t156 - (t5 * t135 + t143 * t144 + t150 * t151);
-        let t160 = t158 * t159;
-        let piv6 = k1 - t5 * t136 - t144 * t145 - t151 * t152 - t156 * t157
-            - t159 * t160;
-        let t161 = tau[0] - t130;
-        let t162 = tau[1] - t129 - t132 * t161;
-        let t163 = tau[2] - t125 - t133 * t161 - t139 * t162;
-        let t164 = tau[3] - t120 - t134 * t161 - t141 * t162 - t148 * t163;
-        let t165 = tau[4] - t115 - t135 * t161 - t143 * t162 - t150 * t163 + t155 * t164;
+        let t129 = T::one() / piv1;
+        let t130 = t62 * t129;
+        let t131 = t53 * t129;
+        let t132 = t34 * t129;
+        let t133 = t18 * t129;
+        let t134 = t5 * t129;
+        let piv2 = t61 - t62 * t130;
+        let t135 = T::one() / piv2;
+        let t136 = t52 - t53 * t130;
+        let t137 = t135 * t136;
+        let t138 = t33 - t34 * t130;
+        let t139 = t135 * t138;
+        let t140 = t17 - t18 * t130;
+        let t141 = t135 * t140;
+        let t142 = t4 - t5 * t130;
+        let t143 = t135 * t142;
+        let piv3 = t45 - t53 * t131 - t136 * t137;
+        let t144 = T::one() / piv3;
+        let t145 = t31 - t34 * t131 - t137 * t138;
+        let t146 = t144 * t145;
+        let t147 = t15 - t18 * t131 - t137 * t140;
+        let t148 = t144 * t147;
+        let t149 = t4 - t5 * t131 - t137 * t142;
+        let t150 = t144 * t149;
+        let piv4 = t22 - t34 * t132 - t138 * t139 - t145 * t146;
+        let t151 = T::one() / piv4;
+        let t152 = t18 * t132 + t139 * t140 + t146 * t147;
+        let t153 = t151 * t152;
+        let t154 = t2 - t5 * t132 - t139 * t142 - t146 * t149;
+        let t155 = t151 * t154;
+        let piv5 = k23 - t18 * t133 - t140 * t141 - t147 * t148 - t152 * t153;
+        let t156 = T::one() / piv5;
+        let t157 = t153 * t154 - (t5 * t133 + t141 * t142 + t148 * t149);
+        let t158 = t156 * t157;
+        let piv6 = k1 - t5 * t134 - t142 * t143 - t149 * t150 - t154 * t155
+            - t157 * t158;
+        let t159 = tau[0] - t128;
+        let t160 = tau[1] - t127 - t130 * t159;
+        let t161 = tau[2] - t123 - t131 * t159 - t137 * t160;
+        let t162 = tau[3] - t118 - t132 * t159 - t139 * t160 - t146 * t161;
+        let t163 = tau[4] - t113 - t133 * t159 - t141 * t160 - t148 * t161 + t153 * t162;
         let qdd6 = T::one() / piv6
-            * (t112 + tau[5] - t136 * t161 - t145 * t162 - t152 * t163 - t157 * t164
-                - t160 * t165);
-        let qdd5 = t158 * t165 - t160 * qdd6;
-        let qdd4 = t153 * t164 + t155 * qdd5 - t157 * qdd6;
-        let qdd3 = t146 * t163 - t148 * qdd4 - t150 * qdd5 - t152 * qdd6;
-        let qdd2 = t137 * t162 - t139 * qdd3 - t141 * qdd4 - t143 * qdd5 - t145 * qdd6;
-        let qdd1 = t131 * t161 - t132 * qdd2 - t133 * qdd3 - t134 * qdd4 - t135 * qdd5
-            - t136 * qdd6;
+            * (t110 + tau[5] - t134 * t159 - t143 * t160 - t150 * t161 - t155 * t162
+                - t158 * t163);
+        let qdd5 = t156 * t163 - t158 * qdd6;
+        let qdd4 = t151 * t162 + t153 * qdd5 - t155 * qdd6;
+        let qdd3 = t144 * t161 - t146 * qdd4 - t148 * qdd5 - t150 * qdd6;
+        let qdd2 = t135 * t160 - t137 * qdd3 - t139 * qdd4 - t141 * qdd5 - t143 * qdd6;
+        let qdd1 = t129 * t159 - t130 * qdd2 - t131 * qdd3 - t132 * qdd4 - t133 * qdd5
+            - t134 * qdd6;
         let positive = ::denavit::__private::denavit_runtime::dynamics::pivot_is_positive::<
             T,
         >;
-        if !(positive(6, piv1, piv1) && positive(6, piv2, t63) && positive(6, piv3, t47)
+        if !(positive(6, piv1, piv1) && positive(6, piv2, t61) && positive(6, piv3, t45)
             && positive(6, piv4, t22) && positive(6, piv5, k23) && positive(6, piv6, k1))
         {
             return ::core::result::Result::Err(

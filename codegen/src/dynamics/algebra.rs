@@ -141,7 +141,8 @@ impl<E: Copy> PseudoInertia<E> {
     }
 
     /// This pseudo-inertia, given in frame B, in frame A where B has rotation `rot` and origin
-    /// `p`: m, h_A = R h + m p, I_A = R I R ᵀ − [R h]×[p]× − [p]×[R h]× − m [p]×².
+    /// `p`: m, h_A = R h + m p, I_A = R I R ᵀ − [R h]×[p]× − [p]×[R h]× − m [p]×²
+    /// (symmetric, its upper triangle computed).
     pub(crate) fn moved<R: Ring<E = E>>(&self, r: &mut R, rot: &M3<E>, p: V3<E>) -> Self {
         let rh = mat_vec(r, rot, self.h);
         let mp = scale(r, self.m, p);
@@ -152,13 +153,17 @@ impl<E: Copy> PseudoInertia<E> {
         let a = mat_mul(r, &srh, &sp);
         let b = mat_mul(r, &sp, &srh);
         let c = mat_mul(r, &sp, &smp);
-        let i = [0, 1, 2].map(|x| {
-            [0, 1, 2].map(|y| {
+        // I_A is symmetric: each entry above the diagonal is computed once and mirrored
+        // (its two halves are different nodes of one value).
+        let mut i = rirt;
+        for x in 0..3 {
+            for y in x..3 {
                 let t = r.sub(rirt[x][y], a[x][y]);
                 let t = r.sub(t, b[x][y]);
-                r.sub(t, c[x][y])
-            })
-        });
+                i[x][y] = r.sub(t, c[x][y]);
+                i[y][x] = i[x][y];
+            }
+        }
         Self { m: self.m, h, i }
     }
 }
