@@ -296,16 +296,25 @@ fn built_twice(model: &DynamicsModel, roots: &[Id]) -> Vec<String> {
     found
 }
 
-/// Newton–Euler's intermediates and D of the PUMA: no value is built twice (a + (b − a)
+/// Newton–Euler's intermediates and D, C of the PUMA: no value is built twice (a + (b − a)
 /// is b, (z s)² + (z c)² is z², k·x and −k·x one node, a·(k b) and b·(k a) one node,
-/// the moved inertia's symmetric halves once).
+/// the moved inertia's symmetric halves once, k − k·x beside k·x, not k·(1 − x)).
 #[test]
 fn puma_dynamics_build_no_value_twice() {
     let m = dynamics::model(&robot_file("puma560")).unwrap();
-    for (name, roots) in [("inverse_dynamics", &m.inverse_dynamics), ("mass_matrix", &m.mass_matrix)] {
+    for (name, roots) in [("inverse_dynamics", &m.inverse_dynamics), ("mass_matrix", &m.mass_matrix), ("coriolis", &m.coriolis)] {
         let twice = built_twice(&m, roots);
         assert!(twice.is_empty(), "{name}: {twice:#?}");
     }
+}
+
+/// The PUMA's C takes the sines and cosines of the angle sums its Christoffel symbols
+/// contract to (q2 + q3, 2q2 + q3, q2 + 2q3) by angle addition from those of q2 and q3:
+/// one `sin_cos` per joint angle it uses (q2 … q5), none more.
+#[test]
+fn puma_coriolis_takes_no_sin_cos_beyond_the_joints() {
+    let c = op_counts(&robot_file("puma560")).unwrap().into_iter().find(|(n, _)| *n == "coriolis").unwrap().1;
+    assert_eq!(c.sin_cos, 4, "{c:?}");
 }
 
 fn robot_file(name: &str) -> DhTable {

@@ -140,3 +140,40 @@ fn constants_meet_on_either_side_of_a_product() {
     // q1 comes before the constant 5, so 5 is the second child of q1·5.
     assert_builds("(* 2 (* q1 5))", "(* q1 10)");
 }
+
+fn simplified(inputs: &[&str]) -> (Dag, Vec<denavit_codegen::expr::Id>) {
+    let mut dag = Dag::new();
+    let ids: Vec<_> = inputs.iter().map(|s| dag.parse(s).unwrap()).collect();
+    let out = dag.simplify_all(&ids);
+    let vars = |v: Var| match v {
+        Var::Q(i) => 0.3 + 0.7 * f64::from(i),
+        _ => 1.3,
+    };
+    for (a, b) in ids.iter().zip(&out) {
+        let (x, y) = (dag.eval(*a, &vars), dag.eval(*b, &vars));
+        assert!((x - y).abs() < 1e-12 * (1.0 + x.abs()), "{x} vs {y}");
+    }
+    (dag, out)
+}
+
+#[test]
+fn one_minus_a_cosine_squared_is_the_sine_squared_at_hand() {
+    // 0.5 q1 (1 − c2²) + s2 q3: s2 is computed anyway, so s2·s2 saves the subtraction.
+    let (dag, out) = simplified(&["(+ (* 0.5 q1 (sin q2) (sin q2)) (* (sin q2) q3))"]);
+    assert!(dag.fired().contains(&"sine-square"), "{:?}", dag.fired());
+    assert!(!dag.print(out[0]).contains("cos"), "{}", dag.print(out[0]));
+}
+
+#[test]
+fn the_sine_of_an_angle_sum_at_hand_is_built_by_angle_addition() {
+    // sin(q1 + q2) from s1, c1, s2, c2 already computed: 2 mul + 1 add, not a sin_cos.
+    let (dag, out) = simplified(&["(+ (* 0.3 (sin (+ q1 q2))) (* 0.2 (sin q1)) (* 0.7 (cos q2)) (* (cos q1) (sin q2) q3))"]);
+    assert!(dag.fired().contains(&"angle-addition"), "{:?}", dag.fired());
+    assert_eq!(dag.count(&out).sin_cos, 2, "{}", dag.print(out[0]));
+}
+
+#[test]
+fn a_constant_minus_its_multiple_keeps_the_product() {
+    // k − k·x, not k·(1 − x): the same cost, and k·x can be shared.
+    assert_simplifies("(* 3 (- 1 (sin q1)))", "(- 3 (* 3 (sin q1)))");
+}

@@ -37,7 +37,7 @@
 /// | `fk_jacobian` | 29 | 64 | 13 | 0 | 0 | 6 | 0 |
 /// | `jacobian_dot_qd` | 59 | 85 | 3 | 0 | 0 | 5 | 0 |
 /// | `mass_matrix` | 82 | 105 | 0 | 0 | 0 | 4 | 0 |
-/// | `coriolis` | 245 | 297 | 4 | 0 | 0 | 5 | 0 |
+/// | `coriolis` | 244 | 300 | 4 | 0 | 0 | 4 | 0 |
 /// | `gravity` | 8 | 12 | 3 | 0 | 0 | 4 | 0 |
 /// | `inverse_dynamics` | 142 | 194 | 0 | 0 | 0 | 5 | 0 |
 /// | `bias` | 122 | 182 | 1 | 0 | 0 | 5 | 0 |
@@ -1165,7 +1165,7 @@ impl<
     }
     /// C(q, q̇) in the Christoffel form, C_ij = Σ_k c_ijk q̇_k with c_ijk = ½ (∂D_ij/∂q_k + ∂D_ik/∂q_j − ∂D_jk/∂q_i), so that Ḋ − 2C is skew-symmetric; C q̇ in N·m (N at prismatic joints).
     ///
-    /// Straight-line code: 297 mul, 245 add, 4 neg, 0 div, 0 sqrt, 5 sin_cos.
+    /// Straight-line code: 300 mul, 244 add, 4 neg, 0 div, 0 sqrt, 4 sin_cos.
     #[inline]
     fn coriolis(
         &self,
@@ -1188,15 +1188,15 @@ impl<
         let k5: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.00005846399999999999);
+        >(0.0003021600000000001);
         let k6: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0003021600000000001);
+        >(0.0004321439999999999);
         let k7: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0004321439999999999);
+        >(0.00005846399999999999);
         let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00080864);
         let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00040432);
         let k10: T = ::denavit::__private::nalgebra::convert::<
@@ -1208,66 +1208,66 @@ impl<
             T,
         >(0.0006043200000000002);
         let k12: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00002);
-        let k13: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0038075187499999994);
+        let k13: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00042216);
         let k14: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.13848166650000002);
-        let k15: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00042216);
+        >(0.3848762940000001);
+        let k15: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.010956925);
         let k16: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.0007699999999999999);
-        let k17: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00022);
-        let k18: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.3848762940000001);
-        let k19: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.010956925);
-        let k20: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.00023385599999999995);
-        let k21: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.004974335999999999);
-        let k22: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.6478396910000002);
-        let k23: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.045092796000000004);
-        let k24: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
         >(0.3239198455000001);
-        let k25: T = ::denavit::__private::nalgebra::convert::<
+        let k17: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
         >(0.022546398000000002);
+        let k18: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0038075187499999994);
+        let k19: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.13848166650000002);
+        let k20: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.0007699999999999999);
+        let k21: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00022);
+        let k22: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.00023385599999999995);
+        let k23: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.004974335999999999);
+        let k24: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.6478396910000002);
+        let k25: T = ::denavit::__private::nalgebra::convert::<
+            f64,
+            T,
+        >(0.045092796000000004);
         let k26: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(1.9257810475000001);
+        >(0.004173999000000001);
         let k27: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.008347998000000002);
-        let k28: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.02191385);
-        let k29: T = ::denavit::__private::nalgebra::convert::<
+        >(1.9257810475000001);
+        let k28: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.7697525880000002);
+        >(0.008347998000000002);
+        let k29: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.02191385);
         let k30: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
-        >(0.004173999000000001);
+        >(0.7697525880000002);
         let k31: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
@@ -1279,242 +1279,240 @@ impl<
         >(0.6903913435000002);
         let k34: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00107216);
         // sin and cos of the joint angles
-        let q23 = q[1] + q[2];
-        let ([s2, s3, s4, s5, s23], [c2, c3, c4, c5, c23]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s2, s3, s4, s5], [c2, c3, c4, c5]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
             q[1],
             q[2],
             q[3],
             q[4],
-            q23,
         ]);
         // Christoffel symbols c_ijk
         let t1 = c4 * s5;
         let t2 = s4 * s5;
         let t3 = c4 * c5;
-        let t4 = s23 * t3 + s5 * c23;
-        let t5 = k1 * s5;
-        let t6 = k1 * c5;
-        let t7 = k2 * c2;
-        let t8 = c5 * c5;
-        let t9 = k3 * t8;
-        let t10 = k3 * c5;
-        let t11 = k4 + t10;
-        let t12 = c23 * t11;
+        let t4 = k1 * s5;
+        let t5 = k1 * c5;
+        let t6 = s2 * c3 + c2 * s3;
+        let t7 = c2 * c3 - s2 * s3;
+        let t8 = k2 * c2;
+        let t9 = c5 * c5;
+        let t10 = k3 * t9;
+        let t11 = k3 * c5;
+        let t12 = k4 + t11;
         let t13 = k4 * s2;
-        let t14 = k5 * s23;
-        let t15 = k6 - t9;
-        let t16 = c4 * t15;
-        let t17 = k7 * t1;
-        let t18 = s23 * t11;
-        let t19 = k4 * c2;
-        let t20 = k5 * c23;
-        let t21 = t19 + t20 - t18;
-        let t22 = k4 * s23;
-        let t23 = k7 * (c4 * c23);
-        let t24 = c5 * (k3 * (T::one() - c4 * c4));
-        let t25 = T::one() - s3;
-        let t26 = t10 + (k4 - k4 * s3);
-        let t27 = k5 + k4 * c3;
-        let t28 = k8 * c5;
-        let t29 = k9 * c5;
-        let t30 = k10 + t29;
-        let t31 = k10 * c23;
-        let t32 = k11 - k9 * t8;
-        let t33 = k10 + t10;
-        let t34 = k2 * s2;
-        let t35 = c4 * (s23 * t15);
-        let t36 = s5 * t11;
-        let t37 = k12 * s5;
-        let t38 = k4 * c23;
-        let t39 = k5 - k3 * t1;
+        let t14 = k5 - t10;
+        let t15 = c4 * t14;
+        let t16 = k6 * t1;
+        let t17 = k4 * c2;
+        let t18 = k4 - k4 * s3;
+        let t19 = t11 + t18;
+        let t20 = k7 + k4 * c3;
+        let t21 = c5 * (k3 * (s4 * s4));
+        let t22 = k8 * c5;
+        let t23 = k9 * c5;
+        let t24 = k10 + t23;
+        let t25 = k11 - k9 * t9;
+        let t26 = k10 + t11;
+        let t27 = k2 * s2;
+        let t28 = s5 * t12;
+        let t29 = t7 * t12;
+        let t30 = k7 * t6;
+        let t31 = t6 * t12;
+        let t32 = k7 * t7;
+        let t33 = t17 + t32 - t31;
+        let t34 = k4 * t6;
+        let t35 = k6 * (c4 * t7);
+        let t36 = k10 * t7;
+        let t37 = c4 * (t6 * t14);
+        let t38 = k12 * s5;
+        let t39 = k7 - k3 * t1;
         let t40 = k4 * t1;
-        let t41 = k4 + t29;
-        let t42 = k7 * s4;
-        let t43 = c23 * (k13 - t17);
-        let t44 = s23 * (k14 + k7 * c5);
-        let t45 = k15 - t9;
-        let t46 = s4 * t45;
-        let t47 = c5 * s23;
-        let t48 = k12 * (c23 * t1 + t47);
-        let t49 = s5 * (t23 + s4 * t21);
-        let t50 = k12 * (s23 * t2);
-        let t51 = s5 * (s4 * (t20 + (t19 - t22)) + t23) + k7 * t47;
-        let t52 = k12 * t4;
-        let t53 = k16 * s23;
-        let t54 = s23 * t39;
-        let t55 = k17 * c23;
-        let t56 = k4 * c5 + k18;
-        let t57 = c3 * t56 + s3 * (k19 - t40);
-        let t58 = s4 * (s5 * t27 - t16);
-        let t59 = k12 * t1;
-        let t60 = c5 * t27;
-        let t61 = k12 * (s4 * c5);
-        let t62 = t5 + t16;
-        let t63 = s4 * (t55 + c5 * (t12 + t54));
-        let t64 = s4 * t62;
-        let t65 = s5 * c5;
-        let t66 = k3 * t65;
-        let t67 = c3 * (k20 * s23 + c23 * (k21 + t28));
-        let t68 = c2 * t30;
-        let t69 = c4 * (s2 * t15 - c3 * (s23 * t32));
-        let t70 = c3 * (s23 * (k21 + t29) - k20 * c23);
-        let t71 = s2 * t33;
-        let t72 = c3 * (k22 * s23 - k23 * c23);
-        let t73 = s3 * (k24 + c5 * t33 - c4 * (t16 - k2 * s5));
-        let t74 = c3 * (k25 + k2 * c5 - c4 * (s5 * t30));
-        let t75 = c4 * (s5 * t26);
-        let t76 = c2
-            * (c5 * (t71 - (t7 - t31) - t70)
-                + (k26 * s2 - k27 * c2 + k28 * s23 + k29 * c23 - t72)
-                - c4 * (t69 - s5 * (t34 - k10 * s23 + t68 - t67)))
-            + (k30 - k19 * s3 - t6 - t75 - c3 * (t56 + t74 - t73));
-        let t77 = c4 * t36;
-        let t78 = c2
-            * (c5 * (t71 - (t7 - t38) - t70)
-                + (k24 * s2 - k25 * c2 + k19 * s23 + k18 * c23 - t72)
-                - c4 * (t69 - s5 * (t68 + (t34 - t22) - t67)))
-            + (c3 * (t73 - t74) + (k31 - t6 - t77));
-        let t79 = t17
+        let t41 = k4 + t23;
+        let t42 = k6 * s4;
+        let t43 = k13 - t10;
+        let t44 = s4 * t43;
+        let t45 = k4 * c5 + k14;
+        let t46 = c3 * t45 + s3 * (k15 - t40);
+        let t47 = s4 * (s5 * t20 - t15);
+        let t48 = k12 * t1;
+        let t49 = c5 * t20;
+        let t50 = k12 * (s4 * c5);
+        let t51 = t4 + t15;
+        let t52 = s4 * t51;
+        let t53 = s5 * c5;
+        let t54 = k3 * t53;
+        let t55 = c2 * t24;
+        let t56 = s2 * t26;
+        let t57 = s3 * (k16 + c5 * t26 - c4 * (t15 - k2 * s5));
+        let t58 = c3 * (k17 + k2 * c5 - c4 * (s5 * t24));
+        let t59 = c4 * (s5 * t19);
+        let t60 = c4 * t28;
+        let t61 = c4 * t49 + s5 * (t18 + t21);
+        let t62 = k7 * t3 + s5 * (k4 + t21);
+        let t63 = k4 * t7;
+        let t64 = t7 * (k18 - t16);
+        let t65 = t6 * (k19 + k6 * c5);
+        let t66 = c5 * t6;
+        let t67 = k12 * (t1 * t7 + t66);
+        let t68 = s5 * (t35 + s4 * t33);
+        let t69 = k12 * (t2 * t6);
+        let t70 = s5 * (s4 * (t32 + (t17 - t34)) + t35) + k6 * t66;
+        let t71 = t3 * t6 + s5 * t7;
+        let t72 = k12 * t71;
+        let t73 = k20 * t6;
+        let t74 = t6 * t39;
+        let t75 = k21 * t7;
+        let t76 = s4 * (t75 + c5 * (t29 + t74));
+        let t77 = c3 * (k22 * t6 + t7 * (k23 + t22));
+        let t78 = c4 * (s2 * t14 - c3 * (t6 * t25));
+        let t79 = c3 * (t6 * (k23 + t23) - k22 * t7);
+        let t80 = c3 * (k24 * t6 - k25 * t7);
+        let t81 = k26 - k15 * s3 - t5 - t59 - c3 * (t45 + t58 - t57)
+            + c2
+                * (c5 * (t56 - (t8 - t36) - t79)
+                    + (k27 * s2 - k28 * c2 + k29 * t6 + k30 * t7 - t80)
+                    - c4 * (t78 - s5 * (t27 - k10 * t6 + t55 - t77)));
+        let t82 = c3 * (t57 - t58) + (k31 - t5 - t60)
+            + c2
+                * (c5 * (t56 - (t8 - t63) - t79)
+                    + (k16 * s2 - k17 * c2 + k15 * t6 + k14 * t7 - t80)
+                    - c4 * (t78 - s5 * (t55 + (t27 - t34) - t77)));
+        let t83 = t16
             + s4
-                * (c2
-                    * (c4 * (c2 * t15 - c3 * (c23 * t32))
-                        + s5
-                            * (s2 * t11 - (k5 * c2 - t38) - c3 * (s23 * t30 - k2 * c23)))
-                    + (c3 * (c3 * t62 + s3 * t36) - t5));
-        let t80 = c2
-            * (c4 * (k3 * s2 - k9 * (c3 * s23))
-                - s5 * (t19 + k5 * s2 - t22 - c3 * (t31 + k2 * s23)))
-            + c3 * (s3 * (t5 + k3 * c4) - k4 * (c3 * s5))
+                * (c3 * (c3 * t51 + s3 * t28) - t4
+                    + c2
+                        * (c4 * (c2 * t14 - c3 * (t7 * t25))
+                            + s5
+                                * (s2 * t12 - (k7 * c2 - t63)
+                                    - c3 * (t6 * t24 - k2 * t7))));
+        let t84 = c4 * (t7 * t14);
+        let t85 = t65 + (k32 * s2 - k33 * c2 - t64) - s4 * (s5 * t33 - t84);
+        let t86 = s4 * (t84 + s5 * (t31 - t32)) + (t65 - t64);
+        let t87 = s4 * (c5 * (k3 * (t1 * t6 - c5 * t7)) + k13 * t7) + k6 * t71;
+        let t88 = c4 * (s5 * (t29 + (t13 + t30)) - t37) - t73;
+        let t89 = s4 * (t75 + c5 * (t74 + (t13 + t29)));
+        let t90 = c4 * (s5 * (t29 + t30) - t37) - t73;
+        let t91 = k3 * (t7 * t53) - c4 * (t6 * t43);
+        let t92 = c3 * (s3 * (t4 + k3 * c4) - k4 * (c3 * s5))
+            + c2
+                * (c4 * (k3 * s2 - k9 * (c3 * t6))
+                    - s5 * (t17 + k7 * s2 - t34 - c3 * (t36 + k2 * t6)))
             - c5
                 * (c4
-                    * (k5 + c3 * (s3 * t41 - c3 * t39)
+                    * (k7 + c3 * (s3 * t41 - c3 * t39)
                         + c2
-                            * (s2 * t41 - (c2 * t39 - t38)
-                                - c3 * (s23 * (k10 + t28) - c23 * (k2 - k9 * t1))))
-                    - (t42
-                        + s5
-                            * (k3 * (T::one() - c3 * c3)
-                                - c2 * (k3 * c2 - k9 * (c3 * c23)))));
-        let t81 = c4 * (c23 * t15);
-        let t82 = t44 + (k32 * s2 - k33 * c2 - t43) - s4 * (s5 * t21 - t81);
-        let t83 = s4 * (t81 + s5 * (t18 - t20)) + (t44 - t43);
-        let t84 = s4 * (c5 * (k3 * (s23 * t1 - c5 * c23)) + k15 * c23) + k7 * t4;
-        let t85 = c4 * (s5 * (t12 + (t13 + t14)) - t35) - t53;
-        let t86 = s4 * (t55 + c5 * (t54 + (t12 + t13)));
-        let t87 = s5 * (t24 + k4 * t25) + c4 * t60;
-        let t88 = c4 * (s5 * (t12 + t14) - t35) - t53;
-        let t89 = s5 * (k4 + t24) + k5 * t3;
-        let t90 = k3 * (c23 * t65) - c4 * (s23 * t45);
+                            * (s2 * t41 - (c2 * t39 - t63)
+                                - c3 * (t6 * (k10 + t22) - t7 * (k2 - k9 * t1))))
+                    - (t42 + s5 * (k3 * (s3 * s3) - c2 * (k3 * c2 - k9 * (c3 * t7)))));
         // C(q, q̇): C_ij = Σ_k c_ijk q̇_k
-        let t91 = c5 * (c4 * t21 - c23 * (t42 + k3 * s5)) - k17 * (c4 * s23);
-        let t92 = s4 * (k17 + c5 * t26);
-        let t93 = s4 * (k17 + c5 * t11);
-        let t94 = s23 * (k34 + k7 * t2 - t9 - c4 * t16);
-        let t95 = qd[3] * t79 - (qd[1] * t76 + qd[2] * t78) + qd[4] * t80;
-        let t96 = qd[0] * t76;
-        let t97 = qd[2] * t83;
-        let t98 = qd[3] * t94;
-        let t99 = qd[4] * t84;
-        let t100 = qd[5] * t48;
-        let t101 = qd[1] * t82 - t96 + t97 - t98 + t99 - t100;
-        let t102 = qd[0] * t78;
-        let t103 = t99 + (t97 + (qd[1] * t83 - t102) - t98) - t100;
-        let t104 = qd[0] * t79;
-        let t105 = qd[5] * t50;
-        let t106 = t104 - qd[1] * t94 - qd[2] * t94 + qd[3] * t49 - qd[4] * t91 + t105;
-        let t107 = qd[0] * t80;
-        let t108 = qd[5] * t52;
-        let t109 = t107 + qd[1] * t84 + qd[2] * t84 - qd[3] * t91 + qd[4] * t51 - t108;
-        let t110 = qd[3] * t50 - (qd[1] * t48 + qd[2] * t48) - qd[4] * t52;
-        let t111 = t100 + (t96 - qd[3] * t85 - qd[4] * t86);
-        let t112 = qd[2] * t57;
-        let t113 = qd[3] * t58;
-        let t114 = qd[4] * t87;
-        let t115 = t113 - t112 - t114;
-        let t116 = qd[1] * t57;
-        let t117 = t113 - (t112 + t116) - t114;
-        let t118 = qd[1] * t58 - qd[0] * t85;
-        let t119 = qd[5] * t59;
-        let t120 = t118 + qd[2] * t58 - qd[3] * t75 - qd[4] * t92 + t119;
-        let t121 = qd[0] * t86 + qd[1] * t87;
-        let t122 = qd[5] * t61;
-        let t123 = t122
-            - (t121 + qd[2] * t87 + qd[3] * t92
-                + qd[4] * (t60 + c4 * (k4 * (s5 * t25))));
-        let t124 = qd[0] * t48;
-        let t125 = qd[3] * t59;
-        let t126 = qd[4] * t61;
-        let t127 = t124 + t125 + t126;
-        let t128 = t100 + (t102 - qd[3] * t88 - qd[4] * t63);
-        let t129 = qd[3] * t64;
-        let t130 = qd[4] * t89;
-        let t131 = t116 - t129 - t130;
-        let t132 = -(t129 + t130);
-        let t133 = qd[2] * t64;
-        let t134 = qd[0] * t88 + qd[1] * t64 + t133;
-        let t135 = t119 - (t134 + qd[3] * t77 + qd[4] * t93);
-        let t136 = qd[2] * t89;
-        let t137 = qd[0] * t63 + qd[1] * t89 + t136;
-        let t138 = t122 - (t137 + qd[3] * t93 + qd[4] * (t40 - t6));
-        let t139 = qd[1] * t85 - t104 + qd[2] * t88 + qd[4] * t90 - t105;
-        let t140 = qd[4] * t46;
-        let t141 = t133 - t118 + t140 - t119;
-        let t142 = t134 + t140 - t119;
-        let t143 = qd[4] * t66;
-        let t144 = qd[0] * t90 + qd[1] * t46 + qd[2] * t46 + qd[3] * t66 - qd[5] * t37;
-        let t145 = qd[0] * t50 + qd[1] * t59 + qd[2] * t59;
-        let t146 = qd[4] * t37;
-        let t147 = -(t145 + t146);
-        let t148 = t108 + (qd[1] * t86 - t107 + qd[2] * t63 - qd[3] * t90);
-        let t149 = qd[3] * t46;
-        let t150 = t121 + t136 - t149 - t122;
-        let t151 = t137 - t149 - t122;
-        let t152 = -t144;
-        let t153 = qd[0] * t52 - qd[1] * t61 - qd[2] * t61 + qd[3] * t37;
-        let t154 = t126 + (t125 - t124);
-        let t155 = t145 - t146;
-        let t156 = -t153;
+        let t93 = s4 * (k21 + c5 * t19);
+        let t94 = s4 * (k21 + c5 * t12);
+        let t95 = c5 * (c4 * t33 - t7 * (t42 + k3 * s5)) - k21 * (c4 * t6);
+        let t96 = t6 * (k34 + k6 * t2 - t10 - c4 * t15);
+        let t97 = qd[3] * t83 - (qd[1] * t81 + qd[2] * t82) + qd[4] * t92;
+        let t98 = qd[0] * t81;
+        let t99 = qd[2] * t86;
+        let t100 = qd[3] * t96;
+        let t101 = qd[4] * t87;
+        let t102 = qd[5] * t67;
+        let t103 = qd[1] * t85 - t98 + t99 - t100 + t101 - t102;
+        let t104 = qd[0] * t82;
+        let t105 = t101 + (t99 + (qd[1] * t86 - t104) - t100) - t102;
+        let t106 = qd[0] * t83;
+        let t107 = qd[5] * t69;
+        let t108 = t106 - qd[1] * t96 - qd[2] * t96 + qd[3] * t68 - qd[4] * t95 + t107;
+        let t109 = qd[0] * t92;
+        let t110 = qd[5] * t72;
+        let t111 = t109 + qd[1] * t87 + qd[2] * t87 - qd[3] * t95 + qd[4] * t70 - t110;
+        let t112 = qd[3] * t69 - (qd[1] * t67 + qd[2] * t67) - qd[4] * t72;
+        let t113 = t102 + (t98 - qd[3] * t88 - qd[4] * t89);
+        let t114 = qd[2] * t46;
+        let t115 = qd[3] * t47;
+        let t116 = qd[4] * t61;
+        let t117 = t115 - t114 - t116;
+        let t118 = qd[1] * t46;
+        let t119 = t115 - (t114 + t118) - t116;
+        let t120 = qd[1] * t47 - qd[0] * t88;
+        let t121 = qd[5] * t48;
+        let t122 = t120 + qd[2] * t47 - qd[3] * t59 - qd[4] * t93 + t121;
+        let t123 = qd[0] * t89 + qd[1] * t61;
+        let t124 = qd[5] * t50;
+        let t125 = t124
+            - (t123 + qd[2] * t61 + qd[3] * t93
+                + qd[4] * (t49 + c4 * (k4 * (s5 * (T::one() - s3)))));
+        let t126 = qd[0] * t67;
+        let t127 = qd[3] * t48;
+        let t128 = qd[4] * t50;
+        let t129 = t126 + t127 + t128;
+        let t130 = t102 + (t104 - qd[3] * t90 - qd[4] * t76);
+        let t131 = qd[3] * t52;
+        let t132 = qd[4] * t62;
+        let t133 = t118 - t131 - t132;
+        let t134 = -(t131 + t132);
+        let t135 = qd[2] * t52;
+        let t136 = qd[0] * t90 + qd[1] * t52 + t135;
+        let t137 = t121 - (t136 + qd[3] * t60 + qd[4] * t94);
+        let t138 = qd[2] * t62;
+        let t139 = qd[0] * t76 + qd[1] * t62 + t138;
+        let t140 = t124 - (t139 + qd[3] * t94 + qd[4] * (t40 - t5));
+        let t141 = qd[1] * t88 - t106 + qd[2] * t90 + qd[4] * t91 - t107;
+        let t142 = qd[4] * t44;
+        let t143 = t135 - t120 + t142 - t121;
+        let t144 = t136 + t142 - t121;
+        let t145 = qd[4] * t54;
+        let t146 = qd[0] * t91 + qd[1] * t44 + qd[2] * t44 + qd[3] * t54 - qd[5] * t38;
+        let t147 = qd[0] * t69 + qd[1] * t48 + qd[2] * t48;
+        let t148 = qd[4] * t38;
+        let t149 = -(t147 + t148);
+        let t150 = t110 + (qd[1] * t89 - t109 + qd[2] * t76 - qd[3] * t91);
+        let t151 = qd[3] * t44;
+        let t152 = t123 + t138 - t151 - t124;
+        let t153 = t139 - t151 - t124;
+        let t154 = -t146;
+        let t155 = qd[0] * t72 - qd[1] * t50 - qd[2] * t50 + qd[3] * t38;
+        let t156 = t128 + (t127 - t126);
+        let t157 = t147 - t148;
+        let t158 = -t155;
         ::denavit::__private::nalgebra::SMatrix::<
             T,
             6,
             6,
         >::from_row_slice(
             &[
-                t95,
-                t101,
+                t97,
                 t103,
-                t106,
-                t109,
-                t110,
+                t105,
+                t108,
                 t111,
-                t115,
+                t112,
+                t113,
                 t117,
-                t120,
-                t123,
-                t127,
-                t128,
-                t131,
-                t132,
-                t135,
-                t138,
-                t127,
-                t139,
+                t119,
+                t122,
+                t125,
+                t129,
+                t130,
+                t133,
+                t134,
+                t137,
+                t140,
+                t129,
                 t141,
-                t142,
                 t143,
                 t144,
-                t147,
-                t148,
+                t145,
+                t146,
+                t149,
                 t150,
-                t151,
                 t152,
-                T::zero(),
                 t153,
-                t110,
                 t154,
-                t154,
+                T::zero(),
                 t155,
+                t112,
                 t156,
+                t156,
+                t157,
+                t158,
                 T::zero(),
             ],
         )

@@ -1,7 +1,10 @@
 //! The canonical polynomial form: a sum of monomials c·∏ atomᵏ over the non-arithmetic
 //! nodes (variables, sin, cos, quotients, roots), with sin² a = 1 − cos² a applied so
 //! that sin appears at most to the first power. Equal polynomials are equal
-//! expressions; lowering back to the DAG factors greedily (multivariate Horner).
+//! expressions; lowering back to the DAG factors greedily (multivariate Horner), and
+//! of the forms tried (atoms scaled or not, the sine and cosine of an angle sum by angle
+//! addition or by their own `sin_cos`, 1 − c² as s² or not) the cost model keeps the
+//! cheapest.
 
 use std::collections::BTreeMap;
 use std::collections::HashMap;
@@ -105,6 +108,25 @@ fn divide(m: &mut Mono, x: Id) {
     }
 }
 
+/// The atoms of the polynomials, each once.
+fn atoms(polys: &[Poly]) -> Vec<Id> {
+    let set: std::collections::BTreeSet<Id> = polys.iter().flat_map(|p| p.0.keys()).flat_map(|m| m.iter().map(|&(x, _)| x)).collect();
+    set.into_iter().collect()
+}
+
+/// The multiset a − b of sorted joints, if b is within a and smaller.
+fn minus(a: &[super::Var], b: &[super::Var]) -> Option<Vec<super::Var>> {
+    if b.is_empty() || b.len() >= a.len() {
+        return None;
+    }
+    let mut rest = a.to_vec();
+    for v in b {
+        let i = rest.iter().position(|w| w == v)?;
+        rest.remove(i);
+    }
+    Some(rest)
+}
+
 /// m ← m·x, kept sorted.
 fn times(m: &mut Mono, x: Id) {
     match m.binary_search_by_key(&x, |&(y, _)| y) {
@@ -156,18 +178,126 @@ impl Dag {
             }
             polys.push(p);
         }
-        let scaled = self.scale_atoms(&polys);
-        let forms = if scaled == polys { vec![&polys] } else { vec![&polys, &scaled] };
-        // The cheapest lowering of the plain or scaled polynomials, ties of the factor
-        // broken towards the latest or the earliest atom.
-        let mut lowered = Vec::with_capacity(4);
-        for ps in forms {
+        // The forms to lower: with the sines and cosines of angle sums by angle
+        // addition or not, then with scaled atoms or not.
+        let mut forms: Vec<Vec<Poly>> = Vec::with_capacity(4);
+        let added = self.angle_addition(&polys);
+        for ps in [polys, added] {
+            let scaled = self.scale_atoms(&ps);
+            for f in [ps, scaled] {
+                if !forms.contains(&f) {
+                    forms.push(f);
+                }
+            }
+        }
+        // The cheapest lowering, ties of the factor broken towards the latest or the
+        // earliest atom, with 1 − c² written s² or not.
+        let mut lowered = Vec::with_capacity(4 * forms.len());
+        for ps in &forms {
             for latest in [true, false] {
-                let ids: Vec<Id> = ps.iter().map(|p| self.lower(p, latest)).collect();
-                lowered.push((self.cost(&ids), ids));
+                for sines in [false, true] {
+                    let ids: Vec<Id> = ps.iter().map(|p| self.lower(p, latest, sines)).collect();
+                    lowered.push((self.cost(&ids), ids));
+                }
             }
         }
         lowered.into_iter().min_by_key(|(c, _)| *c).map(|(_, ids)| ids)
+    }
+
+    /// The polynomial with each pair k·m − k·m·c_a² written k·m·s_a² (s_a comes with
+    /// c_a from one `sin_cos`): one multiplication for one subtraction.
+    fn sine_squares(&mut self, p: &Poly) -> Poly {
+        let mut p = p.clone();
+        let monos: Vec<Mono> = p.0.keys().cloned().collect();
+        for m in &monos {
+            let Some(&k) = p.0.get(m) else { continue };
+            for &(c, e) in m {
+                let Node::Cos(a) = self.node(c) else { continue };
+                if e < 2 {
+                    continue;
+                }
+                let mut rest = m.clone();
+                divide(&mut rest, c);
+                divide(&mut rest, c);
+                match p.0.get(&rest) {
+                    Some(&kr) if cancels(kr, k) => {
+                        self.rule("sine-square");
+                        let s = self.sin(a);
+                        p.0.remove(m);
+                        p.0.remove(&rest);
+                        times(&mut rest, s);
+                        times(&mut rest, s);
+                        p.add_term(rest, kr);
+                        break;
+                    }
+                    _ => {}
+                }
+            }
+        }
+        p
+    }
+
+    /// The polynomials with the sine and cosine of each angle a = b + c, b and c
+    /// angles of other atoms (joint sums, a sum of fewer joints each), replaced by
+    /// s_b c_c + c_b s_c and c_b c_c − s_b s_c: four multiplications and two
+    /// additions where a `sin_cos` would be one more call. Angles go from fewer joints
+    /// to more, so that a sum is built from the sums already replaced.
+    fn angle_addition(&mut self, polys: &[Poly]) -> Vec<Poly> {
+        // Each angle of a trig atom by its joints (sorted) and offset.
+        let mut angles: Vec<(Vec<super::Var>, f64, Id)> = Vec::new();
+        for x in atoms(polys) {
+            let (Node::Sin(a) | Node::Cos(a)) = self.node(x) else { continue };
+            let (mut vars, mut offset) = (Vec::new(), 0.0);
+            if self.angle_terms(a, &mut vars, &mut offset).is_none() || angles.iter().any(|e| e.2 == a) {
+                continue;
+            }
+            vars.sort_unstable();
+            angles.push((vars, offset, a));
+        }
+        angles.sort_by_key(|e| e.0.len());
+        // The (sin, cos) each angle is now written with.
+        let mut written: HashMap<Id, (Id, Id)> = HashMap::new();
+        let mut replace: HashMap<Id, Id> = HashMap::new();
+        let at = |dag: &mut Self, x: Id, w: &HashMap<Id, (Id, Id)>| w.get(&x).copied().unwrap_or_else(|| (dag.sin(x), dag.cos(x)));
+        for i in 0..angles.len() {
+            let (vars, offset, a) = angles[i].clone();
+            let split = (0..i).find_map(|j| {
+                let (bv, bo, b) = &angles[j];
+                let rest = minus(&vars, bv)?;
+                let c = angles[..i].iter().find(|(cv, co, _)| *cv == rest && (bo + co - offset).abs() <= 1e-12)?;
+                Some((*b, c.2))
+            });
+            let Some((b, c)) = split else { continue };
+            let ((sb, cb), (sc, cc)) = (at(self, b, &written), at(self, c, &written));
+            self.rule("angle-addition");
+            let (x, y) = (self.mul(sb, cc), self.mul(cb, sc));
+            let s = self.add(x, y);
+            let (x, y) = (self.mul(cb, cc), self.mul(sb, sc));
+            let co = self.sub(x, y);
+            written.insert(a, (s, co));
+            for (t, e) in [(self.find(Node::Sin(a)), s), (self.find(Node::Cos(a)), co)] {
+                if let Some(t) = t {
+                    replace.insert(t, e);
+                }
+            }
+        }
+        polys
+            .iter()
+            .map(|p| {
+                let mut out = Poly::default();
+                for (m, &k) in &p.0 {
+                    let mut r = Mono::new();
+                    for &(x, e) in m {
+                        let y = replace.get(&x).copied().unwrap_or(x);
+                        for _ in 0..e {
+                            times(&mut r, y);
+                        }
+                    }
+                    out.add_term(r, k);
+                }
+                out
+            })
+            .collect()
     }
 
     /// The polynomials with scaled atoms: an atom x that occurs, to the first power, in
@@ -362,16 +492,26 @@ impl Dag {
     }
 
     /// The DAG of a polynomial: sign and common constant factored out, then the atom in
-    /// most monomials (ties: the latest atom, or the earliest) factored out, recursively.
-    fn lower(&mut self, p: &Poly, latest: bool) -> Id {
+    /// most monomials (ties: the latest atom, or the earliest) factored out, recursively;
+    /// with `sines`, a k·m − k·m·c² that factoring leaves is written k·m·s².
+    fn lower(&mut self, p: &Poly, latest: bool, sines: bool) -> Id {
+        let squares;
+        let p = if sines && p.len() == 2 {
+            squares = self.sine_squares(p);
+            &squares
+        } else {
+            p
+        };
         let Some((_, &first)) = p.0.iter().next() else { return self.constant(0.0) };
         if first < 0.0 {
-            let n = self.lower(&p.scaled(-1.0), latest);
+            let n = self.lower(&p.scaled(-1.0), latest, sines);
             return self.neg(n);
         }
-        if p.0.len() > 1 && first != 1.0 && p.0.values().all(|c| c.abs() == first) {
+        // k − k·x stays as it is: k·(1 − x) costs the same, and k·x may be shared.
+        let constant_pair = p.0.len() == 2 && p.0.contains_key(&Mono::new());
+        if p.0.len() > 1 && first != 1.0 && !constant_pair && p.0.values().all(|c| c.abs() == first) {
             self.rule("common-constant-factor");
-            let inner = self.lower(&p.scaled(1.0 / first), latest);
+            let inner = self.lower(&p.scaled(1.0 / first), latest, sines);
             let k = self.constant(first);
             return self.mul(k, inner);
         }
@@ -385,14 +525,14 @@ impl Dag {
         match best {
             Some((x, n)) if n >= 2 => {
                 self.rule("factor");
-                self.factor_out(p, x, latest)
+                self.factor_out(p, x, latest, sines)
             }
             _ => self.sum_of_terms(p),
         }
     }
 
     /// p = x·q + r.
-    fn factor_out(&mut self, p: &Poly, x: Id, latest: bool) -> Id {
+    fn factor_out(&mut self, p: &Poly, x: Id, latest: bool, sines: bool) -> Id {
         let (mut q, mut r) = (Poly::default(), Poly::default());
         for (m, &c) in &p.0 {
             if m.iter().any(|&(y, _)| y == x) {
@@ -403,9 +543,9 @@ impl Dag {
                 r.add_term(m.clone(), c);
             }
         }
-        let lq = self.lower(&q, latest);
+        let lq = self.lower(&q, latest, sines);
         let xq = self.mul(x, lq);
-        let lr = self.lower(&r, latest);
+        let lr = self.lower(&r, latest, sines);
         self.add(xq, lr)
     }
 
