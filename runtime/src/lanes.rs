@@ -3,11 +3,10 @@
 //! (`fk_many`, `jacobian_many`, `inverse_dynamics_many`, see [`crate::batch`]).
 //!
 //! The generated code writes those three bodies once, generic over [`Real`]: the scalar
-//! methods run them on `T: RealField + Copy`, the batches on [`Lanes`] of f64 or f32,
-//! whose arithmetic is lane by lane (LLVM turns it into SIMD instructions) and whose
-//! `sin_cos` is the lane-parallel polynomial of [`crate::trig`] over all lanes. Each
-//! lane therefore computes exactly what the scalar body computes for its
-//! configuration, bit for bit.
+//! methods run them on `T: RealField + Copy`, the batches on [`F64s`] (4 f64) and
+//! [`F32s`] (8 f32), SIMD vectors of the `wide` crate whose `sin_cos` is the
+//! lane-parallel polynomial of [`crate::trig`] on each angle's lanes. Each lane
+//! computes what the scalar body computes for its configuration, bit for bit.
 
 use core::ops::{Add, Mul, Neg, Sub};
 
@@ -47,41 +46,38 @@ impl<T: RealField + Copy> Real for T {
     }
 }
 
-/// L values side by side, one per configuration; +, −, × and negation lane by lane.
+/// Values side by side, one per configuration, in a SIMD vector of the `wide` crate
+/// (SSE2, AVX, NEON or WASM SIMD where the target has them, else plain arrays): +, −
+/// and × lane by lane, negation by the sign bit (−0 stays −0, as for a scalar).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(transparent)]
-pub struct Lanes<T, const L: usize>(pub [T; L]);
+pub struct Lanes<V>(pub V);
 
-/// f64 configurations a batch computes at once: 4 on targets with SIMD registers (two
-/// SSE2 or NEON registers, one AVX register per value), else 1.
-pub const F64_LANES: usize = if SIMD { 4 } else { 1 };
-/// f32 configurations a batch computes at once: 8 on targets with SIMD registers, else 1
-/// (a Cortex-M4's single-precision FPU has no vector lanes).
-pub const F32_LANES: usize = if SIMD { 8 } else { 1 };
-const SIMD: bool = cfg!(any(
-    target_arch = "x86_64",
-    target_arch = "aarch64",
-    all(target_arch = "x86", target_feature = "sse2"),
-    all(target_arch = "wasm32", target_feature = "simd128")
-));
+/// [`F64_LANES`] f64 configurations side by side.
+pub type F64s = Lanes<wide::f64x4>;
+/// [`F32_LANES`] f32 configurations side by side.
+pub type F32s = Lanes<wide::f32x8>;
+/// f64 configurations a batch computes at once.
+pub const F64_LANES: usize = 4;
+/// f32 configurations a batch computes at once.
+pub const F32_LANES: usize = 8;
 
-impl<T: Copy, const L: usize> Lanes<T, L> {
-    /// Every lane `x`.
-    #[inline(always)]
-    #[must_use]
-    pub fn splat(x: T) -> Self {
-        Self([x; L])
-    }
+/// Lanes of `L` values of `U`, in and out.
+pub trait Pack<U, const L: usize>: Real {
+    /// The lanes `x`, lane l from `x[l]`.
+    fn pack(x: [U; L]) -> Self;
+    /// The lanes as an array.
+    fn unpack(self) -> [U; L];
 }
 
-/// `impl $op for Lanes<T, L>`, lane by lane.
+/// `impl $op for Lanes<V>` by V's own.
 macro_rules! lane_op {
     ($op:ident, $method:ident) => {
-        impl<T: Copy + $op<Output = T>, const L: usize> $op for Lanes<T, L> {
+        impl<V: $op<Output = V>> $op for Lanes<V> {
             type Output = Self;
             #[inline(always)]
             fn $method(self, rhs: Self) -> Self {
-                Self(core::array::from_fn(|l| self.0[l].$method(rhs.0[l])))
+                Self(self.0.$method(rhs.0))
             }
         }
     };
@@ -91,57 +87,71 @@ lane_op!(Add, add);
 lane_op!(Sub, sub);
 lane_op!(Mul, mul);
 
-impl<T: Copy + Neg<Output = T>, const L: usize> Neg for Lanes<T, L> {
-    type Output = Self;
-    #[inline(always)]
-    fn neg(self) -> Self {
-        Self(self.0.map(|x| -x))
-    }
-}
-
-/// `Real` and `convert::<f64, _>` (the generated constants) for lanes of a float type.
+/// `Real`, `Pack` and `convert::<f64, _>` (the generated constants) for the lanes of a
+/// `wide` vector of `$t`.
 macro_rules! lanes_of {
-    ($t:ty, $sin_cos:path) => {
-        impl<const L: usize> SubsetOf<Lanes<$t, L>> for f64 {
+    ($v:ty, $t:ty, $l:literal, $sin_cos:path) => {
+        impl Neg for Lanes<$v> {
+            type Output = Self;
             #[inline(always)]
-            fn to_superset(&self) -> Lanes<$t, L> {
-                Lanes::splat(*self as $t)
-            }
-
-            #[inline(always)]
-            fn from_superset_unchecked(element: &Lanes<$t, L>) -> Self {
-                element.0.first().map_or(0.0, |&x| f64::from(x))
-            }
-
-            #[inline(always)]
-            fn is_in_subset(element: &Lanes<$t, L>) -> bool {
-                element.0.windows(2).all(|w| w[0] == w[1])
+            fn neg(self) -> Self {
+                Self(self.0 ^ <$v>::splat(-0.0))
             }
         }
 
-        impl<const L: usize> Real for Lanes<$t, L> {
+        impl SubsetOf<Lanes<$v>> for f64 {
+            #[inline(always)]
+            fn to_superset(&self) -> Lanes<$v> {
+                Lanes(<$v>::splat(*self as $t))
+            }
+
+            #[inline(always)]
+            fn from_superset_unchecked(element: &Lanes<$v>) -> Self {
+                f64::from(element.0.to_array()[0])
+            }
+
+            #[inline(always)]
+            fn is_in_subset(element: &Lanes<$v>) -> bool {
+                element.0.to_array().windows(2).all(|w| w[0] == w[1])
+            }
+        }
+
+        impl Real for Lanes<$v> {
             #[inline(always)]
             fn zero() -> Self {
-                Self::splat(0.0)
+                Self(<$v>::splat(0.0))
             }
 
             #[inline(always)]
             fn one() -> Self {
-                Self::splat(1.0)
+                Self(<$v>::splat(1.0))
             }
 
             #[inline(always)]
             fn sin_cos_each<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
-                // Angle by angle, the scalar path's lane-parallel call on its L lanes.
+                // Angle by angle, the scalar path's lane-parallel call on its lanes.
                 let (mut s, mut c) = ([Self::zero(); K], [Self::zero(); K]);
                 for i in 0..K {
-                    (s[i].0, c[i].0) = $sin_cos(x[i].0);
+                    let (si, ci) = $sin_cos(x[i].0.to_array());
+                    (s[i], c[i]) = (Self(<$v>::new(si)), Self(<$v>::new(ci)));
                 }
                 (s, c)
+            }
+        }
+
+        impl Pack<$t, $l> for Lanes<$v> {
+            #[inline(always)]
+            fn pack(x: [$t; $l]) -> Self {
+                Self(<$v>::new(x))
+            }
+
+            #[inline(always)]
+            fn unpack(self) -> [$t; $l] {
+                self.0.to_array()
             }
         }
     };
 }
 
-lanes_of!(f64, trig::f64_lanes::sin_cos_all);
-lanes_of!(f32, trig::f32_lanes::sin_cos_all);
+lanes_of!(wide::f64x4, f64, 4, trig::f64_lanes::sin_cos_all);
+lanes_of!(wide::f32x8, f32, 8, trig::f32_lanes::sin_cos_all);
