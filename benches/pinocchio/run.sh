@@ -20,7 +20,11 @@ fi
 prefix="$("$work/venv/bin/python" -c 'import cmeel; print(cmeel.__path__[0])')/../cmeel.prefix"
 prefix="$(cd "$prefix" && pwd)"
 if [ ! -x "$work/bench" ] || [ "$here/bench.cpp" -nt "$work/bench" ]; then
-  g++ -O3 -march=native -DNDEBUG -std=c++17 "$here/bench.cpp" -o "$work/bench" \
+  # Pinocchio's own interface definitions, without its precompiled instantiations:
+  # every algorithm compiled here, for this CPU.
+  g++ -O3 -march=native -DNDEBUG -std=c++17 -w "$here/bench.cpp" -o "$work/bench" \
+    -DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30 \
+    -DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS -DBOOST_FUSION_INVOKE_MAX_ARITY=12 \
     -I"$prefix/include" -I"$prefix/include/eigen3" -L"$prefix/lib" -Wl,-rpath,"$prefix/lib" \
     -lpinocchio_default -lboost_filesystem -lboost_serialization
 fi
