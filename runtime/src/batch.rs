@@ -2,7 +2,7 @@
 //! `fk_many`, `jacobian_many` and `inverse_dynamics_many` call.
 //!
 //! In f64 (f32) the configurations go [`F64_LANES`] ([`F32_LANES`]) at a time through the
-//! body on [`Lanes`], the remainder one at a time through the scalar body; any other
+//! body on [`F64s`] ([`F32s`]), the remainder one at a time through the scalar body; any other
 //! `RealField` type goes one at a time. No heap.
 
 use core::any::TypeId;

@@ -90,7 +90,7 @@ lane_op!(Mul, mul);
 /// `Real`, `Pack` and `convert::<f64, _>` (the generated constants) for the lanes of a
 /// `wide` vector of `$t`.
 macro_rules! lanes_of {
-    ($v:ty, $t:ty, $l:literal, $sin_cos:path) => {
+    ($v:ty, $t:ty, $l:expr, $sin_cos:path) => {
         impl Neg for Lanes<$v> {
             type Output = Self;
             #[inline(always)]
@@ -153,5 +153,5 @@ macro_rules! lanes_of {
     };
 }
 
-lanes_of!(wide::f64x4, f64, 4, trig::f64_lanes::sin_cos_all);
-lanes_of!(wide::f32x8, f32, 8, trig::f32_lanes::sin_cos_all);
+lanes_of!(wide::f64x4, f64, F64_LANES, trig::f64_lanes::sin_cos_all);
+lanes_of!(wide::f32x8, f32, F32_LANES, trig::f32_lanes::sin_cos_all);

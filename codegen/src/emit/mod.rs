@@ -44,10 +44,10 @@ fn method(function: &Function) -> &'static str {
     }
 }
 
-/// `Self::#kernel` of every scalar of `batch::many` (T, lanes of f64 and of f32) over
-/// the parameters `params`: the body of a `…_many` method.
-fn batch(kernel: &str, params: &[&str]) -> TokenStream {
-    let kernel = Ident::new(kernel, proc_macro2::Span::call_site());
+/// `Self::<kernel of function>` of every scalar of `batch::many` (T, lanes of f64 and
+/// of f32) over the parameters `params`: the body of a `…_many` method.
+fn batch(function: &Function, params: &[&str]) -> TokenStream {
+    let kernel = Ident::new(method(function), proc_macro2::Span::call_site());
     let params: Vec<Ident> = params.iter().map(|p| Ident::new(p, proc_macro2::Span::call_site())).collect();
     let call = quote!(|[#(#params),*]| Self::#kernel(#(#params),*));
     quote!(::denavit::__private::denavit_runtime::batch::many([#(#params),*], out, #call, #call, #call))
@@ -141,7 +141,7 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
     let ((fk_jac, fk_jac_doc), (jdq, jdq_doc)) = (fk_jac, jdq);
     let reach = reach(table);
     let real = quote!(::denavit::__private::denavit_runtime::lanes::Real);
-    let (fk_many, jacobian_many) = (batch("fk_lanes", &["q"]), batch("jacobian_lanes", &["q"]));
+    let (fk_many, jacobian_many) = (batch(&functions[0], params[0]), batch(&functions[2], params[2]));
     let items = quote! {
         #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
         impl #ident {
@@ -291,7 +291,7 @@ pub fn dynamics_impl(model: &DynamicsModel, ident: &Ident) -> Emitted {
     let ((d_doc, d), (c_doc, c), (g_doc, g), (tau_doc, tau), (fd_doc, fd)) = (d, c, g, tau, fd);
     let (bias_doc, bias) = bias;
     let real = quote!(::denavit::__private::denavit_runtime::lanes::Real);
-    let tau_many = batch("inverse_dynamics_lanes", &["q", "qd", "qdd"]);
+    let tau_many = batch(&functions[3], params[3]);
     let items = quote! {
         #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
         impl #ident {

@@ -209,7 +209,7 @@ pub trait ClosedFormIk<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
 }
 
 /// Closed-form IK of a 7-joint robot with one joint held by the caller: every solution
-/// with q[FREE] = `q_free` (the redundancy's parameter, e.g. the iiwa's A3). The
+/// with `q[FREE]` = `q_free` (the redundancy's parameter, e.g. the iiwa's A3). The
 /// `#[robot(…, ik_free = "A3")]` macro implements it, checked against the runtime twin
 /// [`DhChain::ik_all_free`]; a table whose other six joints have no closed form there is
 /// a compile error that says why.
@@ -222,12 +222,12 @@ pub trait ClosedFormIkFree<T: RealField + Copy, const N: usize>: Kinematics<T, N
     /// The held joint, from 0.
     const FREE: usize;
 
-    /// Every solution of `target` with q[FREE] = `q_free`, within the joint limits;
+    /// Every solution of `target` with `q[FREE]` = `q_free`, within the joint limits;
     /// empty when unreachable, when `q_free` is outside its limits or when `target` is
     /// no rigid transform.
     fn ik_all_free(&self, target: &Matrix4<T>, q_free: T) -> IkSolutions<T, N>;
 
-    /// The solution nearest to `q_ref` ([`IkSolutions::nearest_of`]) with q[FREE] = `q_free`.
+    /// The solution nearest to `q_ref` ([`IkSolutions::nearest_of`]) with `q[FREE]` = `q_free`.
     fn ik_nearest_free(&self, target: &Matrix4<T>, q_free: T, q_ref: &SVector<T, N>) -> Option<SVector<T, N>> {
         let (all, held) = (self.ik_all_free(target, q_free), Some(Self::FREE));
         nearest::with_first_from(self, target, q_ref, held, all, |t| self.ik_all_free(t, q_free)).nearest_of(self, q_ref, held)

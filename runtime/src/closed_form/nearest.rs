@@ -55,7 +55,7 @@ pub(crate) fn toward<K: Kinematics<T, N> + ?Sized, T: RealField + Copy, const N:
 
 impl<T: RealField + Copy, const N: usize> IkSolutions<T, N> {
     /// The solution nearest to `q_ref` ([`IkSolutions::nearest`]) after each is moved
-    /// toward it along the exact null motions of `robot` at it ([`toward`]: the free
+    /// toward it along the exact null motions of `robot` at it (`toward`: the free
     /// angle of two coaxial joints from `q_ref`), joint `held` kept.
     #[must_use]
     pub fn nearest_of<K: Kinematics<T, N> + ?Sized>(&self, robot: &K, q_ref: &SVector<T, N>, held: Option<usize>) -> Option<SVector<T, N>> {
