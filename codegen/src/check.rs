@@ -5,7 +5,7 @@
 use std::fmt;
 
 use denavit_runtime::nalgebra::{DMatrix, SVector};
-use denavit_runtime::sample::{self, Ranges, SplitMix64};
+use denavit_runtime::sample;
 use denavit_runtime::{with_dof, DhChain, DhTable, Dynamics, Kinematics, TableError};
 
 use denavit_runtime::closed_form::ClosedFormIkError;
@@ -84,8 +84,7 @@ pub fn check_dynamics(table: &DhTable, model: &DynamicsModel, tol: f64, configs:
 /// prismatic in [−1, 1] m ([`sample::configuration`], [`Ranges::Default`]).
 #[must_use]
 pub fn configuration(table: &DhTable, seed: u64) -> Vec<f64> {
-    let mut rng = SplitMix64::new(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15).wrapping_add(1));
-    sample::configuration(table, &mut rng, Ranges::Default).to_vec()
+    sample::configuration_at(table, seed).to_vec()
 }
 
 /// The values of a model's nodes at one state, and the comparison with the runtime.

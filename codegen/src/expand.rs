@@ -64,10 +64,12 @@ pub(crate) fn expand_in(args: TokenStream, item: TokenStream, manifest_dir: Opti
     let include = input.file.as_deref().map(include_file);
     let warnings = warn::tokens(&input.warnings);
     let ik = input.closed_form_ik.and_then(|span| closed_form_missing(&input.table, span));
-    match expand_table(&input.table, &item) {
-        Ok(tokens) => {
+    match generate(&input.table, &item.ident) {
+        Ok(generated) => {
+            let tokens = items(&input.table, &item, Some(&generated));
             let free = input.ik_free.as_ref().map(|(name, span)| held_ik(&input.table, &item.ident, name, *span));
-            quote!(#tokens #include #warnings #ik #free)
+            let listing = input.listing.then(|| listing(&item.ident, quote!(#tokens #free), &generated));
+            quote!(#tokens #include #warnings #ik #free #listing)
         }
         Err(e) => {
             let e = syn::Error::new(Span::call_site(), e.to_string()).to_compile_error();
@@ -85,6 +87,22 @@ pub(crate) fn expand_in(args: TokenStream, item: TokenStream, manifest_dir: Opti
 pub fn expand_table(table: &DhTable, item: &ItemStruct) -> Result<TokenStream, GenerateError> {
     let generated = generate(table, &item.ident)?;
     Ok(items(table, item, Some(&generated)))
+}
+
+/// `impl X { pub const LISTING: &str }` for `listing = true`: the generated `items` as
+/// `denavit expand` prints them (without its header), or a compile error should they
+/// not format.
+fn listing(ident: &Ident, items: TokenStream, generated: &Generated) -> TokenStream {
+    match crate::write::formatted(items, &generated.sections) {
+        Ok(text) => quote! {
+            impl #ident {
+                /// The code `#[robot]` generated for this robot, formatted as `denavit
+                /// expand` prints it (`listing = true`).
+                pub const LISTING: &'static str = #text;
+            }
+        },
+        Err(e) => syn::Error::new(Span::call_site(), format!("the generated code does not parse: {e}")).to_compile_error(),
+    }
 }
 
 /// The compile error of `ik = "closed_form"` (at `span`) for a table in no closed-form

@@ -52,7 +52,7 @@ use proc_macro::TokenStream;
 ///
 /// | entry | meaning |
 /// |---|---|
-/// | `file = "path.toml"` | the whole table from a file; nothing else beside it |
+/// | `file = "path.toml"` | the whole table from a file; nothing beside it but the generator options |
 /// | `name = "…"` | the table's name (default: the struct's name) |
 /// | `source = "…"` | where the numbers come from |
 /// | `convention = standard` or `modified` | standard DH (the lecture) or modified DH (Craig: row i holds a_{i−1}, α_{i−1}) |
@@ -61,6 +61,9 @@ use proc_macro::TokenStream;
 /// | `tool = { … }` | frame n ← tool, as `base` |
 /// | `revolute(θ, d, a, α, keys…)` | a revolute joint: its variable in the θ cell |
 /// | `prismatic(θ, d, a, α, keys…)` | a prismatic joint: its variable in the d cell |
+/// | `ik = "closed_form"` | generator option: `impl ClosedFormIk` (every solution of K(q) = target); a compile error naming the cells when the table is in no family it solves |
+/// | `ik_free = "A3"` | generator option: `impl ClosedFormIkFree` for a 7-joint arm with that joint held |
+/// | `listing = true` | generator option: `X::LISTING: &str`, the generated functions as formatted Rust (what `denavit expand` prints) |
 ///
 /// A row has exactly four cells. The joint variable is an identifier written in its
 /// cell, alone or with an offset: `q1`, `q2 - 90deg`, `q3 + 10mm`, `pi/2 + q4`; its

@@ -2,7 +2,7 @@
 //! K, J, D, C, G and τ against another.
 
 use denavit::nalgebra::{RealField, SVector};
-use denavit::{DhTable, Dynamics};
+use denavit::{sample, DhTable, Dynamics};
 
 /// The functions compared, in the order of [`outputs`].
 pub(crate) const FUNCTIONS: [&str; 6] = ["fk", "jacobian", "mass_matrix", "coriolis", "gravity", "inverse_dynamics"];
@@ -11,9 +11,10 @@ pub(crate) const FUNCTIONS: [&str; 6] = ["fk", "jacobian", "mass_matrix", "corio
 pub(crate) type State<T, const N: usize> = [SVector<T, N>; 3];
 
 /// Joint state number `seed` of a deterministic sequence: each of q, q̇, q̈ revolute in
-/// [−π, π], prismatic in [−1, 1] (`denavit_codegen::check::configuration`).
+/// [−π, π], prismatic in [−1, 1] (`sample::configuration_at`, the generator's self-check
+/// states).
 pub(crate) fn state<const N: usize>(table: &DhTable, seed: u64) -> State<f64, N> {
-    [0, 1, 2].map(|k| SVector::from_iterator(denavit_codegen::check::configuration(table, seed + (k << 32))))
+    [0, 1, 2].map(|k| SVector::from_iterator(sample::configuration_at(table, seed + (k << 32))))
 }
 
 /// The state with every entry rounded to f32.

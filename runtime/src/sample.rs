@@ -105,3 +105,12 @@ pub fn configuration(table: &DhTable, rng: &mut SplitMix64, ranges: Ranges) -> h
     }
     q
 }
+
+/// Configuration number `seed` of a deterministic sequence, [`Ranges::Default`]: the
+/// states at which the generator's self-check, the examples and the accuracy tables
+/// compare generated code with the runtime (each `seed` its own [`SplitMix64`] stream).
+#[must_use]
+pub fn configuration_at(table: &DhTable, seed: u64) -> heapless::Vec<f64, 16> {
+    let mut rng = SplitMix64::new(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15).wrapping_add(1));
+    configuration(table, &mut rng, Ranges::Default)
+}

@@ -6,7 +6,7 @@
 //! entry   := "file" "=" STRING
 //!          | "name" "=" STRING | "source" "=" STRING
 //!          | "convention" "=" ("standard" | "modified")
-//!          | "ik" "=" STRING
+//!          | "ik" "=" STRING | "ik_free" "=" STRING | "listing" "=" BOOL
 //!          | "gravity" "=" "[" q "," q "," q "]"
 //!          | ("base" | "tool") "=" "{" pose ("," pose)* ","? "}"
 //!          | ("revolute" | "prismatic") "(" cell "," cell "," cell "," cell ("," key)* ","? ")"
@@ -34,6 +34,7 @@ mod kw {
     syn::custom_keyword!(convention);
     syn::custom_keyword!(ik);
     syn::custom_keyword!(ik_free);
+    syn::custom_keyword!(listing);
     syn::custom_keyword!(gravity);
     syn::custom_keyword!(base);
     syn::custom_keyword!(tool);
@@ -101,6 +102,8 @@ pub(crate) enum Setting {
     Ik(LitStr),
     /// `ik_free = "A3"`: a generator option, the joint `ik_all_free` holds.
     IkFree(LitStr),
+    /// `listing = true`: a generator option, the generated code as text (`X::LISTING`).
+    Listing(syn::LitBool),
     /// `gravity = [gx, gy, gz]`.
     Gravity(Expr),
     /// `base = { … }`.
@@ -217,6 +220,8 @@ impl Parse for Entry {
             Ok(Self::Setting(key!(input, ik), Setting::Ik(input.parse()?)))
         } else if la.peek(kw::ik_free) {
             Ok(Self::Setting(key!(input, ik_free), Setting::IkFree(input.parse()?)))
+        } else if la.peek(kw::listing) {
+            Ok(Self::Setting(key!(input, listing), Setting::Listing(input.parse()?)))
         } else if la.peek(kw::file) {
             Ok(Self::Setting(key!(input, file), Setting::File(input.parse()?)))
         } else {

@@ -131,7 +131,7 @@ fn setting_into(table: &mut DhTable, spans: &mut Spans, setting: &Setting, error
         Setting::Tool(p) => table.tool = errors.ok(pose(p)),
         // Generator options and the file form are taken apart before lowering (see
         // `super::read_args`).
-        Setting::Ik(_) | Setting::IkFree(_) => {}
+        Setting::Ik(_) | Setting::IkFree(_) | Setting::Listing(_) => {}
         Setting::File(lit) => errors.at(lit.span(), "`file` cannot be combined with an inline table"),
     }
 }

@@ -37,10 +37,17 @@ pub struct Input {
     /// `ik_free = "A3"`: the name of the joint `ik_all_free` holds, and the span of the
     /// name.
     pub ik_free: Option<(String, proc_macro2::Span)>,
+    /// `listing = true`: emit the generated code as text, `X::LISTING`.
+    pub listing: bool,
 }
 
-/// `ik = "closed_form"` and `ik_free = "…"`, as in [`Input`].
-type IkOptions = (Option<proc_macro2::Span>, Option<(String, proc_macro2::Span)>);
+/// The generator options, as in [`Input`].
+#[derive(Debug, Clone, Default)]
+struct Options {
+    closed_form_ik: Option<proc_macro2::Span>,
+    ik_free: Option<(String, proc_macro2::Span)>,
+    listing: bool,
+}
 
 /// Parses the attribute's arguments `args` into a validated table. `manifest_dir` is the
 /// directory a `file = "…"` path is relative to; `default_name` names a table without
@@ -70,8 +77,15 @@ pub struct Rejected {
 /// A [`Rejected`] with every mistake found.
 pub fn read_args(args: TokenStream, manifest_dir: Option<&Path>, default_name: &str) -> Result<Input, Rejected> {
     let args: Args = syn::parse2(args).map_err(|error| Rejected { error, partial: None })?;
-    let (ik, ik_free) = options(&args).map_err(|error| Rejected { error, partial: None })?;
-    let input = |table, file, warnings| Input { table, file, warnings, closed_form_ik: ik, ik_free: ik_free.clone() };
+    let options = options(&args).map_err(|error| Rejected { error, partial: None })?;
+    let input = |table, file, warnings| Input {
+        table,
+        file,
+        warnings,
+        closed_form_ik: options.closed_form_ik,
+        ik_free: options.ik_free.clone(),
+        listing: options.listing,
+    };
     let read = match file_literal(&args) {
         Err(error) => Err(Rejected { error, partial: None }),
         Ok(Some(lit)) => file::from_literal(lit, manifest_dir).map(|(table, path, warnings)| input(table, Some(path), warnings)),
@@ -88,23 +102,27 @@ pub fn read_args(args: TokenStream, manifest_dir: Option<&Path>, default_name: &
     }
 }
 
-/// The generator options: the span of `ik = "closed_form"` (another value is an error)
-/// and the joint name of `ik_free = "…"` with its span, each if given, once.
-fn options(args: &Args) -> syn::Result<IkOptions> {
+/// The generator options: the span of `ik = "closed_form"` (another value is an error),
+/// the joint name of `ik_free = "…"` with its span and `listing = true`, each if given,
+/// once.
+fn options(args: &Args) -> syn::Result<Options> {
     let mut errors = Errors::default();
-    let (mut ik, mut free) = (None, None);
+    let mut options = Options::default();
+    let mut listing_seen = false;
     for entry in &args.entries {
         let Entry::Setting(key, setting) = entry else { continue };
         match setting {
-            Setting::Ik(_) if ik.is_some() => errors.at(key.span, "duplicate key `ik`"),
-            Setting::IkFree(_) if free.is_some() => errors.at(key.span, "duplicate key `ik_free`"),
-            Setting::Ik(lit) if lit.value() == "closed_form" => ik = Some(lit.span()),
+            Setting::Ik(_) if options.closed_form_ik.is_some() => errors.at(key.span, "duplicate key `ik`"),
+            Setting::IkFree(_) if options.ik_free.is_some() => errors.at(key.span, "duplicate key `ik_free`"),
+            Setting::Listing(_) if listing_seen => errors.at(key.span, "duplicate key `listing`"),
+            Setting::Ik(lit) if lit.value() == "closed_form" => options.closed_form_ik = Some(lit.span()),
             Setting::Ik(lit) => errors.at(lit.span(), format!("unknown `ik` value {:?}: the one option is \"closed_form\"", lit.value())),
-            Setting::IkFree(lit) => free = Some((lit.value(), lit.span())),
+            Setting::IkFree(lit) => options.ik_free = Some((lit.value(), lit.span())),
+            Setting::Listing(lit) => (listing_seen, options.listing) = (true, lit.value),
             _ => {}
         }
     }
-    errors.finish((ik, free))
+    errors.finish(options)
 }
 
 /// The `file = "…"` literal, if the arguments are the file form; then nothing else of
@@ -120,7 +138,7 @@ fn file_literal(args: &Args) -> syn::Result<Option<&syn::LitStr>> {
         match entry {
             Entry::Setting(_, Setting::File(other)) if std::ptr::eq(other, lit) => {}
             Entry::Setting(key, Setting::File(_)) => errors.at(key.span, "duplicate key `file`"),
-            Entry::Setting(_, Setting::Ik(_) | Setting::IkFree(_)) => {}
+            Entry::Setting(_, Setting::Ik(_) | Setting::IkFree(_) | Setting::Listing(_)) => {}
             Entry::Setting(key, _) => errors.at(
                 key.span,
                 format!("`{}` beside `file`; the table file holds the whole robot", key.name),
