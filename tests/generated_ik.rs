@@ -3,23 +3,35 @@
 //! `DENAVIT_IK_SAMPLES` (default 10 000) random q within the limits per robot, q (mod 2π)
 //! is among the generated solutions to 1e-9, the generated set is the runtime's one for
 //! one (1e-9), and every solution reproduces K(q) on the robot's task to 1e-10; in f32
-//! every solution reproduces it to 1e-4. Degenerate poses: the wrist singularity
+//! q is among the solutions to 100 ε_f32 (1 + 1/σ_min(S J(q))) (S: the task's rows) and every solution
+//! reproduces K(q) to 1e-5. Degenerate poses: the wrist singularity
 //! (q5 = 0 and 1e-9), the stretched elbow, the wrist centre on axis 1, just out of reach.
 
 mod common;
 
 use common::{chain, config, residual, task};
 use denavit::closed_form::{wrap_angle, ClosedFormIk, IkSolutions};
-use denavit::nalgebra::{Matrix4, SVector, Vector3};
+use denavit::nalgebra::{DMatrix, Matrix4, SVector, Vector3};
 use denavit::{DhChain, JointKind, Kinematics, SplitMix64, Task};
 
 generated_robots!();
 
+/// In f32 every solution reproduces K(q) on the robot's task to this (the acceptance's
+/// min(1e4 ε, 1e-5)), …
+const F32_RESIDUAL_TOL: f64 = 1e-5;
+
+/// … and the solution nearest q is within 100 ε_f32 (1 + 1/σ_min(S J(q))) of q, S the task's rows (max over
+/// joints, rad or m): an f32 rounding of the target moves q by up to that much, more
+/// where J is near singular.
+fn f32_joint_tolerance<const N: usize>(arm: &DhChain<f64, N>, q: &SVector<f64, N>, task: Task) -> f64 {
+    let j = task.select_rows(&arm.jacobian(q));
+    let sigma = DMatrix::from_column_slice(6, N, j.as_slice()).singular_values().min();
+    100.0 * f64::from(f32::EPSILON) * (1.0 + 1.0 / sigma)
+}
+
 fn samples() -> usize {
     std::env::var("DENAVIT_IK_SAMPLES").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000)
 }
-
-
 
 /// The generated and the runtime set are the same within `tol`, and finite.
 fn assert_same<const N: usize>(what: &str, got: &IkSolutions<f64, N>, want: &IkSolutions<f64, N>, tol: f64) {
@@ -37,7 +49,7 @@ where
     let arm = chain::<N>(name);
     let task = task(name);
     let mut rng = SplitMix64::new(0x1c_2026);
-    let (mut solutions, mut worst) = (0, 0.0_f64);
+    let (mut solutions, mut worst, mut worst32) = (0, 0.0_f64, (0.0_f64, 0.0_f64));
     for _ in 0..samples() {
         let q = config(&mut rng, &arm);
         let target = arm.fk(&q);
@@ -51,12 +63,24 @@ where
         }
         solutions += got.len();
         let target32: Matrix4<f32> = target.cast();
-        for s in &ClosedFormIk::<f32, N>::ik_all(robot, &target32) {
+        let got32 = ClosedFormIk::<f32, N>::ik_all(robot, &target32);
+        let q32 = q.cast::<f32>();
+        let nearest = got32.iter().map(|s| got32.distance(s, &q32)).fold(f32::INFINITY, f32::min);
+        let allowed = f32_joint_tolerance(&arm, &q, task);
+        worst32.0 = worst32.0.max(f64::from(nearest) / allowed);
+        assert!(f64::from(nearest) <= allowed, "{name} f32: q = {q:?} not within {allowed:e} of any of {:?}", &got32[..]);
+        for s in &got32 {
             let e = residual(&arm, &target, &s.cast::<f64>(), task);
-            assert!(e <= 1e-4, "{name} f32: {s:?} misses K(q) by {e:e}");
+            worst32.1 = worst32.1.max(e);
+            assert!(e <= F32_RESIDUAL_TOL, "{name} f32: {s:?} misses K(q) by {e:e}");
         }
     }
-    println!("{name}: {:.2} solutions per pose, worst residual {worst:.1e}", solutions as f64 / samples() as f64);
+    println!(
+        "{name}: {:.2} solutions per pose, worst residual {worst:.1e}; f32: q within {:.2} of the tolerance, worst residual {:.1e}",
+        solutions as f64 / samples() as f64,
+        worst32.0,
+        worst32.1
+    );
 }
 
 #[test]

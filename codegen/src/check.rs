@@ -102,7 +102,7 @@ impl Probe<'_> {
                 Var::Qd(i) => (state[1], i),
                 Var::Qdd(i) => (state[2], i),
                 Var::Tau(i) => (state[3], i),
-                Var::Param(_) | Var::Target(_) | Var::Eps | Var::Free => return f64::NAN,
+                Var::Param(_) | Var::Target(_) | Var::Eps | Var::AxisEps | Var::Free => return f64::NAN,
             };
             x.get(usize::from(i)).copied().unwrap_or(f64::NAN)
         });

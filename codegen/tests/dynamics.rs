@@ -56,7 +56,7 @@ fn values(m: &DynamicsModel, q: &[f64], qd: &[f64], qdd: &[f64]) -> Vec<f64> {
         Var::Q(i) => q[usize::from(i)],
         Var::Qd(i) => qd[usize::from(i)],
         Var::Qdd(i) => qdd[usize::from(i)],
-        Var::Tau(_) | Var::Param(_) | Var::Target(_) | Var::Eps | Var::Free => f64::NAN,
+        Var::Tau(_) | Var::Param(_) | Var::Target(_) | Var::Eps | Var::AxisEps | Var::Free => f64::NAN,
     })
 }
 

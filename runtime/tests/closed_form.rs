@@ -2,7 +2,7 @@
 //! zoo, degenerate poses, random spherical-wrist tables, unsupported tables, f32.
 
 use denavit_runtime::closed_form::{wrap_angle, IkSolutions};
-use denavit_runtime::nalgebra::{Matrix4, RealField, SVector, Vector3};
+use denavit_runtime::nalgebra::{DMatrix, Matrix4, RealField, SVector, Vector3};
 use denavit_runtime::sample::{configuration, Ranges, SplitMix64};
 use denavit_runtime::task::pose_error;
 use denavit_runtime::{
@@ -369,42 +369,60 @@ fn ik_nearest_picks_the_branch_of_q_ref() {
     assert!((near - q).amax() < 1e-9);
 }
 
-#[test]
-fn f32_reproduces_targets() {
-    for (name, task) in [("puma560", Task::full()), ("stanford", Task::full()), ("ur5", Task::full())] {
-        let table = zoo(name);
-        let arm = DhChain::<f32, 6>::from_table(&table).unwrap();
-        let mut rng = SplitMix64::new(9);
-        let (mut empty, mut total, mut worst) = (0, 0, 0f32);
-        for _ in 0..500 {
-            let q: SVector<f32, 6> =
-                SVector::from_iterator(configuration(&table, &mut rng, Ranges::Limits).iter().map(|&x| x as f32));
-            let target = arm.fk(&q);
-            let all = arm.ik_all(&target).unwrap();
-            empty += usize::from(all.is_empty());
-            total += all.len();
-            for s in &all {
-                let (v, w) = residual(&arm, &target, s, task);
-                worst = worst.max(v).max(w);
-            }
-        }
-        eprintln!("{name} f32: {total} solutions for 500 poses, {empty} empty, worst residual {worst:e}");
-        assert!(worst <= 1e-4, "{name}: {worst:e}");
-        assert!(empty <= 5, "{name}: {empty} poses without a solution");
-    }
-    let scara = zoo("scara");
-    let arm = DhChain::<f32, 4>::from_table(&scara).unwrap();
-    let mut rng = SplitMix64::new(10);
+/// In f32, at 500 random q within the limits: q is among ik_all(K(q)) to
+/// 100 ε_f32 (1 + 1/σ_min(S J(q))) (S: the task's rows; an f32 rounding of the target
+/// moves q by that much, more near a singularity) and every solution reproduces K(q) to
+/// 1e-5, the acceptance's min(1e4 ε, 1e-5). No pose may come back empty.
+fn f32_finds_q<const N: usize>(name: &str, task: Task, seed: u64) {
+    let table = zoo(name);
+    let (arm, arm64) = (DhChain::<f32, N>::from_table(&table).unwrap(), chain::<N>(&table));
+    let kinds: Vec<JointKind> = table.joints.iter().map(|j| j.kind).collect();
+    let mut rng = SplitMix64::new(seed);
+    let (mut worst_found, mut worst_residual) = (0f64, 0f32);
     for _ in 0..500 {
-        let q: SVector<f32, 4> =
-            SVector::from_iterator(configuration(&scara, &mut rng, Ranges::Limits).iter().map(|&x| x as f32));
+        let q64 = SVector::<f64, N>::from_iterator(configuration(&table, &mut rng, Ranges::Limits));
+        let q = q64.cast::<f32>();
         let target = arm.fk(&q);
         let all = arm.ik_all(&target).unwrap();
-        assert!(!all.is_empty());
+        let j = task.select_rows(&arm64.jacobian(&q64));
+        let sigma = DMatrix::from_column_slice(6, N, j.as_slice()).singular_values().min();
+        let allowed = 100.0 * f64::from(f32::EPSILON) * (1.0 + 1.0 / sigma);
+        let nearest = all.iter().map(|s| f64::from(distance(&kinds, s, &q))).fold(f64::INFINITY, f64::min);
+        assert!(nearest <= allowed, "{name} f32: q = {q:?} not within {allowed:e} of any of {:?}", &all[..]);
+        worst_found = worst_found.max(nearest / allowed);
         for s in &all {
-            let (v, w) = residual(&arm, &target, s, Task::X | Task::Y | Task::Z | Task::RZ);
-            assert!(v <= 1e-4 && w <= 1e-4);
+            let (v, w) = residual(&arm, &target, s, task);
+            worst_residual = worst_residual.max(v).max(w);
         }
+    }
+    eprintln!("{name} f32: q within {worst_found:.2} of the tolerance, worst residual {worst_residual:e}");
+    assert!(worst_residual <= 1e-5, "{name}: {worst_residual:e}");
+}
+
+#[test]
+fn f32_finds_q_and_reproduces_targets() {
+    f32_finds_q::<6>("puma560", Task::full(), 9);
+    f32_finds_q::<6>("stanford", Task::full(), 9);
+    f32_finds_q::<6>("ur5", Task::full(), 9);
+    f32_finds_q::<4>("scara", Task::position() | Task::RZ, 10);
+}
+
+/// In f32 the PUMA's wrist within 1e-4 rad of singular (q5 = 4.2e-5, found by the test
+/// above) keeps q's branch: the free angle q4 is taken as 0 only within 1e-6
+/// (`subproblems::on_axis`), not within the solver's 1000 ε = 1.2e-4, where the damped
+/// polish cannot recover the 2e-5 that q4 = 0 leaves.
+#[test]
+fn f32_near_wrist_singularity_keeps_every_branch() {
+    let table = zoo("puma560");
+    let arm = DhChain::<f32, 6>::from_table(&table).unwrap();
+    let kinds: Vec<JointKind> = table.joints.iter().map(|j| j.kind).collect();
+    for q5 in [1e-3, 1e-4, 4.2e-5, 1e-5] {
+        let q = SVector::<f32, 6>::from([0.5086, 3.0296, -0.2874, -0.6852, q5, 3.872]);
+        let all = arm.ik_all(&arm.fk(&q)).unwrap();
+        assert_eq!(all.len(), 4, "q5 = {q5}: {:?}", &all[..]);
+        // σ_min(J) ≈ q5 here: q4 and q6 each move by up to 100 ε / q5 (their sum stays).
+        let allowed = 100.0 * f32::EPSILON / q5;
+        assert!(all.iter().any(|s| distance(&kinds, s, &q) <= allowed), "q5 = {q5}: {q:?} not in {:?}", &all[..]);
     }
 }
 

@@ -2308,6 +2308,8 @@ impl<
         }
         let eps = T::default_epsilon()
             * ::denavit::__private::nalgebra::convert::<f64, T>(1000.0);
+        let axis_eps = eps
+            .min(::denavit::__private::nalgebra::convert::<f64, T>(0.000001));
         let k1: T = ::denavit::__private::nalgebra::convert::<
             f64,
             T,
@@ -2384,7 +2386,7 @@ impl<
         let t30 = t28 - t29;
         let t31 = t1 + t30;
         let t32 = t30.max(T::zero()).sqrt();
-        let t33 = eps * eps;
+        let t33 = axis_eps * axis_eps;
         let t34 = t3 - t4 * t33;
         let t35 = t26 + t27 - t28 * t33;
         let t36 = if t34 > T::zero() {

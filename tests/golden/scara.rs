@@ -994,6 +994,8 @@ impl<
         }
         let eps = T::default_epsilon()
             * ::denavit::__private::nalgebra::convert::<f64, T>(1000.0);
+        let axis_eps = eps
+            .min(::denavit::__private::nalgebra::convert::<f64, T>(0.000001));
         let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.246);
         let k2: T = ::denavit::__private::nalgebra::convert::<
             f64,
@@ -1024,7 +1026,7 @@ impl<
         let k10: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
         let k11: T = ::denavit::__private::nalgebra::convert::<f64, T>(-4.0);
         // every candidate of the SCARA (task: x, y, z and the angle about the axes) solver
-        let t1 = eps * eps;
+        let t1 = axis_eps * axis_eps;
         let t2 = T::one() - t1;
         let t3 = target[(0, 0)] * target[(0, 0)] + target[(1, 0)] * target[(1, 0)];
         let t4 = t3 - t1 * (t3 + target[(2, 0)] * target[(2, 0)]);

@@ -621,6 +621,7 @@ fn var_name(v: Var) -> &'static str {
         Var::Param(_) => "p",
         Var::Target(_) => "target",
         Var::Eps => "eps",
+        Var::AxisEps => "axis_eps",
         Var::Free => "q_free",
     }
 }
@@ -633,6 +634,7 @@ fn variable(v: Var) -> TokenStream {
             return quote!(target[(#r, #c)]);
         }
         Var::Eps => return quote!(eps),
+        Var::AxisEps => return quote!(axis_eps),
         Var::Free => return quote!(q_free),
         Var::Q(i) | Var::Qd(i) | Var::Qdd(i) | Var::Tau(i) | Var::Param(i) => i,
     };

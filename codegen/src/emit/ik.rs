@@ -64,9 +64,13 @@ fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
     let na = quote!(::denavit::__private::nalgebra);
     let n = Literal::usize_unsuffixed(model.kinds.len());
     let lets = body.statements();
-    let eps = body.reads("eps").then(|| {
+    let eps = (body.reads("eps") || body.reads("axis_eps")).then(|| {
         let thousand = convert(1000.0);
         quote!(let eps = T::default_epsilon() * #thousand;)
+    });
+    let axis_eps = body.reads("axis_eps").then(|| {
+        let cap = convert(1e-6);
+        quote!(let axis_eps = eps.min(#cap);)
     });
     let kinds = model.kinds.iter().map(|k| match k {
         JointKind::Revolute => quote!(#rt::JointKind::Revolute),
@@ -112,6 +116,7 @@ fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
             return out;
         }
         #eps
+        #axis_eps
         #(#lets)*
         let accept = #accept;
         #(#pushes)*

@@ -67,6 +67,9 @@ pub enum Var {
     /// The closed-form solver's tolerance, 1000 ε of the scalar type (ε = 2.2e-16 for
     /// f64, 1.2e-7 for f32).
     Eps,
+    /// The tolerance under which a vector counts as on an axis, its angle free: `Eps`, at
+    /// most 1e-6 (the runtime's `closed_form::subproblems::on_axis`).
+    AxisEps,
     /// The held joint's value q_free of `ik_all_free` (a 7-joint arm with one joint held).
     Free,
 }

@@ -159,6 +159,7 @@ pub fn var_name(v: Var) -> String {
         Var::Param(i) => format!("p{}", i + 1),
         Var::Target(i) => target_name(i).to_owned(),
         Var::Eps => "eps".to_owned(),
+        Var::AxisEps => "axis_eps".to_owned(),
         Var::Free => "q_free".to_owned(),
     }
 }

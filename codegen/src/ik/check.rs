@@ -5,6 +5,7 @@
 //! the tests' to prove, on the zoo: on a degenerate table, such as a planar 2R arm with
 //! a_2 = 0, a joint is free and 0 is taken for it.)
 
+use denavit_runtime::closed_form::subproblems::on_axis;
 use denavit_runtime::closed_form::{Acceptance, ClosedFormIkError, IkSolutions};
 use denavit_runtime::nalgebra::{Matrix4, SVector, Vector3};
 use denavit_runtime::sample::{self, Ranges, SplitMix64};
@@ -42,6 +43,7 @@ impl IkModel {
         let values = self.dag.values(&|v| match v {
             Var::Target(i) => target[(usize::from(i / 4), usize::from(i % 4))],
             Var::Eps => EPS,
+            Var::AxisEps => on_axis(EPS),
             Var::Free => q_free,
             _ => f64::NAN,
         });

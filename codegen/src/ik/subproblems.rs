@@ -32,11 +32,11 @@ impl Sym<'_> {
         self.dag.mul(eps, k)
     }
 
-    /// |n|² − (1000 ε)² |v|² for the part n of v normal to an axis: ≤ 0 when v is on
-    /// the axis within the solver's tolerance.
+    /// |n|² − e² |v|² for the part n of v normal to an axis, e = min(1000 ε, 1e-6)
+    /// ([`Var::AxisEps`]): ≤ 0 when v is on the axis within e.
     fn off_part(&mut self, n: &V3, v: &V3) -> Id {
         let (nn, vv) = (self.dot(n, n), self.dot(v, v));
-        let eps = self.dag.var(Var::Eps);
+        let eps = self.dag.var(Var::AxisEps);
         let e2 = self.dag.mul(eps, eps);
         let floor = self.dag.mul(e2, vv);
         self.dag.sub(nn, floor)

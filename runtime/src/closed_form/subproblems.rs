@@ -5,8 +5,9 @@
 //! Each is a few dot products, one `atan2` and at most one square root. `eps` is a
 //! relative tolerance: a square-root argument x with |x| ≤ eps · (its scale) counts as 0
 //! (the double root, not nothing; a positive x gives two roots,
-//! which the caller merges when they are closer than its tolerance), and a vector shorter than eps · (its scale)
-//! as zero (then the angle is free and taken as 0).
+//! which the caller merges when they are closer than its tolerance), and a vector whose
+//! part normal to an axis is shorter than [`on_axis`]`(eps)` · (its length) as on the axis
+//! (then the angle is free and taken as 0).
 
 use heapless::Vec;
 use nalgebra::{RealField, Vector3};
@@ -28,6 +29,16 @@ pub fn normal_part<T: RealField + Copy>(k: &Vector3<T>, p: &Vector3<T>) -> Vecto
     p - k * k.dot(p)
 }
 
+/// The relative tolerance under which a vector counts as on an axis, its angle free and
+/// taken as 0: `eps`, at most 1e-6. Taking the angle as 0 leaves an error up to this in
+/// K(q), which must stay below what the acceptance keeps (min(1e4 ε, 1e-5)): in f64
+/// this is `eps` (1000 ε = 2.2e-13), in f32 1e-6 rather than 1000 ε = 1.2e-4.
+#[inline]
+#[must_use]
+pub fn on_axis<T: RealField + Copy>(eps: T) -> T {
+    eps.min(nalgebra::convert(1e-6))
+}
+
 /// Subproblem 1: the θ that rotates p about the unit axis k onto q,
 /// θ = atan2(k · (p⊥ × q⊥), p⊥ · q⊥) (exact when k·p = k·q and |p⊥| = |q⊥|, else the
 /// least-squares angle). 0 when p⊥ or q⊥ is zero (every θ fits).
@@ -44,8 +55,8 @@ pub fn normal_part<T: RealField + Copy>(k: &Vector3<T>, p: &Vector3<T>) -> Vecto
 #[must_use]
 pub fn sp1<T: RealField + Copy>(k: &Vector3<T>, p: &Vector3<T>, q: &Vector3<T>, eps: T) -> T {
     let (pp, qp) = (normal_part(k, p), normal_part(k, q));
-    let (np, nq) = (pp.norm(), qp.norm());
-    if np <= eps * p.norm() || nq <= eps * q.norm() || np * nq == T::zero() {
+    let (np, nq, tol) = (pp.norm(), qp.norm(), on_axis(eps));
+    if np <= tol * p.norm() || nq <= tol * q.norm() || np * nq == T::zero() {
         return T::zero();
     }
     k.dot(&pp.cross(&qp)).atan2(pp.dot(&qp))
@@ -165,14 +176,14 @@ pub fn sp2<T: RealField + Copy>(
     let reaches = |k: &Vector3<T>, theta: T, from: &Vector3<T>, to: &Vector3<T>| {
         (rotation(k, theta) * from - to).norm_squared() <= eps * scale
     };
-    if normal_part(k1, q).norm() <= eps * q.norm() {
+    if normal_part(k1, q).norm() <= on_axis(eps) * q.norm() {
         let t2 = sp1(k2, p, q, eps);
         if reaches(k2, t2, p, q) {
             let _ = out.push((T::zero(), t2));
         }
         return out;
     }
-    if normal_part(k2, p).norm() <= eps * p.norm() {
+    if normal_part(k2, p).norm() <= on_axis(eps) * p.norm() {
         let t1 = sp1(k1, p, q, eps);
         if reaches(k1, t1, p, q) {
             let _ = out.push((t1, T::zero()));

@@ -18,7 +18,7 @@
 use nalgebra::{Matrix3, RealField, SVector, Vector3};
 
 use super::family::{Geometry, Shoulder};
-use super::subproblems::{normal_part, rotation, sp1, sp2, sp3, sp4, Roots};
+use super::subproblems::{normal_part, on_axis, rotation, sp1, sp2, sp3, sp4, Roots};
 use super::Candidates;
 use crate::table::JointKind;
 
@@ -100,7 +100,8 @@ pub(crate) fn solve<T: RealField + Copy, const N: usize>(
 }
 
 /// (q_4, q_5) with R_4 R_5 h_6 = `target6` (up to 2): q_5 from [`turns_to_angle`] with
-/// axis h_4, then q_4 = [`sp1`]; at the wrist singularity (`target6` ∥ h_4 within eps)
+/// axis h_4, then q_4 = [`sp1`]; at the wrist singularity (`target6` ∥ h_4 within
+/// [`on_axis`]`(eps)`)
 /// q_4 = 0.
 fn wrist_angles<T: RealField + Copy>(
     h: &[Vector3<T>],
@@ -110,7 +111,7 @@ fn wrist_angles<T: RealField + Copy>(
 ) -> heapless::Vec<(T, T), 2> {
     let mut out = heapless::Vec::new();
     let (h4, h5, h6) = (&h[3], &h[4], &h[5]);
-    let singular = normal_part(h4, target6).norm() <= eps;
+    let singular = normal_part(h4, target6).norm() <= on_axis(eps);
     for &q5 in &turns_to_angle(h4, h5, h6, target6, tol, eps) {
         let q4 = if singular { T::zero() } else { sp1(h4, &(rotation(h5, q5) * h6), target6, eps) };
         let _ = out.push((q4, q5));
@@ -121,7 +122,7 @@ fn wrist_angles<T: RealField + Copy>(
 /// The θ with ∠(a, R(k, θ) p) = ∠(a, u) (unit vectors), i.e. a · R(k, θ) p = a · u:
 /// the angles for which a rotation about `a` can take R(k, θ) p onto u (up to 2).
 ///
-/// When u ∥ a within eps (the singularity: the rotation about a is free): the one θ
+/// When u ∥ a within [`on_axis`]`(eps)` (the singularity: the rotation about a is free): the one θ
 /// with R(k, θ) p = u ([`sp1`]). Else, where the circle of p about k passes through
 /// r = ±a (every wrist that can be singular: β = ∠(k, p) = ∠(k, r)), θ = θ⁰ ± Δ with
 /// θ⁰ the angle taking p to r and sin(Δ/2) sin β = |r − u| / 2 (half the chord: exact
@@ -136,7 +137,7 @@ pub(crate) fn turns_to_angle<T: RealField + Copy>(
     eps: T,
 ) -> Roots<T> {
     let mut out = Roots::new();
-    if normal_part(a, u).norm() <= eps {
+    if normal_part(a, u).norm() <= on_axis(eps) {
         let _ = out.push(sp1(k, p, u, eps));
         return out;
     }
