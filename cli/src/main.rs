@@ -25,6 +25,10 @@ enum Command {
     Expand {
         /// The table (TOML).
         table: PathBuf,
+        /// Only this generated function and the `_lanes` body it runs (`--fn fk`: K(q));
+        /// repeat for several.
+        #[arg(long = "fn", value_name = "NAME")]
+        functions: Vec<String>,
     },
     /// Print the operation counts of each generated function.
     Ops {
@@ -52,22 +56,24 @@ enum Command {
     },
 }
 
-/// Prints the warnings of the table file at `path` (a bare angle, an impossible inertia)
-/// to stderr, `path:line:column: warning: …`; its errors are the command's to report.
+/// Prints the warnings of the table file at `path` (bare angles in one line, lengths
+/// that look like millimetres, an impossible inertia) to stderr,
+/// `path:line:column: warning: …`; its errors are the command's to report.
 fn warn(path: &std::path::Path) {
     if let Ok(loaded) = denavit_runtime::load::read(path) {
-        loaded.warnings.iter().for_each(|w| eprintln!("{w}"));
+        denavit_runtime::load::summary(&loaded.warnings).iter().for_each(|w| eprintln!("{w}"));
     }
 }
 
 fn main() -> ExitCode {
     let command = Cli::parse().command;
     match &command {
-        Command::Expand { table } | Command::Ops { table, .. } | Command::Ik { table, .. } => warn(table),
+        Command::Expand { table, .. } | Command::Ops { table, .. } | Command::Ik { table, .. } => warn(table),
         Command::Eval(args) => warn(args.table()),
     }
     let result = match command {
-        Command::Expand { table } => denavit_codegen::expand_file(&table).map_err(|e| e.to_string()),
+        Command::Expand { table, functions } if functions.is_empty() => denavit_codegen::expand_file(&table).map_err(|e| e.to_string()),
+        Command::Expand { table, functions } => denavit_codegen::expand_file_functions(&table, &functions).map_err(|e| e.to_string()),
         Command::Ops { table, json } => ops::run(&table, json),
         Command::Eval(args) => eval::run(&args),
         Command::Ik { table, free, json } => ik::run(&table, free.as_deref(), json),

@@ -262,6 +262,38 @@ fn every_subcommand_prints_the_tables_warnings() {
     }
 }
 
+/// `expand --fn fk` is K(q) alone: `fk` and the `fk_lanes` body it runs, the lecture's
+/// lines first; an unknown name lists the functions there are.
+#[test]
+fn expand_fn_shows_one_function() {
+    let (ok, stdout, stderr) = denavit(&["expand", "robots/scara.toml", "--fn", "fk"]);
+    assert!(ok, "{stderr}");
+    assert!(stdout.contains("fn fk_lanes") && stdout.contains("fn fk("), "{stdout}");
+    assert!(stdout.contains("let px = a1 * c1 + a2 * c12;"), "{stdout}");
+    assert!(!stdout.contains("fn jacobian") && !stdout.contains("JOINT_NAMES"), "{stdout}");
+    assert!(stdout.lines().count() < 80, "{stdout}");
+    let (ok, _, stderr) = denavit(&["expand", "robots/scara.toml", "--fn", "fk", "--fn", "jacobian"]);
+    assert!(ok, "{stderr}");
+    let (ok, _, stderr) = denavit(&["expand", "robots/scara.toml", "--fn", "kinematics"]);
+    assert!(!ok);
+    assert!(stderr.starts_with("error: no generated function `kinematics`; this table has `table`"), "{stderr}");
+    assert!(stderr.contains("`fk`") && stderr.contains("`mass_matrix`"), "{stderr}");
+}
+
+/// The IRB 120 typed in from its data sheet without `units` (tests/ui/irb120-no-units.toml):
+/// it expands (its badly conditioned D does not fail the self-check), with two warning
+/// lines: the twelve bare angles in one, the millimetre-looking lengths in the other.
+#[test]
+fn a_table_without_units_expands_with_two_warning_lines() {
+    let (ok, stdout, stderr) = denavit(&["expand", "tests/ui/irb120-no-units.toml"]);
+    assert!(ok, "{stderr}");
+    assert!(stdout.contains("fn fk_lanes"), "{stdout}");
+    let lines: Vec<&str> = stderr.lines().collect();
+    assert_eq!(lines.len(), 2, "{stderr}");
+    assert!(lines[0].contains(": warning: 12 angles exceed 2π, read as radians"), "{stderr}");
+    assert!(lines[1].contains(": warning: joint 4: `d` is over 10 m: the lengths look like millimetres"), "{stderr}");
+}
+
 /// `ik` names each table's closed-form family and task, or why it has none; both are
 /// answers (status 0).
 #[test]

@@ -1,6 +1,10 @@
 //! The self-check: the models' DAGs evaluated in f64 against the generic runtime
-//! `DhChain::<f64, N>` at deterministic pseudo-random configurations, entry by entry:
-//! |generated − runtime| ≤ tol·(1 + |runtime|).
+//! `DhChain::<f64, N>` at deterministic pseudo-random configurations, entry by entry
+//! against the size of the whole result: |generated − runtime| ≤ tol · (1 + max |runtime|)
+//! (a small entry that is a difference of large terms carries their rounding), and for
+//! forward dynamics, a solve with D(q), times the condition number κ(D) = σ_max / σ_min:
+//! two correct evaluations of D⁻¹ b differ by up to κ ε relative, so a valid table with a
+//! badly conditioned D (a long arm with light links) still compiles.
 
 use std::fmt;
 
@@ -109,18 +113,32 @@ impl Probe<'_> {
         Probe { values, tol, at }
     }
 
-    /// Each of `ids` (row-major, `want`'s shape) against `want`.
+    /// Each of `ids` (row-major, `want`'s shape) against `want`, within
+    /// tol · (1 + max |want|).
     fn compare(&self, what: &str, ids: &[Id], want: &DMatrix<f64>) -> Result<(), GenerateError> {
+        self.compare_conditioned(what, ids, want, 1.0)
+    }
+
+    /// [`Probe::compare`] with the tolerance times `condition` (≥ 1), the condition
+    /// number of the problem `want` solves.
+    fn compare_conditioned(&self, what: &str, ids: &[Id], want: &DMatrix<f64>, condition: f64) -> Result<(), GenerateError> {
+        let allowed = self.tol * condition.max(1.0) * (1.0 + want.amax());
         for (e, id) in ids.iter().enumerate() {
             let (r, c) = (e / want.ncols(), e % want.ncols());
             let (got, want) = (self.values.get(id.index()).copied().unwrap_or(f64::NAN), want[(r, c)]);
-            if !((got - want).abs() <= self.tol * (1.0 + want.abs())) {
+            if !((got - want).abs() <= allowed) {
                 let at = self.at;
                 return Err(GenerateError::SelfCheck(format!("{what}[({r}, {c})] differs: generated {got} runtime {want} at {at:?}")));
             }
         }
         Ok(())
     }
+}
+
+/// κ(m) = σ_max / σ_min, the condition number of a square matrix (∞ when singular).
+fn condition(m: &DMatrix<f64>) -> f64 {
+    let sigma = m.singular_values();
+    sigma.max() / sigma.min()
 }
 
 /// A matrix as the dynamically sized matrix [`Probe::compare`] takes.
@@ -159,13 +177,14 @@ fn check_dynamics_n<const N: usize>(table: &DhTable, model: &DynamicsModel, tol:
         let probe = Probe::new(&model.dag, &[&q, &qd, &qdd, &tau], tol, &at);
         let [qv, qdv, qddv, tauv] = [&q, &qd, &qdd, &tau].map(|x| SVector::<f64, N>::from_column_slice(x));
         let column = |v: SVector<f64, N>| dynamic(&v);
-        probe.compare("mass_matrix", &model.mass_matrix, &dynamic(&chain.mass_matrix(&qv)))?;
+        let d = dynamic(&chain.mass_matrix(&qv));
+        probe.compare("mass_matrix", &model.mass_matrix, &d)?;
         probe.compare("coriolis", &model.coriolis, &dynamic(&chain.coriolis(&qv, &qdv)))?;
         probe.compare("gravity", &model.gravity, &column(chain.gravity(&qv)))?;
         probe.compare("inverse_dynamics", &model.inverse_dynamics, &column(chain.inverse_dynamics(&qv, &qdv, &qddv)))?;
         probe.compare("bias", &model.bias, &column(chain.bias(&qv, &qdv)))?;
         if let Ok(qdd) = chain.try_forward_dynamics(&qv, &qdv, &tauv) {
-            probe.compare("forward_dynamics", &model.forward_dynamics.qdd, &column(qdd))?;
+            probe.compare_conditioned("forward_dynamics", &model.forward_dynamics.qdd, &column(qdd), condition(&d))?;
         }
     }
     Ok(())
@@ -194,6 +213,27 @@ mod tests {
         m.jacobian_dot_qd[4] = m.jacobian_dot_qd[3];
         let msg = self_check_message(check_model(&t, &m, 1e-9, 4));
         assert!(msg.starts_with("jacobian_dot_qd[(4, 0)] differs"), "{msg}");
+    }
+
+    /// A valid table with a badly conditioned D (the IRB 120 in millimetres read as
+    /// metres: 290 m links of 3 kg) passes: forward dynamics is compared within κ(D) tol.
+    #[test]
+    fn a_badly_conditioned_valid_table_passes() {
+        let t = DhTable::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/ui/irb120-no-units.toml")).unwrap();
+        let m = dynamics::model(&t).unwrap();
+        let kappa = condition(&dynamic(&DhChain::<f64, 6>::from_table(&t).unwrap().mass_matrix(&SVector::from([0.4, 1.5, 3.0, -0.3, -0.4, 1.7]))));
+        assert!(kappa > 1e3, "the case is meant to be ill-conditioned: κ = {kappa:e}");
+        assert_eq!(check_dynamics(&t, &m, 1e-9, 8), Ok(()));
+        assert!(checked_models(&t).is_ok());
+    }
+
+    #[test]
+    fn a_wrong_forward_dynamics_is_caught() {
+        let t = puma();
+        let mut m = dynamics::model(&t).unwrap();
+        m.forward_dynamics.qdd[2] = m.forward_dynamics.qdd[1];
+        let msg = self_check_message(check_dynamics(&t, &m, 1e-9, 4));
+        assert!(msg.starts_with("forward_dynamics[(2, 0)] differs"), "{msg}");
     }
 
     #[test]

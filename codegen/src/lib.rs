@@ -29,4 +29,4 @@ pub use expand::expand_robot;
 pub use expr::OpCounts;
 pub use generate::{generate, op_counts, Generated};
 pub use settings::Settings;
-pub use write::{expand_file, write_generated, WriteError};
+pub use write::{expand_file, expand_file_functions, write_generated, WriteError};

@@ -44,7 +44,7 @@ pub use ik::{IkError, IkMethod, IkOptions, IkSolution, OutOfReach};
 pub use inertial::Inertial;
 pub use kinematics::Kinematics;
 #[cfg(feature = "std")]
-pub use load::{LoadError, LoadErrorKind, LoadErrors, LoadWarning, Loaded};
+pub use load::{LoadError, LoadErrorKind, LoadErrors, LoadWarning, Loaded, WarningLine};
 pub use nalgebra;
 pub use pose::PoseError;
 pub use sample::SplitMix64;

@@ -306,6 +306,15 @@ pub enum TableWarning {
         /// The key: `theta`, `alpha`, `limits`, `base` or `tool` (their `rpy`).
         field: &'static str,
     },
+    /// The largest `a` or `d` of a table file without a length unit is beyond 10 m, so
+    /// read as metres: most likely millimetres meant (`d = 290` of a data sheet). One
+    /// per file, at that value. Raised by the loader, which sees the units.
+    LengthsLikeMillimetres {
+        /// The joint (from 0).
+        joint: usize,
+        /// The key: `a` or `d`.
+        field: &'static str,
+    },
     /// The principal moments break the triangle inequality (Ixx + Iyy ≥ Izz and its
     /// permutations): no real body has this inertia, but classic published models
     /// (Corke's PUMA 560 and Stanford arm) do.
@@ -330,7 +339,9 @@ impl TableWarning {
     pub fn joint(&self) -> Option<usize> {
         match *self {
             Self::BareAngle { joint, .. } => joint,
-            Self::TriangleInequality { joint } | Self::MasslessWithInertia { joint } => Some(joint),
+            Self::LengthsLikeMillimetres { joint, .. } | Self::TriangleInequality { joint } | Self::MasslessWithInertia { joint } => {
+                Some(joint)
+            }
         }
     }
 }
@@ -348,6 +359,11 @@ impl fmt::Display for TableWarning {
                     "`{field}`{rpy} exceeds 2π, read as radians because the file has no angle unit; for degrees add `units = {{ angle = \"deg\" }}`"
                 )
             }
+            Self::LengthsLikeMillimetres { joint, field } => write!(
+                f,
+                "joint {}: `{field}` is over 10 m: the lengths look like millimetres, read as metres because the file has no length unit; for millimetres add `units = {{ length = \"mm\" }}` (`length = \"m\"` says metres are meant)",
+                joint + 1
+            ),
             Self::TriangleInequality { joint } => write!(
                 f,
                 "joint {}: the inertia breaks the triangle inequality (physically impossible, accepted as published)",

@@ -4,7 +4,7 @@
 use std::f64::consts::PI;
 use std::path::Path;
 
-use denavit_runtime::load::parse;
+use denavit_runtime::load::{self, parse};
 use denavit_runtime::table::{JOINT_NAME_LEN, MAX_JOINTS, TABLE_NAME_LEN};
 use denavit_runtime::{Convention, DhTable, JointKind, LoadErrorKind, TableError, TableWarning};
 
@@ -497,4 +497,65 @@ fn bare_angles_beyond_two_pi_are_a_warning_suggesting_degrees() {
     assert_eq!(parse(&file(&[HEAD, &turn]), None).unwrap().warnings, []);
     let mm = file(&[HEAD, "units = { length = \"mm\" }\n", abb]);
     assert_eq!(parse(&mm, None).unwrap().warnings.len(), 2);
+}
+
+/// A misspelt key is one error that names the key meant, not an unknown key and a
+/// missing one; a key near none that is missing keeps both errors, and a near-miss of a
+/// key that is there gets the list.
+#[test]
+fn a_misspelt_key_is_one_error_with_did_you_mean() {
+    let typo = file(&[HEAD, &JOINT.replace("alpha = 0", "alhpa = 0")]);
+    fails_at(&typo, 8, 1, "joint 1: unknown key `alhpa`; did you mean `alpha`?");
+    let other = file(&[HEAD, &JOINT.replace("alpha = 0", "colour = 0")]);
+    let found: Vec<String> = parse(&other, None).unwrap_err().iter().map(|e| e.message.clone()).collect();
+    assert_eq!(found.len(), 2, "{found:?}");
+    assert!(found.iter().any(|m| m.starts_with("joint 1: unknown key `colour`; expected one of `name`, `type`")), "{found:?}");
+    assert!(found.iter().any(|m| m == "joint 1: missing key `alpha`"), "{found:?}");
+    let extra = file(&[HEAD, JOINT, "thetta = 0\n"]);
+    fails_at(&extra, 9, 1, "joint 1: unknown key `thetta`; expected one of");
+    fails_at(&file(&["nmae = \"arm\"\nconvention = \"standard\"\n", JOINT]), 1, 1, "unknown key `nmae`; did you mean `name`?");
+}
+
+/// A file without a length unit whose largest `a` or `d` is beyond 10 m (a data sheet's
+/// millimetres) gets one warning at that value; a length unit, or lengths up to 10 m,
+/// none.
+#[test]
+fn millimetre_looking_lengths_are_one_warning() {
+    let irb = |d4: &str| file(&[HEAD, JOINT.replace("d = 0", "d = 290").as_str(), JOINT.replace("d = 0", d4).as_str()]);
+    let loaded = parse(&irb("d = 302"), Some(Path::new("irb120.toml"))).unwrap();
+    let found: Vec<_> = loaded.warnings.iter().map(|w| (w.warning, w.line, w.column)).collect();
+    assert_eq!(found, [(TableWarning::LengthsLikeMillimetres { joint: 1, field: "d" }, 12, 5)]);
+    assert_eq!(
+        loaded.warnings[0].to_string(),
+        "irb120.toml:12:5: warning: joint 2: `d` is over 10 m: the lengths look like millimetres, read as metres because the file has no length unit; for millimetres add `units = { length = \"mm\" }` (`length = \"m\"` says metres are meant)"
+    );
+    assert_eq!(loaded.table.joints[1].d, 302.0, "still metres");
+    for units in ["units = { length = \"m\" }\n", "units = { length = \"mm\" }\n"] {
+        let src = file(&[HEAD, units, &JOINT.replace("d = 0", "d = 290")]);
+        assert_eq!(parse(&src, None).unwrap().warnings, [], "{units}");
+    }
+    let metres = file(&[HEAD, &JOINT.replace("d = 0", "d = 10")]);
+    assert_eq!(parse(&metres, None).unwrap().warnings, []);
+}
+
+/// [`load::summary`]: several bare angles are one line at the first, naming each key
+/// by joint; one bare angle and the other warnings are as they display.
+#[test]
+fn bare_angles_are_summarised_in_one_line() {
+    let abb = "[[joint]]\ntype = \"revolute\"\ntheta = 0\nd = 0.29\na = 0\nalpha = -90\nlimits = [-165, 165]\n";
+    let tool = "tool = { xyz = [0, 0, 0.1], rpy = [180, 0, 0] }\n";
+    let src = file(&[HEAD, tool, abb, &abb.replace("theta = 0", "theta = -90"), &abb.replace("d = 0.29", "d = 290")]);
+    let loaded = parse(&src, Some(Path::new("irb120.toml"))).unwrap();
+    let lines: Vec<String> = load::summary(&loaded.warnings).iter().map(ToString::to_string).collect();
+    assert_eq!(
+        lines,
+        [
+            "irb120.toml:3:35: warning: 8 angles exceed 2π, read as radians because the file has no angle unit (`tool` rpy; joint 1 `alpha`, `limits`; joint 2 `theta`, `alpha`, `limits`; joint 3 `alpha`, `limits`); for degrees add `units = { angle = \"deg\" }`".to_owned(),
+            loaded.warnings.iter().find(|w| matches!(w.warning, TableWarning::LengthsLikeMillimetres { .. })).unwrap().to_string(),
+        ]
+    );
+    let one = file(&[HEAD, &abb.replace("limits = [-165, 165]", "limits = [-3, 3]")]);
+    let loaded = parse(&one, None).unwrap();
+    let lines: Vec<String> = load::summary(&loaded.warnings).iter().map(ToString::to_string).collect();
+    assert_eq!(lines, [loaded.warnings[0].to_string()]);
 }

@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 
 use denavit_runtime::load;
-use denavit_runtime::{Convention, DhTable, Joint, LoadErrorKind, TableWarning};
+use denavit_runtime::{Convention, DhTable, Joint, LoadErrorKind, LoadWarning, TableWarning};
 use syn::LitStr;
 
 use super::warnings::Warning;
@@ -38,14 +38,22 @@ pub(crate) fn from_literal(
         let partial = errors.partial_table().cloned().or_else(|| placeholder_rows(&path));
         Rejected { error: all, partial: partial.map(Box::new) }
     })?;
-    let warnings = loaded
+    // The units mistakes (an impossible inertia "as published" is the table's business).
+    let units: Vec<LoadWarning> = loaded
         .warnings
         .iter()
-        .filter(|w| matches!(w.warning, TableWarning::BareAngle { .. }))
+        .filter(|w| matches!(w.warning, TableWarning::BareAngle { .. } | TableWarning::LengthsLikeMillimetres { .. }))
+        .cloned()
+        .collect();
+    let warnings = load::summary(&units)
+        .iter()
         .map(|w| Warning {
-            kind: "bare_angle",
+            kind: match w.first.warning {
+                TableWarning::BareAngle { .. } => "bare_angle",
+                _ => "millimetre_lengths",
+            },
             span: lit.span(),
-            message: format!("{written}:{}:{}: {}", w.line, w.column, w.warning),
+            message: format!("{written}:{}:{}: {}", w.first.line, w.first.column, w.message),
         })
         .collect();
     Ok((loaded.table, path, warnings))

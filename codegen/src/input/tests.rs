@@ -291,10 +291,11 @@ fn angles_with_units_or_within_a_turn_are_not_warnings() {
 }
 
 /// A missing file names the path as written and where it was looked for; a file
-/// without an angle unit whose angles exceed 2π gives one warning per key, on the
+/// without an angle unit whose angles exceed 2π gives one warning for all of them, and
+/// one without a length unit whose lengths look like millimetres one more, on the
 /// literal, with the file's line and column.
 #[test]
-fn the_file_form_says_where_it_looked_and_passes_on_bare_angle_warnings() {
+fn the_file_form_says_where_it_looked_and_passes_on_units_warnings() {
     let dir = std::env::temp_dir().join(format!("denavit-codegen-file-form-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let parse = |args: &str| parse_args(syn::parse_str(args).unwrap(), Some(&dir), "Robot");
@@ -307,9 +308,15 @@ fn the_file_form_says_where_it_looked_and_passes_on_bare_angle_warnings() {
     let toml = "name = \"irb120\"\nconvention = \"standard\"\n\n[[joint]]\ntype = \"revolute\"\ntheta = 0\nd = 0.29\na = 0\nalpha = -90\nlimits = [-165, 165]\n";
     std::fs::write(dir.join("irb120.toml"), toml).unwrap();
     let input = parse(r#"file = "irb120.toml""#).unwrap_or_else(|e| panic!("{e}"));
-    let w: Vec<String> = input.warnings.iter().map(|w| w.message.clone()).collect();
-    let tail = "exceeds 2π, read as radians because the file has no angle unit; for degrees add `units = { angle = \"deg\" }`";
-    assert_eq!(w, [format!("irb120.toml:9:9: joint 1: `alpha` {tail}"), format!("irb120.toml:10:10: joint 1: `limits` {tail}")]);
+    let w: Vec<String> = input.warnings.iter().map(|w| format!("{}: {}", w.kind, w.message)).collect();
+    let tail = "read as radians because the file has no angle unit (joint 1 `alpha`, `limits`); for degrees add `units = { angle = \"deg\" }`";
+    assert_eq!(w, [format!("bare_angle: irb120.toml:9:9: 2 angles exceed 2π, {tail}")]);
     assert_eq!(input.table.joints[0].alpha, -90.0);
+    // The same in millimetres: one more warning, for the lengths.
+    std::fs::write(dir.join("irb120.toml"), toml.replace("d = 0.29", "d = 290")).unwrap();
+    let input = parse(r#"file = "irb120.toml""#).unwrap_or_else(|e| panic!("{e}"));
+    let kinds: Vec<&str> = input.warnings.iter().map(|w| w.kind).collect();
+    assert_eq!(kinds, ["millimetre_lengths", "bare_angle"]);
+    assert!(input.warnings[0].message.starts_with("irb120.toml:7:5: joint 1: `d` is over 10 m: the lengths look like millimetres"), "{}", input.warnings[0].message);
     let _ = std::fs::remove_dir_all(&dir);
 }

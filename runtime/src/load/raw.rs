@@ -222,7 +222,7 @@ impl<'a> Node<'a> {
                 .collect(),
             _ => return None,
         };
-        Some(Entries { place, span: self.span.clone(), entries })
+        Some(Entries { place, span: self.span.clone(), entries, missing: Vec::new() })
     }
 
     /// The elements of an array, or the tables of an array of tables.
@@ -235,11 +235,13 @@ impl<'a> Node<'a> {
     }
 }
 
-/// The entries of one table, taken key by key; what is left over is unknown.
+/// The entries of one table, taken key by key; what is left over is unknown, and the
+/// required keys not found are missing.
 struct Entries<'a> {
     place: Place<'a>,
     span: Range<usize>,
     entries: Vec<(&'a str, Range<usize>, Node<'a>)>,
+    missing: Vec<&'a str>,
 }
 
 impl<'a> Entries<'a> {
@@ -270,19 +272,40 @@ impl<'a> Entries<'a> {
     /// The value of a required `key`, or `placeholder` when it is missing or unreadable.
     fn required<T>(&mut self, r: &mut Reader, key: &'a str, read: Read<'a, T>, placeholder: T) -> Spanned<T> {
         let Some(node) = self.take(key) else {
-            r.problem(self.span.clone(), self.place, format_args!("missing key `{key}`"));
+            self.missing.push(key);
             return Spanned::new(self.span.clone(), placeholder);
         };
         let value = read(r, &node, self.place.key(key)).unwrap_or(placeholder);
         Spanned::new(node.span, value)
     }
 
-    /// Records the keys not taken, each at its key: ``unknown key `x`; expected …``.
+    /// Records the keys not taken, each at its key: an unknown key close to a missing
+    /// one is that key misspelt, one problem (``unknown key `alhpa`; did you mean
+    /// `alpha`?``), else ``unknown key `x`; expected …``; then each missing key left,
+    /// at the table.
     fn finish(self, r: &mut Reader, keys: &[&str]) {
+        let mut missing = self.missing;
         for (k, key_span, _) in self.entries {
-            r.problem(key_span, self.place, format_args!("unknown key `{k}`; expected {}", one_of(keys)));
+            match closest(k, &missing) {
+                Some(i) => {
+                    let meant = missing.remove(i);
+                    r.problem(key_span, self.place, format_args!("unknown key `{k}`; did you mean `{meant}`?"));
+                }
+                None => r.problem(key_span, self.place, format_args!("unknown key `{k}`; expected {}", one_of(keys))),
+            }
+        }
+        for key in missing {
+            r.problem(self.span.clone(), self.place, format_args!("missing key `{key}`"));
         }
     }
+}
+
+/// The index of the key of `keys` nearest `written` by edit distance (a transposition
+/// counts 1: Damerau–Levenshtein), if within 1 + len/4 edits (2 for `alpha`).
+fn closest(written: &str, keys: &[&str]) -> Option<usize> {
+    let distance = |k: &str| strsim::damerau_levenshtein(written, k);
+    let (i, k) = keys.iter().enumerate().min_by_key(|(_, k)| distance(k))?;
+    (distance(k) <= 1 + k.len() / 4).then_some(i)
 }
 
 /// How a value of one type is read: `None` (and a problem recorded) if it cannot be.
@@ -420,7 +443,7 @@ pub(super) fn read(source: &str) -> Result<(RawTable, Vec<Problem>), Problem> {
     let doc = ImDocument::parse(source).map_err(|e| syntax_error(source, &e))?;
     let root = Node::of(Any::Table(doc.as_table()), 0..0);
     let mut r = Reader::default();
-    let mut e = root.entries(Place::ROOT).unwrap_or(Entries { place: Place::ROOT, span: 0..0, entries: Vec::new() });
+    let mut e = root.entries(Place::ROOT).unwrap_or(Entries { place: Place::ROOT, span: 0..0, entries: Vec::new(), missing: Vec::new() });
     let mut joint_unreadable = false;
     let joints = match e.take("joint") {
         None => Vec::new(),
