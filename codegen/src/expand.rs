@@ -246,58 +246,54 @@ fn option<T>(x: Option<T>, f: impl FnOnce(T) -> TokenStream) -> TokenStream {
 }
 
 fn convention(c: Convention) -> TokenStream {
-    let rt = rt();
     match c {
-        Convention::Standard => quote!(#rt::Convention::Standard),
-        Convention::Modified => quote!(#rt::Convention::Modified),
+        Convention::Standard => quote!(Convention::Standard),
+        Convention::Modified => quote!(Convention::Modified),
     }
 }
 
 fn kind(k: JointKind) -> TokenStream {
-    let rt = rt();
     match k {
-        JointKind::Revolute => quote!(#rt::JointKind::Revolute),
-        JointKind::Prismatic => quote!(#rt::JointKind::Prismatic),
+        JointKind::Revolute => quote!(JointKind::Revolute),
+        JointKind::Prismatic => quote!(JointKind::Prismatic),
     }
 }
 
 /// The body of `table()`: `DhTable::new` and a push per joint.
 fn table_expr(table: &DhTable) -> TokenStream {
-    let rt = rt();
     let name = table.name.as_str();
     let source = table.source.as_str();
     let conv = convention(table.convention);
     let gravity = array(&table.gravity);
     let pose = |t: Transform| {
         let (xyz, rpy) = (array(&t.xyz), array(&t.rpy));
-        quote!(#rt::Transform { xyz: #xyz, rpy: #rpy })
+        quote!(Transform { xyz: #xyz, rpy: #rpy })
     };
     let (base, tool) = (option(table.base, pose), option(table.tool, pose));
     let joints = table.joints.iter().map(joint_expr);
-    quote! {
-        let mut table = #rt::DhTable::new(#name, #conv);
+    crate::emit::uses(quote! {
+        let mut table = DhTable::new(#name, #conv);
         table.gravity = #gravity;
         table.base = #base;
         table.tool = #tool;
-        table.source = #rt::table::truncated(#source);
+        table.source = truncated(#source);
         for joint in [#(#joints),*] {
             // Cannot fail: the macro checked that the table has at most MAX_JOINTS joints.
             let _ = table.push(joint);
         }
         table
-    }
+    })
 }
 
 fn joint_expr(j: &Joint) -> TokenStream {
-    let rt = rt();
     let name = j.name.as_str();
     let kind = kind(j.kind);
     let [theta, d, a, alpha] = j.params().map(num);
     let limits = option(j.limits, |l| array(&l));
     let inertial = option(j.inertial, inertial_expr);
     quote! {
-        #rt::Joint {
-            name: #rt::table::truncated(#name),
+        Joint {
+            name: truncated(#name),
             kind: #kind,
             theta: #theta,
             d: #d,
@@ -312,30 +308,28 @@ fn joint_expr(j: &Joint) -> TokenStream {
 /// The body of `chain()`: a `DhChain` literal with the values `DhChain::from_table`
 /// computes (sin α, cos α, the base and tool matrices), so nothing can fail at run time.
 fn chain_expr(table: &DhTable) -> TokenStream {
-    let (rt, na) = (rt(), na());
     let joints = table.joints.iter().map(chain_joint_expr);
     let matrix = |t: &Option<Transform>| {
         let m = t.as_ref().map_or_else(denavit_runtime::nalgebra::Matrix4::identity, transform_matrix::<f64>);
         let entries: Vec<f64> = (0..4).flat_map(|r| (0..4).map(move |c| (r, c))).map(|rc| m[rc]).collect();
         let entries = nums(&entries);
-        quote!(#na::Matrix4::new(#entries))
+        quote!(Matrix4::new(#entries))
     };
     let (base, tool) = (matrix(&table.base), matrix(&table.tool));
     let conv = convention(table.convention);
     let gravity = nums(&table.gravity);
-    quote! {
-        #rt::DhChain {
+    crate::emit::uses(quote! {
+        DhChain {
             joints: [#(#joints),*],
             convention: #conv,
             base: #base,
             tool: #tool,
-            gravity: #na::Vector3::new(#gravity),
+            gravity: Vector3::new(#gravity),
         }
-    }
+    })
 }
 
 fn chain_joint_expr(j: &Joint) -> TokenStream {
-    let rt = rt();
     let kind = kind(j.kind);
     let (theta, d, a) = (num(j.theta), num(j.d), num(j.a));
     let (s, c) = j.alpha.sin_cos();
@@ -343,7 +337,7 @@ fn chain_joint_expr(j: &Joint) -> TokenStream {
     let limits = option(j.limits, |l| array(&l));
     let inertial = option(j.inertial, inertial_expr);
     quote! {
-        #rt::ChainJoint {
+        ChainJoint {
             kind: #kind,
             theta: #theta,
             d: #d,
@@ -358,9 +352,8 @@ fn chain_joint_expr(j: &Joint) -> TokenStream {
 /// `Inertial::new(mass, com, [ixx, iyy, izz, ixy, ixz, iyz])` as a table file writes it,
 /// the same in a table row and in a chain row.
 fn inertial_expr(li: Inertial<f64>) -> TokenStream {
-    let rt = rt();
     let (mass, com, inertia) = (num(li.mass), nums(li.com.as_slice()), nums(&li.inertia_entries()));
-    quote!(#rt::Inertial::new(#mass, [#com], [#inertia]))
+    quote!(Inertial::new(#mass, [#com], [#inertia]))
 }
 
 #[cfg(test)]

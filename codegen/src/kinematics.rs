@@ -77,19 +77,26 @@ struct Word {
     frame_end: Vec<usize>,
 }
 
-/// The word of A_1 ⋯ A_N, the table's lengths as named cells (`d1`; `a1` standard,
-/// `a0` for row 1 of a modified table, which holds a_{i−1}).
-fn dh_transforms(dag: &mut Dag, table: &DhTable) -> Word {
-    let (mut ops, mut axis, mut frame_end) = (Vec::new(), Vec::new(), Vec::new());
+/// Names the table's lengths as cells of `dag` (`d1`; `a1` standard, `a0` for row 1 of
+/// a modified table, which holds a_{i−1}), for the kinematics and the closed-form IK.
+pub(crate) fn name_cells(dag: &mut Dag, table: &DhTable) {
     for (i, j) in table.joints.iter().enumerate() {
-        let i16 = u16::try_from(i).unwrap_or(u16::MAX);
         dag.name_cell(j.d, format!("d{}", i + 1));
-        let dk = dag.constant(j.d);
         let a_index = match table.convention {
             Convention::Standard => i + 1,
             Convention::Modified => i,
         };
         dag.name_cell(j.a, format!("a{a_index}"));
+    }
+}
+
+/// The word of A_1 ⋯ A_N, the table's lengths as named cells ([`name_cells`]).
+fn dh_transforms(dag: &mut Dag, table: &DhTable) -> Word {
+    name_cells(dag, table);
+    let (mut ops, mut axis, mut frame_end) = (Vec::new(), Vec::new(), Vec::new());
+    for (i, j) in table.joints.iter().enumerate() {
+        let i16 = u16::try_from(i).unwrap_or(u16::MAX);
+        let dk = dag.constant(j.d);
         let (theta, d) = match j.kind {
             JointKind::Revolute => (Angle { joints: vec![i16], offset: snap_angle(j.theta) }, dk),
             JointKind::Prismatic => {

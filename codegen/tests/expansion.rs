@@ -37,7 +37,7 @@ fn scara_fk_comments_rotation_then_position() {
     let trig = fk.find("// sin and cos of the joint angles").unwrap();
     assert!(trig < rot, "{fk}");
     assert_eq!(line_after(fk, "sin and cos of the joint angles"), "let q12 = q[0] + q[1];");
-    assert!(fk[trig..rot].contains("let ([s124, s1, s12, _], [c124, c1, c12, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all(["), "{fk}");
+    assert!(fk[trig..rot].contains("let ([s124, s1, s12, _], [c124, c1, c12, _]) = sin_cos_all(["), "{fk}");
     assert_eq!(line_after(fk, "K(q): rotation"), "let r12 = -s124;");
     assert_eq!(line_after(fk, "K(q): position"), "let px = a1 * c1 + a2 * c12;");
     assert!(!fk.contains(".sin_cos()"), "{fk}");
@@ -73,7 +73,7 @@ fn every_quantity_of_the_puma_is_marked_once_in_its_function() {
 fn angle_sums_are_named_as_in_the_lecture() {
     let text = expansion("scara");
     assert!(text.contains("let q12 = q[0] + q[1];"), "{text}");
-    assert!(text.contains("let ([s1, s12], [c1, c12]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all(["), "{text}");
+    assert!(text.contains("let ([s1, s12], [c1, c12]) = sin_cos_all(["), "{text}");
     assert!(text.contains("let q124 = q12 + q[3];"), "{text}");
 }
 
@@ -103,7 +103,7 @@ fn a_small_change_of_the_table_is_a_small_diff_of_the_expansion() {
     }
     let fk = |text: &str| function(text, "fk_lanes").lines().map(str::to_owned).collect::<Vec<_>>();
     let differ: Vec<(String, String)> = fk(&before).into_iter().zip(fk(&after)).filter(|(a, b)| a != b).collect();
-    let a2 = "let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.22";
+    let a2 = "let a2: T = convert(0.22";
     assert!(differ.len() == 1 && differ[0].0.trim().starts_with(a2), "{differ:?}");
 }
 
@@ -141,5 +141,54 @@ fn no_name_is_bound_twice_in_a_generated_function() {
                 }
             }
         }
+    }
+}
+
+/// Each generated function imports, in `use` items at the top of its body, exactly the
+/// short names it writes (a user's crate denies unused imports), and writes no
+/// `::denavit::__private` path in its body but those `use`s.
+#[test]
+fn every_generated_function_imports_exactly_the_names_it_writes() {
+    for name in ["scara", "puma560", "stanford", "ur5", "panda", "iiwa7", "planar2r", "planar3r"] {
+        let text = expansion(name).replace("\n    pub fn ", "\n    fn ");
+        for f in text.split("\n    fn ").skip(1) {
+            let fn_name = &f[..f.find(['(', '<']).unwrap_or(0)];
+            let Some(open) = f.find(" {\n") else { continue };
+            let body = &f[open..f.find("\n    }\n").unwrap_or(f.len())];
+            // The `use` items (one may span lines, up to its `;`), and the rest.
+            let (mut imported, mut rest, mut in_use) = (String::new(), Vec::new(), false);
+            for l in body.lines() {
+                in_use |= l.trim_start().starts_with("use ");
+                if in_use {
+                    imported += l;
+                    in_use = !l.trim_end().ends_with(';');
+                } else {
+                    rest.push(l);
+                }
+            }
+            let names = imported.split(['{', '}', ',', ';', ' ']).filter_map(|w| w.rsplit("::").next()).filter(|w| !w.is_empty() && *w != "use");
+            let code = rest.join("\n");
+            assert!(!code.contains("::denavit::__private"), "{name}: a full path in the body of fn {fn_name}:\n{code}");
+            for n in names {
+                let used = code.split(|c: char| !c.is_alphanumeric() && c != '_').any(|w| w == n);
+                assert!(used, "{name}: fn {fn_name} imports `{n}` and does not use it");
+            }
+        }
+    }
+}
+
+/// The closed-form IK names its constants after the table's cells and what a derived one
+/// is (the PUMA's a2 = d4 = 0.4318 as `a2_d4`, the elbow's ρ² as `rho_sq`), no `k1`.
+#[test]
+fn the_ik_names_its_constants() {
+    let puma = expansion("puma560");
+    let ik = function(&puma, "ik_all");
+    for line in ["let a2_d4: T = convert(0.4318);", "let rho_sq: T = convert(", "let neg_d3: T = convert(-0.15005);", "let d3_sq: T = convert("] {
+        assert!(ik.contains(line), "{line} in {ik}");
+    }
+    for name in ["scara", "puma560", "stanford", "ur5", "planar2r", "planar3r"] {
+        let text = expansion(name);
+        let ik = function(&text, "ik_all");
+        assert!(!ik.lines().any(|l| l.trim_start().starts_with("let k") && l.contains(": T = convert(")), "{name}: {ik}");
     }
 }

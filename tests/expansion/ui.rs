@@ -54,6 +54,13 @@ fn inline_mistakes_are_compile_errors() {
     t.pass("ui/pass-ik.rs");
 }
 
+/// The short names the generated functions import inside their bodies collide with
+/// nothing of the user's: items and robots named like them compile, warnings denied.
+#[test]
+fn imported_names_collide_with_nothing() {
+    cases().pass("ui/pass-hostile-names.rs");
+}
+
 /// The file form end to end: a table that parses, one that does not and one that is no
 /// robot (their errors carry the file's line:column, as the loader and the CLI say).
 #[test]

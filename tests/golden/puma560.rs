@@ -63,20 +63,24 @@ impl Puma560 {
     /// The DH table this robot was generated from, in SI units.
     #[must_use]
     pub fn table() -> ::denavit::__private::denavit_runtime::DhTable {
-        let mut table = ::denavit::__private::denavit_runtime::DhTable::new(
+        use ::denavit::__private::denavit_runtime::{
+            Convention, DhTable, Inertial, Joint, JointKind,
+        };
+        use ::denavit::__private::denavit_runtime::table::truncated;
+        let mut table = DhTable::new(
             "Unimation PUMA 560 (Corke mdl_puma560)",
-            ::denavit::__private::denavit_runtime::Convention::Standard,
+            Convention::Standard,
         );
         table.gravity = [0f64, 0f64, -9.81f64];
         table.base = ::core::option::Option::None;
         table.tool = ::core::option::Option::None;
-        table.source = ::denavit::__private::denavit_runtime::table::truncated(
+        table.source = truncated(
             "Corke, Robotics Toolbox for MATLAB, models/mdl_puma560.m (Corke & Armstrong-Helouvry, ICRA 1994), m1 = 0 as published. No motor inertia/friction.",
         );
         for joint in [
-            ::denavit::__private::denavit_runtime::Joint {
-                name: ::denavit::__private::denavit_runtime::table::truncated("q1"),
-                kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            Joint {
+                name: truncated("q1"),
+                kind: JointKind::Revolute,
                 theta: 0f64,
                 d: 0f64,
                 a: 0f64,
@@ -86,16 +90,16 @@ impl Puma560 {
                     2.792526803190927f64,
                 ]),
                 inertial: ::core::option::Option::Some(
-                    ::denavit::__private::denavit_runtime::Inertial::new(
+                    Inertial::new(
                         0f64,
                         [0f64, 0f64, 0f64],
                         [0f64, 0.35f64, 0f64, 0f64, 0f64, 0f64],
                     ),
                 ),
             },
-            ::denavit::__private::denavit_runtime::Joint {
-                name: ::denavit::__private::denavit_runtime::table::truncated("q2"),
-                kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            Joint {
+                name: truncated("q2"),
+                kind: JointKind::Revolute,
                 theta: 0f64,
                 d: 0f64,
                 a: 0.4318f64,
@@ -105,16 +109,16 @@ impl Puma560 {
                     3.9269908169872414f64,
                 ]),
                 inertial: ::core::option::Option::Some(
-                    ::denavit::__private::denavit_runtime::Inertial::new(
+                    Inertial::new(
                         17.4f64,
                         [-0.3638f64, 0.006f64, 0.2275f64],
                         [0.13f64, 0.524f64, 0.539f64, 0f64, 0f64, 0f64],
                     ),
                 ),
             },
-            ::denavit::__private::denavit_runtime::Joint {
-                name: ::denavit::__private::denavit_runtime::table::truncated("q3"),
-                kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            Joint {
+                name: truncated("q3"),
+                kind: JointKind::Revolute,
                 theta: 0f64,
                 d: 0.15005f64,
                 a: 0.0203f64,
@@ -124,16 +128,16 @@ impl Puma560 {
                     0.7853981633974483f64,
                 ]),
                 inertial: ::core::option::Option::Some(
-                    ::denavit::__private::denavit_runtime::Inertial::new(
+                    Inertial::new(
                         4.8f64,
                         [-0.0203f64, -0.0141f64, 0.07f64],
                         [0.066f64, 0.086f64, 0.0125f64, 0f64, 0f64, 0f64],
                     ),
                 ),
             },
-            ::denavit::__private::denavit_runtime::Joint {
-                name: ::denavit::__private::denavit_runtime::table::truncated("q4"),
-                kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            Joint {
+                name: truncated("q4"),
+                kind: JointKind::Revolute,
                 theta: 0f64,
                 d: 0.4318f64,
                 a: 0f64,
@@ -143,16 +147,16 @@ impl Puma560 {
                     2.9670597283903604f64,
                 ]),
                 inertial: ::core::option::Option::Some(
-                    ::denavit::__private::denavit_runtime::Inertial::new(
+                    Inertial::new(
                         0.82f64,
                         [0f64, 0.019f64, 0f64],
                         [0.0018f64, 0.0013f64, 0.0018f64, 0f64, 0f64, 0f64],
                     ),
                 ),
             },
-            ::denavit::__private::denavit_runtime::Joint {
-                name: ::denavit::__private::denavit_runtime::table::truncated("q5"),
-                kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            Joint {
+                name: truncated("q5"),
+                kind: JointKind::Revolute,
                 theta: 0f64,
                 d: 0f64,
                 a: 0f64,
@@ -162,16 +166,16 @@ impl Puma560 {
                     1.7453292519943295f64,
                 ]),
                 inertial: ::core::option::Option::Some(
-                    ::denavit::__private::denavit_runtime::Inertial::new(
+                    Inertial::new(
                         0.34f64,
                         [0f64, 0f64, 0f64],
                         [0.0003f64, 0.0004f64, 0.0003f64, 0f64, 0f64, 0f64],
                     ),
                 ),
             },
-            ::denavit::__private::denavit_runtime::Joint {
-                name: ::denavit::__private::denavit_runtime::table::truncated("q6"),
-                kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            Joint {
+                name: truncated("q6"),
+                kind: JointKind::Revolute,
                 theta: 0f64,
                 d: 0f64,
                 a: 0f64,
@@ -181,7 +185,7 @@ impl Puma560 {
                     4.642575810304916f64,
                 ]),
                 inertial: ::core::option::Option::Some(
-                    ::denavit::__private::denavit_runtime::Inertial::new(
+                    Inertial::new(
                         0.09f64,
                         [0f64, 0f64, 0.032f64],
                         [0.00015f64, 0.00015f64, 0.00004f64, 0f64, 0f64, 0f64],
@@ -197,10 +201,14 @@ impl Puma560 {
     /// computed at expansion time, to check the generated code against.
     #[must_use]
     pub fn chain() -> ::denavit::__private::denavit_runtime::DhChain<f64, 6> {
-        ::denavit::__private::denavit_runtime::DhChain {
+        use ::denavit::__private::nalgebra::{Matrix4, Vector3};
+        use ::denavit::__private::denavit_runtime::{
+            ChainJoint, Convention, DhChain, Inertial, JointKind,
+        };
+        DhChain {
             joints: [
-                ::denavit::__private::denavit_runtime::ChainJoint {
-                    kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+                ChainJoint {
+                    kind: JointKind::Revolute,
                     theta: 0f64,
                     d: 0f64,
                     a: 0f64,
@@ -210,15 +218,15 @@ impl Puma560 {
                         2.792526803190927f64,
                     ]),
                     inertial: ::core::option::Option::Some(
-                        ::denavit::__private::denavit_runtime::Inertial::new(
+                        Inertial::new(
                             0f64,
                             [0f64, 0f64, 0f64],
                             [0f64, 0.35f64, 0f64, 0f64, 0f64, 0f64],
                         ),
                     ),
                 },
-                ::denavit::__private::denavit_runtime::ChainJoint {
-                    kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+                ChainJoint {
+                    kind: JointKind::Revolute,
                     theta: 0f64,
                     d: 0f64,
                     a: 0.4318f64,
@@ -228,15 +236,15 @@ impl Puma560 {
                         3.9269908169872414f64,
                     ]),
                     inertial: ::core::option::Option::Some(
-                        ::denavit::__private::denavit_runtime::Inertial::new(
+                        Inertial::new(
                             17.4f64,
                             [-0.3638f64, 0.006f64, 0.2275f64],
                             [0.13f64, 0.524f64, 0.539f64, 0f64, 0f64, 0f64],
                         ),
                     ),
                 },
-                ::denavit::__private::denavit_runtime::ChainJoint {
-                    kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+                ChainJoint {
+                    kind: JointKind::Revolute,
                     theta: 0f64,
                     d: 0.15005f64,
                     a: 0.0203f64,
@@ -246,15 +254,15 @@ impl Puma560 {
                         0.7853981633974483f64,
                     ]),
                     inertial: ::core::option::Option::Some(
-                        ::denavit::__private::denavit_runtime::Inertial::new(
+                        Inertial::new(
                             4.8f64,
                             [-0.0203f64, -0.0141f64, 0.07f64],
                             [0.066f64, 0.086f64, 0.0125f64, 0f64, 0f64, 0f64],
                         ),
                     ),
                 },
-                ::denavit::__private::denavit_runtime::ChainJoint {
-                    kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+                ChainJoint {
+                    kind: JointKind::Revolute,
                     theta: 0f64,
                     d: 0.4318f64,
                     a: 0f64,
@@ -264,15 +272,15 @@ impl Puma560 {
                         2.9670597283903604f64,
                     ]),
                     inertial: ::core::option::Option::Some(
-                        ::denavit::__private::denavit_runtime::Inertial::new(
+                        Inertial::new(
                             0.82f64,
                             [0f64, 0.019f64, 0f64],
                             [0.0018f64, 0.0013f64, 0.0018f64, 0f64, 0f64, 0f64],
                         ),
                     ),
                 },
-                ::denavit::__private::denavit_runtime::ChainJoint {
-                    kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+                ChainJoint {
+                    kind: JointKind::Revolute,
                     theta: 0f64,
                     d: 0f64,
                     a: 0f64,
@@ -282,15 +290,15 @@ impl Puma560 {
                         1.7453292519943295f64,
                     ]),
                     inertial: ::core::option::Option::Some(
-                        ::denavit::__private::denavit_runtime::Inertial::new(
+                        Inertial::new(
                             0.34f64,
                             [0f64, 0f64, 0f64],
                             [0.0003f64, 0.0004f64, 0.0003f64, 0f64, 0f64, 0f64],
                         ),
                     ),
                 },
-                ::denavit::__private::denavit_runtime::ChainJoint {
-                    kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+                ChainJoint {
+                    kind: JointKind::Revolute,
                     theta: 0f64,
                     d: 0f64,
                     a: 0f64,
@@ -300,7 +308,7 @@ impl Puma560 {
                         4.642575810304916f64,
                     ]),
                     inertial: ::core::option::Option::Some(
-                        ::denavit::__private::denavit_runtime::Inertial::new(
+                        Inertial::new(
                             0.09f64,
                             [0f64, 0f64, 0.032f64],
                             [0.00015f64, 0.00015f64, 0.00004f64, 0f64, 0f64, 0f64],
@@ -308,8 +316,8 @@ impl Puma560 {
                     ),
                 },
             ],
-            convention: ::denavit::__private::denavit_runtime::Convention::Standard,
-            base: ::denavit::__private::nalgebra::Matrix4::new(
+            convention: Convention::Standard,
+            base: Matrix4::new(
                 1f64,
                 0f64,
                 0f64,
@@ -327,7 +335,7 @@ impl Puma560 {
                 0f64,
                 1f64,
             ),
-            tool: ::denavit::__private::nalgebra::Matrix4::new(
+            tool: Matrix4::new(
                 1f64,
                 0f64,
                 0f64,
@@ -345,7 +353,7 @@ impl Puma560 {
                 0f64,
                 1f64,
             ),
-            gravity: ::denavit::__private::nalgebra::Vector3::new(0f64, 0f64, -9.81f64),
+            gravity: Vector3::new(0f64, 0f64, -9.81f64),
         }
     }
 }
@@ -356,12 +364,14 @@ impl Puma560 {
     fn fk_lanes<T: ::denavit::__private::denavit_runtime::lanes::Real>(
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::Matrix4<T> {
-        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
+        use ::denavit::__private::nalgebra::{convert, Matrix4};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a2_d4: T = convert(0.4318);
+        let a3: T = convert(0.0203);
+        let d3: T = convert(0.15005);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let ([s1, s23, s4, s5, s6, s2], [c1, c23, c4, c5, c6, c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s1, s23, s4, s5, s6, s2], [c1, c23, c4, c5, c6, c2]) = sin_cos_all([
             q[0],
             q23,
             q[3],
@@ -397,7 +407,7 @@ impl Puma560 {
         let pz = a2_d4 * s2 + (a3 * s23 + a2_d4 * c23);
         let px = d3 * s1 + c1 * t14;
         let py = s1 * t14 - d3 * c1;
-        ::denavit::__private::nalgebra::Matrix4::new(
+        Matrix4::new(
             r11,
             r12,
             r13,
@@ -421,12 +431,14 @@ impl Puma560 {
     fn jacobian_lanes<T: ::denavit::__private::denavit_runtime::lanes::Real>(
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 6> {
-        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a3: T = convert(0.0203);
+        let a2_d4: T = convert(0.4318);
+        let d3: T = convert(0.15005);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let ([s1, s2, s23, s4, s5, _], [c1, c2, c23, c4, c5, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s1, s2, s23, s4, s5, _], [c1, c2, c23, c4, c5, _]) = sin_cos_all([
             q[0],
             q[1],
             q23,
@@ -463,7 +475,7 @@ impl Puma560 {
         let t21 = c23 * c5 - s23 * t18;
         let t22 = s1 * t19 - c1 * t20;
         let t23 = -(s1 * t20 + c1 * t19);
-        ::denavit::__private::nalgebra::SMatrix::<
+        SMatrix::<
             T,
             6,
             6,
@@ -531,12 +543,14 @@ impl<
         &self,
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> [::denavit::__private::nalgebra::Matrix4<T>; 6] {
-        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
+        use ::denavit::__private::nalgebra::{convert, Matrix4};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a2_d4: T = convert(0.4318);
+        let a3: T = convert(0.0203);
+        let d3: T = convert(0.15005);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let ([s1, s2, s23, s4, s5, s6], [c1, c2, c23, c4, c5, c6]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s1, s2, s23, s4, s5, s6], [c1, c2, c23, c4, c5, c6]) = sin_cos_all([
             q[0],
             q[1],
             q23,
@@ -598,7 +612,7 @@ impl<
         let t43 = t25 * c6 - t34 * s6;
         let t44 = -(t26 * c6 + t35 * s6);
         [
-            ::denavit::__private::nalgebra::Matrix4::new(
+            Matrix4::new(
                 c1,
                 T::zero(),
                 s1,
@@ -616,7 +630,7 @@ impl<
                 T::zero(),
                 T::one(),
             ),
-            ::denavit::__private::nalgebra::Matrix4::new(
+            Matrix4::new(
                 t2,
                 t4,
                 s1,
@@ -634,7 +648,7 @@ impl<
                 T::zero(),
                 T::one(),
             ),
-            ::denavit::__private::nalgebra::Matrix4::new(
+            Matrix4::new(
                 t11,
                 t10,
                 t14,
@@ -652,7 +666,7 @@ impl<
                 T::zero(),
                 T::one(),
             ),
-            ::denavit::__private::nalgebra::Matrix4::new(
+            Matrix4::new(
                 t21,
                 t14,
                 t24,
@@ -670,7 +684,7 @@ impl<
                 T::zero(),
                 T::one(),
             ),
-            ::denavit::__private::nalgebra::Matrix4::new(
+            Matrix4::new(
                 t33,
                 t31,
                 t36,
@@ -688,7 +702,7 @@ impl<
                 T::zero(),
                 T::one(),
             ),
-            ::denavit::__private::nalgebra::Matrix4::new(
+            Matrix4::new(
                 t39,
                 t42,
                 t36,
@@ -725,7 +739,8 @@ impl<
         q: &[::denavit::__private::nalgebra::SVector<T, 6>],
         out: &mut [::denavit::__private::nalgebra::Matrix4<T>],
     ) {
-        ::denavit::__private::denavit_runtime::batch::many(
+        use ::denavit::__private::denavit_runtime::batch::many;
+        many(
             [q],
             out,
             |[q]| Self::fk_lanes(q),
@@ -740,7 +755,8 @@ impl<
         q: &[::denavit::__private::nalgebra::SVector<T, 6>],
         out: &mut [::denavit::__private::nalgebra::SMatrix<T, 6, 6>],
     ) {
-        ::denavit::__private::denavit_runtime::batch::many(
+        use ::denavit::__private::denavit_runtime::batch::many;
+        many(
             [q],
             out,
             |[q]| Self::jacobian_lanes(q),
@@ -759,12 +775,14 @@ impl<
         ::denavit::__private::nalgebra::Matrix4<T>,
         ::denavit::__private::nalgebra::SMatrix<T, 6, 6>,
     ) {
-        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
+        use ::denavit::__private::nalgebra::{convert, Matrix4, SMatrix};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a3: T = convert(0.0203);
+        let a2_d4: T = convert(0.4318);
+        let d3: T = convert(0.15005);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let ([s1, s23, s4, s5, s6, s2], [c1, c23, c4, c5, c6, c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s1, s23, s4, s5, s6, s2], [c1, c23, c4, c5, c6, c2]) = sin_cos_all([
             q[0],
             q23,
             q[3],
@@ -829,7 +847,7 @@ impl<
         let t35 = s1 * t32 - c1 * t33;
         let t36 = -(s1 * t33 + c1 * t32);
         (
-            ::denavit::__private::nalgebra::Matrix4::new(
+            Matrix4::new(
                 r11,
                 r12,
                 r13,
@@ -847,7 +865,7 @@ impl<
                 T::zero(),
                 T::one(),
             ),
-            ::denavit::__private::nalgebra::SMatrix::<
+            SMatrix::<
                 T,
                 6,
                 6,
@@ -902,12 +920,14 @@ impl<
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
         qd: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
-        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
+        use ::denavit::__private::nalgebra::{convert, SVector};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a3: T = convert(0.0203);
+        let a2_d4: T = convert(0.4318);
+        let d3: T = convert(0.15005);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let ([s1, s2, s23, s4, s5, _], [c1, c2, c23, c4, c5, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s1, s2, s23, s4, s5, _], [c1, c2, c23, c4, c5, _]) = sin_cos_all([
             q[0],
             q[1],
             q23,
@@ -962,38 +982,36 @@ impl<
             - qd[0] * (t32 - t10);
         let t41 = t21 * t22 - t19 * t24 + (t18 * t25 + t16 * t27) - t14 * t30 - t9 * t30
             + qd[0] * (t9 + t31);
-        ::denavit::__private::nalgebra::SVector::<
-            T,
-            6,
-        >::new(t38, t39, t36, t40, t41, t37)
+        SVector::<T, 6>::new(t38, t39, t36, t40, t41, t37)
     }
     /// The joint limits `[lower, upper]` of each q_i from the table (rad, or m at prismatic joints).
     #[inline]
     fn joint_limits(&self) -> [::core::option::Option<[T; 2]>; 6] {
+        use ::denavit::__private::nalgebra::convert;
         [
             ::core::option::Option::Some([
-                ::denavit::__private::nalgebra::convert::<f64, T>(-2.792526803190927),
-                ::denavit::__private::nalgebra::convert::<f64, T>(2.792526803190927),
+                convert::<f64, T>(-2.792526803190927),
+                convert::<f64, T>(2.792526803190927),
             ]),
             ::core::option::Option::Some([
-                ::denavit::__private::nalgebra::convert::<f64, T>(-0.7853981633974483),
-                ::denavit::__private::nalgebra::convert::<f64, T>(3.9269908169872414),
+                convert::<f64, T>(-0.7853981633974483),
+                convert::<f64, T>(3.9269908169872414),
             ]),
             ::core::option::Option::Some([
-                ::denavit::__private::nalgebra::convert::<f64, T>(-3.9269908169872414),
-                ::denavit::__private::nalgebra::convert::<f64, T>(0.7853981633974483),
+                convert::<f64, T>(-3.9269908169872414),
+                convert::<f64, T>(0.7853981633974483),
             ]),
             ::core::option::Option::Some([
-                ::denavit::__private::nalgebra::convert::<f64, T>(-1.9198621771937625),
-                ::denavit::__private::nalgebra::convert::<f64, T>(2.9670597283903604),
+                convert::<f64, T>(-1.9198621771937625),
+                convert::<f64, T>(2.9670597283903604),
             ]),
             ::core::option::Option::Some([
-                ::denavit::__private::nalgebra::convert::<f64, T>(-1.7453292519943295),
-                ::denavit::__private::nalgebra::convert::<f64, T>(1.7453292519943295),
+                convert::<f64, T>(-1.7453292519943295),
+                convert::<f64, T>(1.7453292519943295),
             ]),
             ::core::option::Option::Some([
-                ::denavit::__private::nalgebra::convert::<f64, T>(-4.642575810304916),
-                ::denavit::__private::nalgebra::convert::<f64, T>(4.642575810304916),
+                convert::<f64, T>(-4.642575810304916),
+                convert::<f64, T>(4.642575810304916),
             ]),
         ]
     }
@@ -1002,13 +1020,14 @@ impl<
     fn reach(
         &self,
     ) -> ::core::option::Option<(::denavit::__private::nalgebra::Vector3<T>, T)> {
+        use ::denavit::__private::nalgebra::{convert, Vector3};
         ::core::option::Option::Some((
-            ::denavit::__private::nalgebra::Vector3::new(
-                ::denavit::__private::nalgebra::convert::<f64, T>(0.0),
-                ::denavit::__private::nalgebra::convert::<f64, T>(0.0),
-                ::denavit::__private::nalgebra::convert::<f64, T>(0.0),
+            Vector3::new(
+                convert::<f64, T>(0.0),
+                convert::<f64, T>(0.0),
+                convert::<f64, T>(0.0),
             ),
-            ::denavit::__private::nalgebra::convert::<f64, T>(1.0150169491833725),
+            convert::<f64, T>(1.0150169491833725),
         ))
     }
 }
@@ -1021,65 +1040,34 @@ impl Puma560 {
         qd: &::denavit::__private::nalgebra::SVector<T, 6>,
         qdd: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
-        let k1: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.6903913435000002);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
-        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
-        let k5: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.7481140020000003);
-        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
-        let k6: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
-        let k7: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.32511984550000006);
-        let k8: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.011273199000000001);
-        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0047376);
-        let k10: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.35865007050000003);
-        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let k11: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0002999999999999999);
-        let k12: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0015999999999999999);
-        let k13: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0028799999999999997);
-        let k14: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00024216);
-        let k15: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
-        let k16: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00004);
-        let k17: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.8913300000000002);
-        let k18: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.025374999999999998);
-        let k19: T = ::denavit::__private::nalgebra::convert::<f64, T>(37.2347379);
-        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(1.024164);
-        let k21: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(3.1535422856250004);
+        use ::denavit::__private::nalgebra::{convert, SVector};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(-0.6903913435000002);
+        let k2: T = convert(-1.601861202);
+        let k3: T = convert(-0.0070992);
+        let k4: T = convert(-0.023751);
+        let k5: T = convert(1.7481140020000003);
+        let a2_d4: T = convert(0.4318);
+        let d3: T = convert(0.15005);
+        let k6: T = convert(9.81);
+        let k7: T = convert(0.32511984550000006);
+        let k8: T = convert(-0.011273199000000001);
+        let k9: T = convert(-0.0047376);
+        let k10: T = convert(0.35865007050000003);
+        let a3: T = convert(0.0203);
+        let k11: T = convert(0.0002999999999999999);
+        let k12: T = convert(0.0015999999999999999);
+        let k13: T = convert(0.0028799999999999997);
+        let k14: T = convert(0.00024216);
+        let k15: T = convert(0.00064216);
+        let k16: T = convert(0.00004);
+        let k17: T = convert(0.8913300000000002);
+        let k18: T = convert(0.025374999999999998);
+        let k19: T = convert(37.2347379);
+        let k20: T = convert(1.024164);
+        let k21: T = convert(3.1535422856250004);
         // sin and cos of the joint angles
-        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
             q[1],
             q[2],
             q[3],
@@ -1178,10 +1166,7 @@ impl Puma560 {
                     * (d3 * (c3 * t69 - s3 * t70) - a2_d4 * (k18 * t28 + k17 * t29 + t65)
                         + (k3 * t6 + k4 * qdd[1] + (qd[1] * t8 - t1 * t10)
                             + (s3 * t66 + c3 * t67))));
-        ::denavit::__private::nalgebra::SVector::<
-            T,
-            6,
-        >::from_column_slice(&[t73, t72, t68, t63, t58, t52])
+        SVector::<T, 6>::from_column_slice(&[t73, t72, t68, t63, t58, t52])
     }
 }
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
@@ -1196,77 +1181,35 @@ impl<
         &self,
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 6> {
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00004);
-        let k2: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.0028799999999999997);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.00064216);
-        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let k4: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.00005846399999999999);
-        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
-        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00024216);
-        let k6: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0002999999999999999);
-        let k7: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0015999999999999999);
-        let k8: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0012435839999999998);
-        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0203);
-        let k10: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.025374999999999998);
-        let k11: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.8913300000000002);
-        let k12: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.32511984550000006);
-        let k13: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.011273199000000001);
-        let k14: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0047376);
-        let k15: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.35865007050000003);
-        let k16: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
-        let k17: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.7481140020000003);
-        let k18: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.6903913435000002);
-        let k19: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
-        let k20: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(3.1535422856250004);
-        let k21: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
-        let k22: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(0.00004);
+        let k2: T = convert(-0.0028799999999999997);
+        let k3: T = convert(-0.00064216);
+        let a2_d4: T = convert(0.4318);
+        let a3: T = convert(0.0203);
+        let k4: T = convert(-0.00005846399999999999);
+        let d3: T = convert(0.15005);
+        let k5: T = convert(0.00024216);
+        let k6: T = convert(0.0002999999999999999);
+        let k7: T = convert(0.0015999999999999999);
+        let k8: T = convert(0.0012435839999999998);
+        let neg_a3: T = convert(-0.0203);
+        let k9: T = convert(0.025374999999999998);
+        let k10: T = convert(0.8913300000000002);
+        let k11: T = convert(0.32511984550000006);
+        let k12: T = convert(-0.011273199000000001);
+        let k13: T = convert(-0.0047376);
+        let k14: T = convert(0.35865007050000003);
+        let k15: T = convert(-0.0070992);
+        let k16: T = convert(1.7481140020000003);
+        let k17: T = convert(-0.6903913435000002);
+        let k18: T = convert(-0.023751);
+        let k19: T = convert(3.1535422856250004);
+        let k20: T = convert(-1.601861202);
+        let k21: T = convert(0.00064216);
         // sin and cos of the joint angles
-        let ([s2, s3, s4, s5], [c2, c3, c4, c5]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            q[1],
-            q[2],
-            q[3],
-            q[4],
-        ]);
+        let ([s2, s3, s4, s5], [c2, c3, c4, c5]) = sin_cos_all([q[1], q[2], q[3], q[4]]);
         // D(q)
         let t1 = k1 * s5;
         let t2 = k1 * c5;
@@ -1307,14 +1250,14 @@ impl<
         let t35 = c4 * t21;
         let t36 = k8 * c5;
         let t37 = t27 + t36;
-        let t38 = s4 * t35 + c4 * t10 + k9 * t23;
+        let t38 = s4 * t35 + c4 * t10 + neg_a3 * t23;
         let t39 = t27 + t30;
-        let t40 = k10 + t24;
-        let t41 = k11 - t6;
-        let t42 = k12 + (t36 + (c4 * t35 - s4 * t10 + t36));
-        let t43 = k13 + (t25 + k4 * c5 - t26);
-        let t44 = k14 + t31;
-        let t45 = k15 + (t37 + (s4 * (s4 * t21) - c4 * t11 + t37));
+        let t40 = k9 + t24;
+        let t41 = k10 - t6;
+        let t42 = k11 + (t36 + (c4 * t35 - s4 * t10 + t36));
+        let t43 = k12 + (t25 + k4 * c5 - t26);
+        let t44 = k13 + t31;
+        let t45 = k14 + (t37 + (s4 * (s4 * t21) - c4 * t11 + t37));
         let t46 = c3 * t41 + s3 * t40;
         let t47 = c3 * t40 - s3 * t41;
         let t48 = c3 * t38 + s3 * t44;
@@ -1329,17 +1272,17 @@ impl<
         let t57 = t56 - s3 * t39;
         let t58 = d3 * t23;
         let t59 = t58 - t50;
-        let t60 = k16 + (s3 * t55 + c3 * t57 - a2_d4 * t46);
-        let t61 = k17 + (t50 + t52);
-        let t62 = s2 * (k18 + (t28 - t48 - t49)) + c2 * (k19 + t51);
-        let t63 = k20
-            + (s2 * (c2 * t60 + s2 * (k21 + (c3 * t55 - s3 * t57 - t58 - t58)))
+        let t60 = k15 + (s3 * t55 + c3 * t57 - a2_d4 * t46);
+        let t61 = k16 + (t50 + t52);
+        let t62 = s2 * (k17 + (t28 - t48 - t49)) + c2 * (k18 + t51);
+        let t63 = k19
+            + (s2 * (c2 * t60 + s2 * (k20 + (c3 * t55 - s3 * t57 - t58 - t58)))
                 + c2
                     * (s2 * t60
                         + c2
                             * (s3 * (t56 + s3 * t42) + c3 * (t54 + c3 * t39) - t59
                                 - t59)));
-        ::denavit::__private::nalgebra::SMatrix::<
+        SMatrix::<
             T,
             6,
             6,
@@ -1373,7 +1316,7 @@ impl<
                 t17,
                 t15,
                 T::zero(),
-                k22,
+                k21,
                 T::zero(),
                 t5,
                 t4,
@@ -1393,119 +1336,44 @@ impl<
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
         qd: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 6> {
-        let k1: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.00005846399999999999);
-        let k2: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.00011692799999999998);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00020216);
-        let k4: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0012435839999999998);
-        let k5: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0003021600000000001);
-        let k6: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0004321439999999999);
-        let k7: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.00005846399999999999);
-        let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00080864);
-        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00040432);
-        let k10: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0024871679999999997);
-        let k11: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0006043200000000002);
-        let k12: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00002);
-        let k13: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00042216);
-        let k14: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.3848762940000001);
-        let k15: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.010956925);
-        let k16: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.3239198455000001);
-        let k17: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.022546398000000002);
-        let k18: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0038075187499999994);
-        let k19: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.13848166650000002);
-        let k20: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0007699999999999999);
-        let k21: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00022);
-        let k22: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.00023385599999999995);
-        let k23: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.004974335999999999);
-        let k24: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.6478396910000002);
-        let k25: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.045092796000000004);
-        let k26: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.004173999000000001);
-        let k27: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.9257810475000001);
-        let k28: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.008347998000000002);
-        let k29: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.02191385);
-        let k30: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.7697525880000002);
-        let k31: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.011273199000000001);
-        let k32: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.023751);
-        let k33: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.6903913435000002);
-        let k34: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00107216);
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(-0.00005846399999999999);
+        let k2: T = convert(0.00011692799999999998);
+        let k3: T = convert(0.00020216);
+        let k4: T = convert(0.0012435839999999998);
+        let k5: T = convert(0.0003021600000000001);
+        let k6: T = convert(0.0004321439999999999);
+        let k7: T = convert(0.00005846399999999999);
+        let k8: T = convert(0.00080864);
+        let k9: T = convert(0.00040432);
+        let k10: T = convert(0.0024871679999999997);
+        let k11: T = convert(0.0006043200000000002);
+        let k12: T = convert(0.00002);
+        let k13: T = convert(0.00042216);
+        let k14: T = convert(0.3848762940000001);
+        let k15: T = convert(0.010956925);
+        let k16: T = convert(0.3239198455000001);
+        let k17: T = convert(0.022546398000000002);
+        let k18: T = convert(0.0038075187499999994);
+        let k19: T = convert(0.13848166650000002);
+        let k20: T = convert(0.0007699999999999999);
+        let k21: T = convert(0.00022);
+        let k22: T = convert(0.00023385599999999995);
+        let k23: T = convert(0.004974335999999999);
+        let k24: T = convert(0.6478396910000002);
+        let k25: T = convert(0.045092796000000004);
+        let k26: T = convert(0.004173999000000001);
+        let k27: T = convert(1.9257810475000001);
+        let k28: T = convert(0.008347998000000002);
+        let k29: T = convert(0.02191385);
+        let k30: T = convert(0.7697525880000002);
+        let k31: T = convert(0.011273199000000001);
+        let k32: T = convert(0.023751);
+        let k33: T = convert(0.6903913435000002);
+        let k34: T = convert(0.00107216);
         // sin and cos of the joint angles
-        let ([s2, s3, s4, s5], [c2, c3, c4, c5]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            q[1],
-            q[2],
-            q[3],
-            q[4],
-        ]);
+        let ([s2, s3, s4, s5], [c2, c3, c4, c5]) = sin_cos_all([q[1], q[2], q[3], q[4]]);
         // Christoffel symbols c_ijk
         let t1 = c4 * s5;
         let t2 = s4 * s5;
@@ -1693,7 +1561,7 @@ impl<
         let t156 = t128 + (t127 - t126);
         let t157 = t147 - t148;
         let t158 = -t155;
-        ::denavit::__private::nalgebra::SMatrix::<
+        SMatrix::<
             T,
             6,
             6,
@@ -1746,17 +1614,16 @@ impl<
         &self,
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
-        let k1: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.028252799999999998);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(8.743947300000002);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.24892875);
-        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(37.2347379);
-        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(1.024164);
+        use ::denavit::__private::nalgebra::{convert, SVector};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(0.028252799999999998);
+        let k2: T = convert(8.743947300000002);
+        let k3: T = convert(0.24892875);
+        let k4: T = convert(37.2347379);
+        let k5: T = convert(1.024164);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let ([s2, s4, s5, s23], [c2, c4, c5, c23]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s2, s4, s5, s23], [c2, c4, c5, c23]) = sin_cos_all([
             q[1],
             q[3],
             q[4],
@@ -1771,10 +1638,7 @@ impl<
         let t6 = -(t3 - t4);
         let t7 = t1 * (s4 * s23);
         let t8 = -(t2 * (c4 * s23) + c23 * t1);
-        ::denavit::__private::nalgebra::SVector::<
-            T,
-            6,
-        >::from_column_slice(&[T::zero(), t5, t6, t7, t8, T::zero()])
+        SVector::<T, 6>::from_column_slice(&[T::zero(), t5, t6, t7, t8, T::zero()])
     }
     /// τ = D(q) q̈ + C(q, q̇) q̇ + G(q) by the customized Newton–Euler recursion, in N·m (N at prismatic joints).
     ///
@@ -1797,7 +1661,8 @@ impl<
         qdd: &[::denavit::__private::nalgebra::SVector<T, 6>],
         out: &mut [::denavit::__private::nalgebra::SVector<T, 6>],
     ) {
-        ::denavit::__private::denavit_runtime::batch::many(
+        use ::denavit::__private::denavit_runtime::batch::many;
+        many(
             [q, qd, qdd],
             out,
             |[q, qd, qdd]| Self::inverse_dynamics_lanes(q, qd, qdd),
@@ -1814,62 +1679,34 @@ impl<
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
         qd: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
-        let k1: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.6903913435000002);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
-        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
-        let k5: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.7481140020000003);
-        let k6: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.32511984550000006);
-        let k7: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.011273199000000001);
-        let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0047376);
-        let k9: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.35865007050000003);
-        let k10: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0002999999999999999);
-        let k11: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0015999999999999999);
-        let k12: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0028799999999999997);
-        let k13: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00024216);
-        let k14: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
-        let k15: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00004);
-        let k16: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.8636);
-        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
-        let k17: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
-        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let k18: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.8913300000000002);
-        let k19: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.025374999999999998);
-        let k20: T = ::denavit::__private::nalgebra::convert::<f64, T>(37.2347379);
-        let k21: T = ::denavit::__private::nalgebra::convert::<f64, T>(1.024164);
+        use ::denavit::__private::nalgebra::{convert, SVector};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(-0.6903913435000002);
+        let k2: T = convert(-1.601861202);
+        let k3: T = convert(-0.0070992);
+        let k4: T = convert(-0.023751);
+        let k5: T = convert(1.7481140020000003);
+        let k6: T = convert(0.32511984550000006);
+        let k7: T = convert(-0.011273199000000001);
+        let k8: T = convert(-0.0047376);
+        let k9: T = convert(0.35865007050000003);
+        let k10: T = convert(0.0002999999999999999);
+        let k11: T = convert(0.0015999999999999999);
+        let k12: T = convert(0.0028799999999999997);
+        let k13: T = convert(0.00024216);
+        let k14: T = convert(0.00064216);
+        let k15: T = convert(0.00004);
+        let two_a2_d4: T = convert(0.8636);
+        let d3: T = convert(0.15005);
+        let k16: T = convert(9.81);
+        let a2_d4: T = convert(0.4318);
+        let a3: T = convert(0.0203);
+        let k17: T = convert(0.8913300000000002);
+        let k18: T = convert(0.025374999999999998);
+        let k19: T = convert(37.2347379);
+        let k20: T = convert(1.024164);
         // sin and cos of the joint angles
-        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
             q[1],
             q[2],
             q[3],
@@ -1909,9 +1746,9 @@ impl<
         let t29 = k15 * (qd[5] + t24);
         let t30 = (s6 * t23 + c6 * t25) * t29;
         let t31 = (c6 * t23 - s6 * t25) * t29;
-        let t32 = k16 * t4 - d3 * (qd[0] * qd[0]);
-        let t33 = k17 * s2 - a2_d4 * (t2 * t2 + qd[1] * qd[1]);
-        let t34 = k17 * c2 + a2_d4 * (t1 * t2);
+        let t32 = two_a2_d4 * t4 - d3 * (qd[0] * qd[0]);
+        let t33 = k16 * s2 - a2_d4 * (t2 * t2 + qd[1] * qd[1]);
+        let t34 = k16 * c2 + a2_d4 * (t1 * t2);
         let t35 = c3 * t33 + s3 * t34;
         let t36 = c3 * t34 - s3 * t33;
         let t37 = qd[2] * t9 + (c3 * t3 - s3 * t4);
@@ -1943,27 +1780,24 @@ impl<
         let t58 = c4 * t53 + s4 * t47;
         let t59 = c4 * t47 - s4 * t53;
         let t60 = a2_d4 * t59
-            + (k18 * t32 + (t9 * t17 - t10 * t16 + (k6 * t37 - k7 * t38))
+            + (k17 * t32 + (t9 * t17 - t10 * t16 + (k6 * t37 - k7 * t38))
                 + (c4 * t55 - s4 * t56));
-        let t61 = t10 * t15 - t8 * t17 + k7 * t37 - k19 * t32 + t57 - a3 * t59;
+        let t61 = t10 * t15 - t8 * t17 + k7 * t37 - k18 * t32 + t57 - a3 * t59;
         let t62 = a3 * t54 - a2_d4 * t58
-            + (k19 * t36 - k18 * t35 + (t8 * t16 - t9 * t15 - k8 * t38)
+            + (k18 * t36 - k17 * t35 + (t8 * t16 - t9 * t15 - k8 * t38)
                 - (s4 * t55 + c4 * t56));
-        let t63 = k18 * t13 - k19 * t12 + t58;
-        let t64 = k19 * t13 - k18 * t14 + t54;
+        let t63 = k17 * t13 - k18 * t12 + t58;
+        let t64 = k18 * t13 - k17 * t14 + t54;
         let t65 = s3 * t63 + c3 * t64;
         let t66 = a2_d4 * t65
-            + (k20 * c2 - k21 * s2 + (t1 * t6 - t2 * t5 + (k1 * t3 - k4 * t4)) + t62);
+            + (k19 * c2 - k20 * s2 + (t1 * t6 - t2 * t5 + (k1 * t3 - k4 * t4)) + t62);
         let t67 = s2
             * (t2 * t7 - qd[1] * t6 + (k2 * t3 - k3 * t4) + (c3 * t60 - s3 * t61)
                 - d3 * t65)
             + c2
-                * (d3 * (c3 * t63 - s3 * t64) - a2_d4 * (k19 * t39 + k18 * t40 + t59)
+                * (d3 * (c3 * t63 - s3 * t64) - a2_d4 * (k18 * t39 + k17 * t40 + t59)
                     + (qd[1] * t5 - t1 * t7 + k3 * t3 + (s3 * t60 + c3 * t61)));
-        ::denavit::__private::nalgebra::SVector::<
-            T,
-            6,
-        >::from_column_slice(&[t67, t66, t62, t57, t52, t49])
+        SVector::<T, 6>::from_column_slice(&[t67, t66, t62, t57, t52, t49])
     }
     /// q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)) in rad/s² (m/s² at prismatic joints), by an unrolled D = L diag(p) Lᵀ solve; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.
     ///
@@ -1978,80 +1812,42 @@ impl<
         ::denavit::__private::nalgebra::SVector<T, 6>,
         ::denavit::__private::denavit_runtime::DynamicsError,
     > {
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00004);
-        let k2: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.0028799999999999997);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.00064216);
-        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let k4: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.00005846399999999999);
-        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
-        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00024216);
-        let k6: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0002999999999999999);
-        let k7: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0015999999999999999);
-        let k8: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0012435839999999998);
-        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0203);
-        let k10: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.025374999999999998);
-        let k11: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.8913300000000002);
-        let k12: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.32511984550000006);
-        let k13: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.011273199000000001);
-        let k14: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0047376);
-        let k15: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.35865007050000003);
-        let k16: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.0070992);
-        let k17: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.7481140020000003);
-        let k18: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.6903913435000002);
-        let k19: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.023751);
-        let k20: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(3.1535422856250004);
-        let k21: T = ::denavit::__private::nalgebra::convert::<f64, T>(-1.601861202);
-        let k22: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0028799999999999997);
-        let k23: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00064216);
-        let k24: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.8636);
-        let k25: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
-        let k26: T = ::denavit::__private::nalgebra::convert::<f64, T>(37.2347379);
-        let k27: T = ::denavit::__private::nalgebra::convert::<f64, T>(1.024164);
+        use ::denavit::__private::nalgebra::{convert, SVector};
+        use ::denavit::__private::denavit_runtime::DynamicsError;
+        use ::denavit::__private::denavit_runtime::dynamics::pivot_is_positive;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(0.00004);
+        let k2: T = convert(-0.0028799999999999997);
+        let k3: T = convert(-0.00064216);
+        let a2_d4: T = convert(0.4318);
+        let a3: T = convert(0.0203);
+        let k4: T = convert(-0.00005846399999999999);
+        let d3: T = convert(0.15005);
+        let k5: T = convert(0.00024216);
+        let k6: T = convert(0.0002999999999999999);
+        let k7: T = convert(0.0015999999999999999);
+        let k8: T = convert(0.0012435839999999998);
+        let neg_a3: T = convert(-0.0203);
+        let k9: T = convert(0.025374999999999998);
+        let k10: T = convert(0.8913300000000002);
+        let k11: T = convert(0.32511984550000006);
+        let k12: T = convert(-0.011273199000000001);
+        let k13: T = convert(-0.0047376);
+        let k14: T = convert(0.35865007050000003);
+        let k15: T = convert(-0.0070992);
+        let k16: T = convert(1.7481140020000003);
+        let k17: T = convert(-0.6903913435000002);
+        let k18: T = convert(-0.023751);
+        let k19: T = convert(3.1535422856250004);
+        let k20: T = convert(-1.601861202);
+        let k21: T = convert(0.0028799999999999997);
+        let k22: T = convert(0.00064216);
+        let two_a2_d4: T = convert(0.8636);
+        let k23: T = convert(9.81);
+        let k24: T = convert(37.2347379);
+        let k25: T = convert(1.024164);
         // sin and cos of the joint angles
-        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
             q[1],
             q[2],
             q[3],
@@ -2099,14 +1895,14 @@ impl<
         let t35 = c4 * t21;
         let t36 = k8 * c5;
         let t37 = t27 + t36;
-        let t38 = s4 * t35 + c4 * t10 + k9 * t23;
+        let t38 = s4 * t35 + c4 * t10 + neg_a3 * t23;
         let t39 = t27 + t30;
-        let t40 = k10 + t24;
-        let t41 = k11 - t6;
-        let t42 = k12 + (t36 + (c4 * t35 - s4 * t10 + t36));
-        let t43 = k13 + (t25 + k4 * c5 - t26);
-        let t44 = k14 + t31;
-        let t45 = k15 + (t37 + (s4 * (s4 * t21) - c4 * t11 + t37));
+        let t40 = k9 + t24;
+        let t41 = k10 - t6;
+        let t42 = k11 + (t36 + (c4 * t35 - s4 * t10 + t36));
+        let t43 = k12 + (t25 + k4 * c5 - t26);
+        let t44 = k13 + t31;
+        let t45 = k14 + (t37 + (s4 * (s4 * t21) - c4 * t11 + t37));
         let t46 = c3 * t41 + s3 * t40;
         let t47 = c3 * t40 - s3 * t41;
         let t48 = c3 * t38 + s3 * t44;
@@ -2121,11 +1917,11 @@ impl<
         let t57 = t56 - s3 * t39;
         let t58 = d3 * t23;
         let t59 = t58 - t50;
-        let t60 = k16 + (s3 * t55 + c3 * t57 - a2_d4 * t46);
-        let t61 = k17 + (t50 + t52);
-        let t62 = s2 * (k18 + (t28 - t48 - t49)) + c2 * (k19 + t51);
-        let piv1 = k20
-            + (s2 * (c2 * t60 + s2 * (k21 + (c3 * t55 - s3 * t57 - t58 - t58)))
+        let t60 = k15 + (s3 * t55 + c3 * t57 - a2_d4 * t46);
+        let t61 = k16 + (t50 + t52);
+        let t62 = s2 * (k17 + (t28 - t48 - t49)) + c2 * (k18 + t51);
+        let piv1 = k19
+            + (s2 * (c2 * t60 + s2 * (k20 + (c3 * t55 - s3 * t57 - t58 - t58)))
                 + c2
                     * (s2 * t60
                         + c2
@@ -2136,9 +1932,9 @@ impl<
         let t64 = c2 * qd[0];
         let t65 = qd[1] * t64;
         let t66 = qd[1] * t63;
-        let t67 = k18 * qd[1] + (k21 * t63 + k16 * t64);
-        let t68 = k16 * t63 + k19 * qd[1];
-        let t69 = k17 * qd[1] + (k18 * t63 + k19 * t64);
+        let t67 = k17 * qd[1] + (k20 * t63 + k15 * t64);
+        let t68 = k15 * t63 + k18 * qd[1];
+        let t69 = k16 * qd[1] + (k17 * t63 + k18 * t64);
         let t70 = c3 * t63 + s3 * t64;
         let t71 = c3 * t64 - s3 * t63;
         let t72 = qd[1] + qd[2];
@@ -2146,9 +1942,9 @@ impl<
         let t74 = t71 * t71 + t73;
         let t75 = t70 * t71;
         let t76 = t70 * t70 + t73;
-        let t77 = k12 * t70 + k13 * t71;
-        let t78 = k13 * t70 + k14 * t72;
-        let t79 = k14 * t71 + k15 * t72;
+        let t77 = k11 * t70 + k12 * t71;
+        let t78 = k12 * t70 + k13 * t72;
+        let t79 = k13 * t71 + k14 * t72;
         let t80 = c4 * t70 - s4 * t72;
         let t81 = s4 * t70 + c4 * t72;
         let t82 = qd[3] + t71;
@@ -2157,15 +1953,15 @@ impl<
         let t85 = c5 * t80 + s5 * t82;
         let t86 = c5 * t82 - s5 * t80;
         let t87 = qd[4] + t81;
-        let t88 = k22 * (t85 * t85 + t87 * t87);
+        let t88 = k21 * (t85 * t85 + t87 * t87);
         let t89 = k5 * t85;
-        let t90 = k23 * t87;
+        let t90 = k22 * t87;
         let t91 = k1 * (qd[5] + t86);
         let t92 = (s6 * t85 + c6 * t87) * t91;
         let t93 = (c6 * t85 - s6 * t87) * t91;
-        let t94 = k24 * t66 - d3 * (qd[0] * qd[0]);
-        let t95 = k25 * s2 - a2_d4 * (t64 * t64 + qd[1] * qd[1]);
-        let t96 = k25 * c2 + a2_d4 * (t63 * t64);
+        let t94 = two_a2_d4 * t66 - d3 * (qd[0] * qd[0]);
+        let t95 = k23 * s2 - a2_d4 * (t64 * t64 + qd[1] * qd[1]);
+        let t96 = k23 * c2 + a2_d4 * (t63 * t64);
         let t97 = c3 * t95 + s3 * t96;
         let t98 = c3 * t96 - s3 * t95;
         let t99 = qd[2] * t71 + (c3 * t65 - s3 * t66);
@@ -2177,15 +1973,15 @@ impl<
         let t105 = c4 * t99 - qd[3] * t81;
         let t106 = qd[3] * t80 + s4 * t99;
         let t107 = qd[4] * t86 + (c5 * t105 - s5 * t100);
-        let t108 = k22 * (t85 * t86 - t106);
-        let t109 = k22 * (t86 * t87 + t107);
+        let t108 = k21 * (t85 * t86 - t106);
+        let t109 = k21 * (t86 * t87 + t107);
         let t110 = k1 * (qd[4] * t85 + (s5 * t105 + c5 * t100));
         let t111 = s6 * t93 - c6 * t92
-            + (k22 * (s4 * t103 + c4 * t104) + (t86 * t90 + k5 * t107));
+            + (k21 * (s4 * t103 + c4 * t104) + (t86 * t90 + k5 * t107));
         let t112 = t87 * t89 - t85 * t90 - t110;
         let t113 = s6 * t92 + c6 * t93
-            + (k23 * t106 - t86 * t89
-                - k22
+            + (k22 * t106 - t86 * t89
+                - k21
                     * (c5 * (c4 * t103 - s4 * t104)
                         + s5 * (t98 + (a3 * t75 - a2_d4 * t76))));
         let t114 = s5 * t88 + c5 * t108;
@@ -2196,25 +1992,24 @@ impl<
         let t119 = c4 * t114 + s4 * t109;
         let t120 = c4 * t109 - s4 * t114;
         let t121 = a2_d4 * t120
-            + (k11 * t94 + (t71 * t79 - t72 * t78 + (k12 * t99 - k13 * t100))
+            + (k10 * t94 + (t71 * t79 - t72 * t78 + (k11 * t99 - k12 * t100))
                 + (c4 * t116 - s4 * t117));
-        let t122 = t72 * t77 - t70 * t79 + k13 * t99 - k10 * t94 + t118 - a3 * t120;
+        let t122 = t72 * t77 - t70 * t79 + k12 * t99 - k9 * t94 + t118 - a3 * t120;
         let t123 = a3 * t115 - a2_d4 * t119
-            + (k10 * t98 - k11 * t97 + (t70 * t78 - t71 * t77 - k14 * t100)
+            + (k9 * t98 - k10 * t97 + (t70 * t78 - t71 * t77 - k13 * t100)
                 - (s4 * t116 + c4 * t117));
-        let t124 = k11 * t75 - k10 * t74 + t119;
-        let t125 = k10 * t75 - k11 * t76 + t115;
+        let t124 = k10 * t75 - k9 * t74 + t119;
+        let t125 = k9 * t75 - k10 * t76 + t115;
         let t126 = s3 * t124 + c3 * t125;
         let t127 = a2_d4 * t126
-            + (k26 * c2 - k27 * s2 + (t63 * t68 - t64 * t67 + (k18 * t65 - k19 * t66))
+            + (k24 * c2 - k25 * s2 + (t63 * t68 - t64 * t67 + (k17 * t65 - k18 * t66))
                 + t123);
         let t128 = s2
-            * (t64 * t69 - qd[1] * t68 + (k21 * t65 - k16 * t66)
+            * (t64 * t69 - qd[1] * t68 + (k20 * t65 - k15 * t66)
                 + (c3 * t121 - s3 * t122) - d3 * t126)
             + c2
-                * (d3 * (c3 * t124 - s3 * t125)
-                    - a2_d4 * (k10 * t101 + k11 * t102 + t120)
-                    + (qd[1] * t67 - t63 * t69 + k16 * t65 + (s3 * t121 + c3 * t122)));
+                * (d3 * (c3 * t124 - s3 * t125) - a2_d4 * (k9 * t101 + k10 * t102 + t120)
+                    + (qd[1] * t67 - t63 * t69 + k15 * t65 + (s3 * t121 + c3 * t122)));
         // q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ
         let t129 = T::one() / piv1;
         let t130 = t62 * t129;
@@ -2246,7 +2041,7 @@ impl<
         let t153 = t151 * t152;
         let t154 = t2 - t5 * t132 - t139 * t142 - t146 * t149;
         let t155 = t151 * t154;
-        let piv5 = k23 - t18 * t133 - t140 * t141 - t147 * t148 - t152 * t153;
+        let piv5 = k22 - t18 * t133 - t140 * t141 - t147 * t148 - t152 * t153;
         let t156 = T::one() / piv5;
         let t157 = t153 * t154 - (t5 * t133 + t141 * t142 + t148 * t149);
         let t158 = t156 * t157;
@@ -2266,21 +2061,14 @@ impl<
         let qdd2 = t135 * t160 - t137 * qdd3 - t139 * qdd4 - t141 * qdd5 - t143 * qdd6;
         let qdd1 = t129 * t159 - t130 * qdd2 - t131 * qdd3 - t132 * qdd4 - t133 * qdd5
             - t134 * qdd6;
-        let positive = ::denavit::__private::denavit_runtime::dynamics::pivot_is_positive::<
-            T,
-        >;
+        let positive = pivot_is_positive::<T>;
         if !(positive(6, piv1, piv1) && positive(6, piv2, t61) && positive(6, piv3, t45)
-            && positive(6, piv4, t22) && positive(6, piv5, k23) && positive(6, piv6, k1))
+            && positive(6, piv4, t22) && positive(6, piv5, k22) && positive(6, piv6, k1))
         {
-            return ::core::result::Result::Err(
-                ::denavit::__private::denavit_runtime::DynamicsError::SingularMassMatrix,
-            );
+            return ::core::result::Result::Err(DynamicsError::SingularMassMatrix);
         }
         ::core::result::Result::Ok(
-            ::denavit::__private::nalgebra::SVector::<
-                T,
-                6,
-            >::from_column_slice(&[qdd1, qdd2, qdd3, qdd4, qdd5, qdd6]),
+            SVector::<T, 6>::from_column_slice(&[qdd1, qdd2, qdd3, qdd4, qdd5, qdd6]),
         )
     }
 }
@@ -2295,98 +2083,73 @@ impl<
         &self,
         target: &::denavit::__private::nalgebra::Matrix4<T>,
     ) -> ::denavit::__private::denavit_runtime::closed_form::IkSolutions<T, 6> {
-        let mut out = ::denavit::__private::denavit_runtime::closed_form::IkSolutions::new([
-            ::denavit::__private::denavit_runtime::JointKind::Revolute,
-            ::denavit::__private::denavit_runtime::JointKind::Revolute,
-            ::denavit::__private::denavit_runtime::JointKind::Revolute,
-            ::denavit::__private::denavit_runtime::JointKind::Revolute,
-            ::denavit::__private::denavit_runtime::JointKind::Revolute,
-            ::denavit::__private::denavit_runtime::JointKind::Revolute,
+        use ::denavit::__private::nalgebra::{convert, SVector};
+        use ::denavit::__private::denavit_runtime::JointKind;
+        use ::denavit::__private::denavit_runtime::closed_form::{
+            is_rigid, Acceptance, IkSolutions,
+        };
+        use ::denavit::__private::denavit_runtime::trig::{
+            atan2_or_zero_all, sin_cos_all,
+        };
+        let mut out = IkSolutions::new([
+            JointKind::Revolute,
+            JointKind::Revolute,
+            JointKind::Revolute,
+            JointKind::Revolute,
+            JointKind::Revolute,
+            JointKind::Revolute,
         ]);
-        if !::denavit::__private::denavit_runtime::closed_form::is_rigid(target) {
+        if !is_rigid(target) {
             return out;
         }
-        let eps = T::default_epsilon()
-            * ::denavit::__private::nalgebra::convert::<f64, T>(1000.0);
-        let axis_eps = eps
-            .min(::denavit::__private::nalgebra::convert::<f64, T>(0.000001));
-        let k1: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(1.0690526024999998);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.3958295725);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.5);
-        let k4: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0348408995890292);
-        let k5: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.004382769999999997);
-        let k6: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.09322562000000001);
-        let k7: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.008765539999999994);
-        let k8: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.18645124000000002);
-        let k9: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(28.701899543227718);
-        let k10: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.5826485607275222);
-        let k11: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(12.39348022276573);
-        let k12: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let k13: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.022515002499999996);
-        let k14: T = ::denavit::__private::nalgebra::convert::<f64, T>(-0.15005);
-        let k15: T = ::denavit::__private::nalgebra::convert::<f64, T>(2.0);
+        let eps = T::default_epsilon() * convert::<f64, T>(1000.0);
+        let scale_sq: T = convert(1.0690526024999998);
+        let lengths_sq: T = convert(0.3958295725);
+        let half: T = convert(0.5);
+        let rho_sq: T = convert(0.0348408995890292);
+        let half_rho_cos: T = convert(-0.004382769999999997);
+        let half_rho_sin: T = convert(0.09322562000000001);
+        let rho_cos: T = convert(-0.008765539999999994);
+        let rho_sin: T = convert(0.18645124000000002);
+        let inv_rho_sq: T = convert(28.701899543227718);
+        let a3_over_rho_sq: T = convert(0.5826485607275222);
+        let a2_d4_over_rho_sq: T = convert(12.39348022276573);
+        let a2_d4: T = convert(0.4318);
+        let d3_sq: T = convert(0.022515002499999996);
+        let neg_d3: T = convert(-0.15005);
+        let two: T = convert(2.0);
         // every candidate of the 6-DoF with a spherical wrist (task: the full pose) solver
-        let t1 = k1 * eps;
+        let t1 = scale_sq * eps;
         let t2 = target[(2, 3)] * target[(2, 3)];
         let t3 = target[(0, 3)] * target[(0, 3)] + target[(1, 3)] * target[(1, 3)];
         let t4 = t2 + t3;
-        let t5 = k2 - t4;
-        let t6 = k3 * t5;
-        let t7 = k4 - t6 * t6;
-        let t8 = t7 + k4 * eps;
+        let t5 = lengths_sq - t4;
+        let t6 = half * t5;
+        let t7 = rho_sq - t6 * t6;
+        let t8 = t7 + rho_sq * eps;
         let t9 = t7.max(T::zero()).sqrt();
-        let t10 = k5 * t5;
-        let t11 = k6 * t5;
-        let t12 = k7 * t9;
-        let t13 = k8 * t9;
+        let t10 = half_rho_cos * t5;
+        let t11 = half_rho_sin * t5;
+        let t12 = rho_cos * t9;
+        let t13 = rho_sin * t9;
         let t14 = t10 - t13;
         let t15 = t11 + t12;
-        let t17 = k9 * t14;
-        let t18 = k9 * t15;
+        let t17 = inv_rho_sq * t14;
+        let t18 = inv_rho_sq * t15;
         let t19 = t10 + t13;
         let t20 = t11 - t12;
-        let t22 = k9 * t19;
-        let t23 = k9 * t20;
-        let t24 = k10 * t15 + k11 * t14;
-        let t25 = k12 + (k10 * t14 - k11 * t15);
+        let t22 = inv_rho_sq * t19;
+        let t23 = inv_rho_sq * t20;
+        let t24 = a3_over_rho_sq * t15 + a2_d4_over_rho_sq * t14;
+        let t25 = a2_d4 + (a3_over_rho_sq * t14 - a2_d4_over_rho_sq * t15);
         let t26 = t25 * t25;
         let t27 = t24 * t24;
-        let t28 = t27 + (k13 + t26);
-        let t29 = t2 + k13;
+        let t28 = t27 + (d3_sq + t26);
+        let t29 = t2 + d3_sq;
         let t30 = t28 - t29;
         let t31 = t1 + t30;
         let t32 = t30.max(T::zero()).sqrt();
-        let t33 = axis_eps * axis_eps;
+        let t33 = eps * eps;
         let t34 = t3 - t4 * t33;
         let t35 = t26 + t27 - t28 * t33;
         let t36 = if t34 > T::zero() {
@@ -2394,7 +2157,7 @@ impl<
         } else {
             target[(0, 3)]
         };
-        let t37 = if t34 > T::zero() { k14 } else { target[(1, 3)] };
+        let t37 = if t34 > T::zero() { neg_d3 } else { target[(1, 3)] };
         let t38 = if t34 > T::zero() {
             if t35 > T::zero() { target[(2, 3)] } else { t24 }
         } else {
@@ -2473,11 +2236,11 @@ impl<
         } else {
             T::zero()
         };
-        let t80 = k10 * t20 + k11 * t19;
-        let t81 = k12 + (k10 * t19 - k11 * t20);
+        let t80 = a3_over_rho_sq * t20 + a2_d4_over_rho_sq * t19;
+        let t81 = a2_d4 + (a3_over_rho_sq * t19 - a2_d4_over_rho_sq * t20);
         let t82 = t81 * t81;
         let t83 = t80 * t80;
-        let t84 = t83 + (k13 + t82);
+        let t84 = t83 + (d3_sq + t82);
         let t85 = t84 - t29;
         let t86 = t1 + t85;
         let t87 = t85.max(T::zero()).sqrt();
@@ -2660,7 +2423,7 @@ impl<
         let t313 = t306 * t306 + t308 * t308;
         let t320 = t313 - t33 * (t313 + t310 * t310);
         let [t16, t21, t49, t58, t69, t76, t100, t107, t118, t125, t148, t204, t259, t314,
-        ] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
+        ] = atan2_or_zero_all([
             [t15, t14, T::one(), T::one()],
             [t20, t19, T::one(), T::one()],
             [-t40, t42, t35, t48],
@@ -2696,13 +2459,13 @@ impl<
                 T::one(),
             ],
         ]);
-        let t149 = k15 * t148;
+        let t149 = two * t148;
         let t150 = -t149;
-        let t205 = k15 * t204;
+        let t205 = two * t204;
         let t206 = -t205;
-        let t260 = k15 * t259;
+        let t260 = two * t259;
         let t261 = -t260;
-        let t315 = k15 * t314;
+        let t315 = two * t314;
         let t316 = -t315;
         let (
             [st149,
@@ -2723,16 +2486,7 @@ impl<
             ct315,
             ct316,
             ],
-        ) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            t149,
-            t150,
-            t205,
-            t206,
-            t260,
-            t261,
-            t315,
-            t316,
-        ]);
+        ) = sin_cos_all([t149, t150, t205, t206, t260, t261, t315, t316]);
         let t151 = t142 * st149;
         let t152 = t140 * st149;
         let t153 = st149 * st149 - t33;
@@ -2974,7 +2728,7 @@ impl<
             T::zero()
         };
         let [t155, t165, t172, t181, t211, t220, t227, t236, t266, t275, t282, t291,
-        t321, t330, t337, t346] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
+        t321, t330, t337, t346] = atan2_or_zero_all([
             [-t151, -t152, t153, t154],
             [-t159, -t160, t162, t164],
             [-t169, -t170, t171, t154],
@@ -2992,15 +2746,13 @@ impl<
             [-t334, -t335, t336, t320],
             [-t341, -t342, t162, t345],
         ]);
-        let accept = ::denavit::__private::denavit_runtime::closed_form::Acceptance::full_pose(
-            ::denavit::__private::nalgebra::convert::<f64, T>(1.03395),
-        );
+        let accept = Acceptance::full_pose(convert::<f64, T>(1.03395));
         if t8 >= T::zero() && t31 >= T::zero() {
             accept
                 .push_with(
                     self,
                     target,
-                    ::denavit::__private::nalgebra::SVector::<
+                    SVector::<
                         T,
                         6,
                     >::from_column_slice(&[t58, t49, t16, t155, t149, t165]),
@@ -3023,7 +2775,7 @@ impl<
                 .push_with(
                     self,
                     target,
-                    ::denavit::__private::nalgebra::SVector::<
+                    SVector::<
                         T,
                         6,
                     >::from_column_slice(&[t58, t49, t16, t172, t150, t181]),
@@ -3046,7 +2798,7 @@ impl<
                 .push_with(
                     self,
                     target,
-                    ::denavit::__private::nalgebra::SVector::<
+                    SVector::<
                         T,
                         6,
                     >::from_column_slice(&[t76, t69, t16, t211, t205, t220]),
@@ -3069,7 +2821,7 @@ impl<
                 .push_with(
                     self,
                     target,
-                    ::denavit::__private::nalgebra::SVector::<
+                    SVector::<
                         T,
                         6,
                     >::from_column_slice(&[t76, t69, t16, t227, t206, t236]),
@@ -3092,7 +2844,7 @@ impl<
                 .push_with(
                     self,
                     target,
-                    ::denavit::__private::nalgebra::SVector::<
+                    SVector::<
                         T,
                         6,
                     >::from_column_slice(&[t107, t100, t21, t266, t260, t275]),
@@ -3115,7 +2867,7 @@ impl<
                 .push_with(
                     self,
                     target,
-                    ::denavit::__private::nalgebra::SVector::<
+                    SVector::<
                         T,
                         6,
                     >::from_column_slice(&[t107, t100, t21, t282, t261, t291]),
@@ -3138,7 +2890,7 @@ impl<
                 .push_with(
                     self,
                     target,
-                    ::denavit::__private::nalgebra::SVector::<
+                    SVector::<
                         T,
                         6,
                     >::from_column_slice(&[t125, t118, t21, t321, t315, t330]),
@@ -3161,7 +2913,7 @@ impl<
                 .push_with(
                     self,
                     target,
-                    ::denavit::__private::nalgebra::SVector::<
+                    SVector::<
                         T,
                         6,
                     >::from_column_slice(&[t125, t118, t21, t337, t316, t346]),
@@ -3193,9 +2945,10 @@ impl Puma560 {
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
         cs: &[[T; 2]; 6],
     ) -> ::denavit::__private::nalgebra::Matrix4<T> {
-        let a2_d4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.4318);
-        let a3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0203);
-        let d3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.15005);
+        use ::denavit::__private::nalgebra::{convert, Matrix4};
+        let a2_d4: T = convert(0.4318);
+        let a3: T = convert(0.0203);
+        let d3: T = convert(0.15005);
         let q23 = q[1] + q[2];
         let (s1, c1) = (cs[0][1], cs[0][0]);
         let (s23, c23) = (
@@ -3232,7 +2985,7 @@ impl Puma560 {
         let pz = a2_d4 * s2 + (a3 * s23 + a2_d4 * c23);
         let px = d3 * s1 + c1 * t14;
         let py = s1 * t14 - d3 * c1;
-        ::denavit::__private::nalgebra::Matrix4::new(
+        Matrix4::new(
             r11,
             r12,
             r13,

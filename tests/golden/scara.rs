@@ -53,20 +53,21 @@ impl Scara {
     /// The DH table this robot was generated from, in SI units.
     #[must_use]
     pub fn table() -> ::denavit::__private::denavit_runtime::DhTable {
-        let mut table = ::denavit::__private::denavit_runtime::DhTable::new(
-            "KUKA SCARA (lecture II)",
-            ::denavit::__private::denavit_runtime::Convention::Standard,
-        );
+        use ::denavit::__private::denavit_runtime::{
+            Convention, DhTable, Inertial, Joint, JointKind,
+        };
+        use ::denavit::__private::denavit_runtime::table::truncated;
+        let mut table = DhTable::new("KUKA SCARA (lecture II)", Convention::Standard);
         table.gravity = [0f64, 0f64, -9.81f64];
         table.base = ::core::option::Option::None;
         table.tool = ::core::option::Option::None;
-        table.source = ::denavit::__private::denavit_runtime::table::truncated(
+        table.source = truncated(
             "Lecture II (seed/README.md §4): d1=246, a1=125, a2=225 mm. Limits and all inertial parameters are our approximation (uniform boxes/rod/disc, small-SCARA masses), see comments.",
         );
         for joint in [
-            ::denavit::__private::denavit_runtime::Joint {
-                name: ::denavit::__private::denavit_runtime::table::truncated("q1"),
-                kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            Joint {
+                name: truncated("q1"),
+                kind: JointKind::Revolute,
                 theta: 0f64,
                 d: 0.246f64,
                 a: 0.125f64,
@@ -76,16 +77,16 @@ impl Scara {
                     2.9670597283903604f64,
                 ]),
                 inertial: ::core::option::Option::Some(
-                    ::denavit::__private::denavit_runtime::Inertial::new(
+                    Inertial::new(
                         4f64,
                         [-0.0625f64, 0f64, 0f64],
                         [0.0054667f64, 0.0161417f64, 0.0173417f64, 0f64, 0f64, 0f64],
                     ),
                 ),
             },
-            ::denavit::__private::denavit_runtime::Joint {
-                name: ::denavit::__private::denavit_runtime::table::truncated("q2"),
-                kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            Joint {
+                name: truncated("q2"),
+                kind: JointKind::Revolute,
                 theta: 0f64,
                 d: 0f64,
                 a: 0.225f64,
@@ -95,32 +96,32 @@ impl Scara {
                     2.530727415391778f64,
                 ]),
                 inertial: ::core::option::Option::Some(
-                    ::denavit::__private::denavit_runtime::Inertial::new(
+                    Inertial::new(
                         3f64,
                         [-0.08f64, 0f64, 0f64],
                         [0.005f64, 0.0257563f64, 0.0257563f64, 0f64, 0f64, 0f64],
                     ),
                 ),
             },
-            ::denavit::__private::denavit_runtime::Joint {
-                name: ::denavit::__private::denavit_runtime::table::truncated("q3"),
-                kind: ::denavit::__private::denavit_runtime::JointKind::Prismatic,
+            Joint {
+                name: truncated("q3"),
+                kind: JointKind::Prismatic,
                 theta: 0f64,
                 d: 0f64,
                 a: 0f64,
                 alpha: 0f64,
                 limits: ::core::option::Option::Some([-0.2f64, 0f64]),
                 inertial: ::core::option::Option::Some(
-                    ::denavit::__private::denavit_runtime::Inertial::new(
+                    Inertial::new(
                         0.8f64,
                         [0f64, 0f64, 0.2f64],
                         [0.0106867f64, 0.0106867f64, 0.00004f64, 0f64, 0f64, 0f64],
                     ),
                 ),
             },
-            ::denavit::__private::denavit_runtime::Joint {
-                name: ::denavit::__private::denavit_runtime::table::truncated("q4"),
-                kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+            Joint {
+                name: truncated("q4"),
+                kind: JointKind::Revolute,
                 theta: 0f64,
                 d: 0f64,
                 a: 0f64,
@@ -130,7 +131,7 @@ impl Scara {
                     6.283185307179586f64,
                 ]),
                 inertial: ::core::option::Option::Some(
-                    ::denavit::__private::denavit_runtime::Inertial::new(
+                    Inertial::new(
                         0.2f64,
                         [0f64, 0f64, -0.01f64],
                         [0.0000517f64, 0.0000517f64, 0.00009f64, 0f64, 0f64, 0f64],
@@ -146,10 +147,14 @@ impl Scara {
     /// computed at expansion time, to check the generated code against.
     #[must_use]
     pub fn chain() -> ::denavit::__private::denavit_runtime::DhChain<f64, 4> {
-        ::denavit::__private::denavit_runtime::DhChain {
+        use ::denavit::__private::nalgebra::{Matrix4, Vector3};
+        use ::denavit::__private::denavit_runtime::{
+            ChainJoint, Convention, DhChain, Inertial, JointKind,
+        };
+        DhChain {
             joints: [
-                ::denavit::__private::denavit_runtime::ChainJoint {
-                    kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+                ChainJoint {
+                    kind: JointKind::Revolute,
                     theta: 0f64,
                     d: 0.246f64,
                     a: 0.125f64,
@@ -159,15 +164,15 @@ impl Scara {
                         2.9670597283903604f64,
                     ]),
                     inertial: ::core::option::Option::Some(
-                        ::denavit::__private::denavit_runtime::Inertial::new(
+                        Inertial::new(
                             4f64,
                             [-0.0625f64, 0f64, 0f64],
                             [0.0054667f64, 0.0161417f64, 0.0173417f64, 0f64, 0f64, 0f64],
                         ),
                     ),
                 },
-                ::denavit::__private::denavit_runtime::ChainJoint {
-                    kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+                ChainJoint {
+                    kind: JointKind::Revolute,
                     theta: 0f64,
                     d: 0f64,
                     a: 0.225f64,
@@ -177,30 +182,30 @@ impl Scara {
                         2.530727415391778f64,
                     ]),
                     inertial: ::core::option::Option::Some(
-                        ::denavit::__private::denavit_runtime::Inertial::new(
+                        Inertial::new(
                             3f64,
                             [-0.08f64, 0f64, 0f64],
                             [0.005f64, 0.0257563f64, 0.0257563f64, 0f64, 0f64, 0f64],
                         ),
                     ),
                 },
-                ::denavit::__private::denavit_runtime::ChainJoint {
-                    kind: ::denavit::__private::denavit_runtime::JointKind::Prismatic,
+                ChainJoint {
+                    kind: JointKind::Prismatic,
                     theta: 0f64,
                     d: 0f64,
                     a: 0f64,
                     sin_cos_alpha: (0f64, 1f64),
                     limits: ::core::option::Option::Some([-0.2f64, 0f64]),
                     inertial: ::core::option::Option::Some(
-                        ::denavit::__private::denavit_runtime::Inertial::new(
+                        Inertial::new(
                             0.8f64,
                             [0f64, 0f64, 0.2f64],
                             [0.0106867f64, 0.0106867f64, 0.00004f64, 0f64, 0f64, 0f64],
                         ),
                     ),
                 },
-                ::denavit::__private::denavit_runtime::ChainJoint {
-                    kind: ::denavit::__private::denavit_runtime::JointKind::Revolute,
+                ChainJoint {
+                    kind: JointKind::Revolute,
                     theta: 0f64,
                     d: 0f64,
                     a: 0f64,
@@ -210,7 +215,7 @@ impl Scara {
                         6.283185307179586f64,
                     ]),
                     inertial: ::core::option::Option::Some(
-                        ::denavit::__private::denavit_runtime::Inertial::new(
+                        Inertial::new(
                             0.2f64,
                             [0f64, 0f64, -0.01f64],
                             [0.0000517f64, 0.0000517f64, 0.00009f64, 0f64, 0f64, 0f64],
@@ -218,8 +223,8 @@ impl Scara {
                     ),
                 },
             ],
-            convention: ::denavit::__private::denavit_runtime::Convention::Standard,
-            base: ::denavit::__private::nalgebra::Matrix4::new(
+            convention: Convention::Standard,
+            base: Matrix4::new(
                 1f64,
                 0f64,
                 0f64,
@@ -237,7 +242,7 @@ impl Scara {
                 0f64,
                 1f64,
             ),
-            tool: ::denavit::__private::nalgebra::Matrix4::new(
+            tool: Matrix4::new(
                 1f64,
                 0f64,
                 0f64,
@@ -255,7 +260,7 @@ impl Scara {
                 0f64,
                 1f64,
             ),
-            gravity: ::denavit::__private::nalgebra::Vector3::new(0f64, 0f64, -9.81f64),
+            gravity: Vector3::new(0f64, 0f64, -9.81f64),
         }
     }
 }
@@ -266,13 +271,15 @@ impl Scara {
     fn fk_lanes<T: ::denavit::__private::denavit_runtime::lanes::Real>(
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::Matrix4<T> {
-        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
-        let d1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.246);
+        use ::denavit::__private::nalgebra::{convert, Matrix4};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a1: T = convert(0.125);
+        let a2: T = convert(0.225);
+        let d1: T = convert(0.246);
         // sin and cos of the joint angles
         let q12 = q[0] + q[1];
         let q124 = q12 + q[3];
-        let ([s124, s1, s12, _], [c124, c1, c12, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s124, s1, s12, _], [c124, c1, c12, _]) = sin_cos_all([
             q124,
             q[0],
             q12,
@@ -284,7 +291,7 @@ impl Scara {
         let px = a1 * c1 + a2 * c12;
         let py = a1 * s1 + a2 * s12;
         let pz = d1 + q[2];
-        ::denavit::__private::nalgebra::Matrix4::new(
+        Matrix4::new(
             c124,
             r12,
             T::zero(),
@@ -308,14 +315,13 @@ impl Scara {
     fn jacobian_lanes<T: ::denavit::__private::denavit_runtime::lanes::Real>(
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 4> {
-        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
-        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a2: T = convert(0.225);
+        let a1: T = convert(0.125);
         // sin and cos of the joint angles
         let q12 = q[0] + q[1];
-        let ([s1, s12], [c1, c12]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            q[0],
-            q12,
-        ]);
+        let ([s1, s12], [c1, c12]) = sin_cos_all([q[0], q12]);
         // J: column 1
         let t1 = a2 * c12;
         let t2 = a2 * s12;
@@ -323,7 +329,7 @@ impl Scara {
         let t4 = -(a1 * s1 + t2);
         // J: column 2
         let t5 = -t2;
-        ::denavit::__private::nalgebra::SMatrix::<
+        SMatrix::<
             T,
             6,
             4,
@@ -379,13 +385,15 @@ impl<
         &self,
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> [::denavit::__private::nalgebra::Matrix4<T>; 4] {
-        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
-        let d1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.246);
+        use ::denavit::__private::nalgebra::{convert, Matrix4};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a1: T = convert(0.125);
+        let a2: T = convert(0.225);
+        let d1: T = convert(0.246);
         // sin and cos of the joint angles
         let q12 = q[0] + q[1];
         let q124 = q12 + q[3];
-        let ([s1, s12, s124, _], [c1, c12, c124, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s1, s12, s124, _], [c1, c12, c124, _]) = sin_cos_all([
             q[0],
             q12,
             q124,
@@ -406,7 +414,7 @@ impl<
         // ⁰T_4: rotation
         let t8 = -s124;
         [
-            ::denavit::__private::nalgebra::Matrix4::new(
+            Matrix4::new(
                 c1,
                 t1,
                 T::zero(),
@@ -424,7 +432,7 @@ impl<
                 T::zero(),
                 T::one(),
             ),
-            ::denavit::__private::nalgebra::Matrix4::new(
+            Matrix4::new(
                 c12,
                 t4,
                 T::zero(),
@@ -442,7 +450,7 @@ impl<
                 T::zero(),
                 T::one(),
             ),
-            ::denavit::__private::nalgebra::Matrix4::new(
+            Matrix4::new(
                 c12,
                 t4,
                 T::zero(),
@@ -460,7 +468,7 @@ impl<
                 T::zero(),
                 T::one(),
             ),
-            ::denavit::__private::nalgebra::Matrix4::new(
+            Matrix4::new(
                 c124,
                 t8,
                 T::zero(),
@@ -497,7 +505,8 @@ impl<
         q: &[::denavit::__private::nalgebra::SVector<T, 4>],
         out: &mut [::denavit::__private::nalgebra::Matrix4<T>],
     ) {
-        ::denavit::__private::denavit_runtime::batch::many(
+        use ::denavit::__private::denavit_runtime::batch::many;
+        many(
             [q],
             out,
             |[q]| Self::fk_lanes(q),
@@ -512,7 +521,8 @@ impl<
         q: &[::denavit::__private::nalgebra::SVector<T, 4>],
         out: &mut [::denavit::__private::nalgebra::SMatrix<T, 6, 4>],
     ) {
-        ::denavit::__private::denavit_runtime::batch::many(
+        use ::denavit::__private::denavit_runtime::batch::many;
+        many(
             [q],
             out,
             |[q]| Self::jacobian_lanes(q),
@@ -531,13 +541,15 @@ impl<
         ::denavit::__private::nalgebra::Matrix4<T>,
         ::denavit::__private::nalgebra::SMatrix<T, 6, 4>,
     ) {
-        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
-        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        let d1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.246);
+        use ::denavit::__private::nalgebra::{convert, Matrix4, SMatrix};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a2: T = convert(0.225);
+        let a1: T = convert(0.125);
+        let d1: T = convert(0.246);
         // sin and cos of the joint angles
         let q12 = q[0] + q[1];
         let q124 = q12 + q[3];
-        let ([s124, s1, s12, _], [c124, c1, c12, _]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
+        let ([s124, s1, s12, _], [c124, c1, c12, _]) = sin_cos_all([
             q124,
             q[0],
             q12,
@@ -556,7 +568,7 @@ impl<
         // J: column 2
         let t4 = -t2;
         (
-            ::denavit::__private::nalgebra::Matrix4::new(
+            Matrix4::new(
                 c124,
                 r12,
                 T::zero(),
@@ -574,7 +586,7 @@ impl<
                 T::zero(),
                 T::one(),
             ),
-            ::denavit::__private::nalgebra::SMatrix::<
+            SMatrix::<
                 T,
                 6,
                 4,
@@ -617,44 +629,41 @@ impl<
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
         qd: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
-        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
-        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
+        use ::denavit::__private::nalgebra::{convert, SVector};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a2: T = convert(0.225);
+        let a1: T = convert(0.125);
         // sin and cos of the joint angles
         let q12 = q[0] + q[1];
-        let ([s1, s12], [c1, c12]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            q[0],
-            q12,
-        ]);
+        let ([s1, s12], [c1, c12]) = sin_cos_all([q[0], q12]);
         // J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i]
         let t1 = a2 * c12;
         let t2 = a2 * s12;
         let t3 = qd[0] + (qd[0] + qd[1]);
         let t4 = -(qd[0] * ((a1 * c1 + t1) * qd[0]) + t1 * qd[1] * t3);
         let t5 = -(qd[0] * ((a1 * s1 + t2) * qd[0]) + t2 * qd[1] * t3);
-        ::denavit::__private::nalgebra::SVector::<
-            T,
-            6,
-        >::new(t4, t5, T::zero(), T::zero(), T::zero(), T::zero())
+        SVector::<T, 6>::new(t4, t5, T::zero(), T::zero(), T::zero(), T::zero())
     }
     /// The joint limits `[lower, upper]` of each q_i from the table (rad, or m at prismatic joints).
     #[inline]
     fn joint_limits(&self) -> [::core::option::Option<[T; 2]>; 4] {
+        use ::denavit::__private::nalgebra::convert;
         [
             ::core::option::Option::Some([
-                ::denavit::__private::nalgebra::convert::<f64, T>(-2.9670597283903604),
-                ::denavit::__private::nalgebra::convert::<f64, T>(2.9670597283903604),
+                convert::<f64, T>(-2.9670597283903604),
+                convert::<f64, T>(2.9670597283903604),
             ]),
             ::core::option::Option::Some([
-                ::denavit::__private::nalgebra::convert::<f64, T>(-2.530727415391778),
-                ::denavit::__private::nalgebra::convert::<f64, T>(2.530727415391778),
+                convert::<f64, T>(-2.530727415391778),
+                convert::<f64, T>(2.530727415391778),
             ]),
             ::core::option::Option::Some([
-                ::denavit::__private::nalgebra::convert::<f64, T>(-0.2),
-                ::denavit::__private::nalgebra::convert::<f64, T>(0.0),
+                convert::<f64, T>(-0.2),
+                convert::<f64, T>(0.0),
             ]),
             ::core::option::Option::Some([
-                ::denavit::__private::nalgebra::convert::<f64, T>(-6.283185307179586),
-                ::denavit::__private::nalgebra::convert::<f64, T>(6.283185307179586),
+                convert::<f64, T>(-6.283185307179586),
+                convert::<f64, T>(6.283185307179586),
             ]),
         ]
     }
@@ -663,13 +672,14 @@ impl<
     fn reach(
         &self,
     ) -> ::core::option::Option<(::denavit::__private::nalgebra::Vector3<T>, T)> {
+        use ::denavit::__private::nalgebra::{convert, Vector3};
         ::core::option::Option::Some((
-            ::denavit::__private::nalgebra::Vector3::new(
-                ::denavit::__private::nalgebra::convert::<f64, T>(0.0),
-                ::denavit::__private::nalgebra::convert::<f64, T>(0.0),
-                ::denavit::__private::nalgebra::convert::<f64, T>(0.0),
+            Vector3::new(
+                convert::<f64, T>(0.0),
+                convert::<f64, T>(0.0),
+                convert::<f64, T>(0.0),
             ),
-            ::denavit::__private::nalgebra::convert::<f64, T>(0.7009365869180817),
+            convert::<f64, T>(0.7009365869180817),
         ))
     }
 }
@@ -682,23 +692,17 @@ impl Scara {
         qd: &::denavit::__private::nalgebra::SVector<T, 4>,
         qdd: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 4> {
-        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00009);
-        let k3: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.08887130000000001);
-        let k4: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.43500000000000005);
-        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0798417);
+        use ::denavit::__private::nalgebra::{convert, SVector};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a1: T = convert(0.125);
+        let a2: T = convert(0.225);
+        let k1: T = convert(9.81);
+        let k2: T = convert(0.00009);
+        let k3: T = convert(0.08887130000000001);
+        let k4: T = convert(0.43500000000000005);
+        let k5: T = convert(0.0798417);
         // sin and cos of the joint angles
-        let ([s2], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            q[1],
-        ]);
+        let ([s2], [c2]) = sin_cos_all([q[1]]);
         // τ = D q̈ + C q̇ + G, by Newton–Euler
         let t1 = a1 * (qd[0] * qd[0]);
         let t2 = a1 * qdd[0];
@@ -713,10 +717,7 @@ impl Scara {
         let t11 = a1
             * (s2 * (s2 * t2 - c2 * t1 - a2 * t6 - k4 * t6) + c2 * (k4 * t5 + t7))
             + (k5 * qdd[0] + t10);
-        ::denavit::__private::nalgebra::SVector::<
-            T,
-            4,
-        >::from_column_slice(&[t11, t10, t8, t9])
+        SVector::<T, 4>::from_column_slice(&[t11, t10, t8, t9])
     }
 }
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
@@ -731,22 +732,19 @@ impl<
         &self,
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 4, 4> {
-        let k1: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.13958630000000002);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0825);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.235053);
-        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.165);
-        let k5: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00009);
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(0.13958630000000002);
+        let k2: T = convert(0.0825);
+        let k3: T = convert(0.235053);
+        let k4: T = convert(0.165);
+        let k5: T = convert(0.00009);
         // sin and cos of the joint angles
-        let ([_], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            q[1],
-        ]);
+        let ([_], [c2]) = sin_cos_all([q[1]]);
         // D(q)
         let t1 = k1 + k2 * c2;
         let t2 = k3 + k4 * c2;
-        ::denavit::__private::nalgebra::SMatrix::<
+        SMatrix::<
             T,
             4,
             4,
@@ -780,11 +778,11 @@ impl<
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
         qd: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 4, 4> {
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0825);
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(0.0825);
         // sin and cos of the joint angles
-        let ([s2], [_]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            q[1],
-        ]);
+        let ([s2], [_]) = sin_cos_all([q[1]]);
         // Christoffel symbols c_ijk
         let t1 = k1 * s2;
         // C(q, q̇): C_ij = Σ_k c_ijk q̇_k
@@ -792,7 +790,7 @@ impl<
         let t3 = -t2;
         let t4 = qd[0] * t1;
         let t5 = -(t2 + t4);
-        ::denavit::__private::nalgebra::SMatrix::<
+        SMatrix::<
             T,
             4,
             4,
@@ -825,12 +823,10 @@ impl<
         &self,
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 4> {
+        use ::denavit::__private::nalgebra::{convert, SVector};
         let _ = q;
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
-        ::denavit::__private::nalgebra::SVector::<
-            T,
-            4,
-        >::from_column_slice(&[T::zero(), T::zero(), k1, T::zero()])
+        let k1: T = convert(9.81);
+        SVector::<T, 4>::from_column_slice(&[T::zero(), T::zero(), k1, T::zero()])
     }
     /// τ = D(q) q̈ + C(q, q̇) q̇ + G(q) by the customized Newton–Euler recursion, in N·m (N at prismatic joints).
     ///
@@ -853,7 +849,8 @@ impl<
         qdd: &[::denavit::__private::nalgebra::SVector<T, 4>],
         out: &mut [::denavit::__private::nalgebra::SVector<T, 4>],
     ) {
-        ::denavit::__private::denavit_runtime::batch::many(
+        use ::denavit::__private::denavit_runtime::batch::many;
+        many(
             [q, qd, qdd],
             out,
             |[q, qd, qdd]| Self::inverse_dynamics_lanes(q, qd, qdd),
@@ -870,17 +867,14 @@ impl<
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
         qd: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 4> {
-        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        let k1: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.43500000000000005);
-        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
+        use ::denavit::__private::nalgebra::{convert, SVector};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a1: T = convert(0.125);
+        let k1: T = convert(0.43500000000000005);
+        let a2: T = convert(0.225);
+        let k2: T = convert(9.81);
         // sin and cos of the joint angles
-        let ([s2], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            q[1],
-        ]);
+        let ([s2], [c2]) = sin_cos_all([q[1]]);
         // b = C q̇ + G = τ(q, q̇, 0), by Newton–Euler
         let t1 = a1 * (qd[0] * qd[0]);
         let t2 = s2 * t1;
@@ -888,10 +882,7 @@ impl<
         let t4 = t3 * t3;
         let t5 = k1 * t2 + a2 * t2;
         let t6 = t5 + a1 * (c2 * t2 - s2 * (k1 * t4 + (c2 * t1 + a2 * t4)));
-        ::denavit::__private::nalgebra::SVector::<
-            T,
-            4,
-        >::from_column_slice(&[t6, t5, k2, T::zero()])
+        SVector::<T, 4>::from_column_slice(&[t6, t5, k2, T::zero()])
     }
     /// q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)) in rad/s² (m/s² at prismatic joints), by an unrolled D = L diag(p) Lᵀ solve; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.
     ///
@@ -906,29 +897,22 @@ impl<
         ::denavit::__private::nalgebra::SVector<T, 4>,
         ::denavit::__private::denavit_runtime::DynamicsError,
     > {
-        let k1: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.13958630000000002);
-        let k2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.0825);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.235053);
-        let k4: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.165);
-        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        let k5: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.43500000000000005);
-        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
-        let k6: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.00009);
-        let k7: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.000000008100000000000001);
-        let k8: T = ::denavit::__private::nalgebra::convert::<f64, T>(9.81);
+        use ::denavit::__private::nalgebra::{convert, SVector};
+        use ::denavit::__private::denavit_runtime::DynamicsError;
+        use ::denavit::__private::denavit_runtime::dynamics::pivot_is_positive;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(0.13958630000000002);
+        let k2: T = convert(0.0825);
+        let k3: T = convert(0.235053);
+        let k4: T = convert(0.165);
+        let a1: T = convert(0.125);
+        let k5: T = convert(0.43500000000000005);
+        let a2: T = convert(0.225);
+        let k6: T = convert(0.00009);
+        let k7: T = convert(0.000000008100000000000001);
+        let k8: T = convert(9.81);
         // sin and cos of the joint angles
-        let ([s2], [c2]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([
-            q[1],
-        ]);
+        let ([s2], [c2]) = sin_cos_all([q[1]]);
         // D(q)
         let t1 = k1 + k2 * c2;
         let piv1 = k3 + k4 * c2;
@@ -954,21 +938,14 @@ impl<
         let qdd4 = T::one() / piv4 * (tau[3] - t10 * t14 - t13 * t15);
         let qdd2 = t11 * t15 - t13 * qdd4;
         let qdd1 = t8 * t14 - t9 * qdd2 - t10 * qdd4;
-        let positive = ::denavit::__private::denavit_runtime::dynamics::pivot_is_positive::<
-            T,
-        >;
+        let positive = pivot_is_positive::<T>;
         if !(positive(4, piv1, piv1) && positive(4, piv2, k1)
             && positive(4, T::one(), T::one()) && positive(4, piv4, k6))
         {
-            return ::core::result::Result::Err(
-                ::denavit::__private::denavit_runtime::DynamicsError::SingularMassMatrix,
-            );
+            return ::core::result::Result::Err(DynamicsError::SingularMassMatrix);
         }
         ::core::result::Result::Ok(
-            ::denavit::__private::nalgebra::SVector::<
-                T,
-                4,
-            >::from_column_slice(&[qdd1, qdd2, qdd3, qdd4]),
+            SVector::<T, 4>::from_column_slice(&[qdd1, qdd2, qdd3, qdd4]),
         )
     }
 }
@@ -983,50 +960,35 @@ impl<
         &self,
         target: &::denavit::__private::nalgebra::Matrix4<T>,
     ) -> ::denavit::__private::denavit_runtime::closed_form::IkSolutions<T, 4> {
-        let mut out = ::denavit::__private::denavit_runtime::closed_form::IkSolutions::new([
-            ::denavit::__private::denavit_runtime::JointKind::Revolute,
-            ::denavit::__private::denavit_runtime::JointKind::Revolute,
-            ::denavit::__private::denavit_runtime::JointKind::Prismatic,
-            ::denavit::__private::denavit_runtime::JointKind::Revolute,
+        use ::denavit::__private::nalgebra::{convert, SVector, Vector3};
+        use ::denavit::__private::denavit_runtime::JointKind;
+        use ::denavit::__private::denavit_runtime::closed_form::{
+            is_rigid, Acceptance, IkSolutions,
+        };
+        use ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all;
+        let mut out = IkSolutions::new([
+            JointKind::Revolute,
+            JointKind::Revolute,
+            JointKind::Prismatic,
+            JointKind::Revolute,
         ]);
-        if !::denavit::__private::denavit_runtime::closed_form::is_rigid(target) {
+        if !is_rigid(target) {
             return out;
         }
-        let eps = T::default_epsilon()
-            * ::denavit::__private::nalgebra::convert::<f64, T>(1000.0);
-        let axis_eps = eps
-            .min(::denavit::__private::nalgebra::convert::<f64, T>(0.000001));
-        let k1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.246);
-        let k2: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.06624999999999999);
-        let k3: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.5);
-        let k4: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(0.0007910156249999998);
-        let k5: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.014062499999999999);
-        let k6: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-0.028124999999999997);
-        let k7: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-17.77777777777778);
-        let k8: T = ::denavit::__private::nalgebra::convert::<
-            f64,
-            T,
-        >(-35.55555555555556);
-        let k9: T = ::denavit::__private::nalgebra::convert::<f64, T>(-8.0);
-        let k10: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        let k11: T = ::denavit::__private::nalgebra::convert::<f64, T>(-4.0);
+        let eps = T::default_epsilon() * convert::<f64, T>(1000.0);
+        let d1: T = convert(0.246);
+        let lengths_sq: T = convert(0.06624999999999999);
+        let half: T = convert(0.5);
+        let rho_sq: T = convert(0.0007910156249999998);
+        let half_rho_cos: T = convert(-0.014062499999999999);
+        let rho_cos: T = convert(-0.028124999999999997);
+        let half_inv_rho_cos: T = convert(-17.77777777777778);
+        let inv_rho_cos: T = convert(-35.55555555555556);
+        let neg_inv_a1: T = convert(-8.0);
+        let a1: T = convert(0.125);
+        let neg_half_inv_a1: T = convert(-4.0);
         // every candidate of the SCARA (task: x, y, z and the angle about the axes) solver
-        let t1 = axis_eps * axis_eps;
+        let t1 = eps * eps;
         let t2 = T::one() - t1;
         let t3 = target[(0, 0)] * target[(0, 0)] + target[(1, 0)] * target[(1, 0)];
         let t4 = t3 - t1 * (t3 + target[(2, 0)] * target[(2, 0)]);
@@ -1041,20 +1003,20 @@ impl<
         } else {
             T::zero()
         };
-        let t9 = target[(2, 3)] - k1;
+        let t9 = target[(2, 3)] - d1;
         let t10 = target[(0, 3)] * target[(0, 3)] + target[(1, 3)] * target[(1, 3)];
-        let t11 = k2 - t10;
-        let t12 = k3 * t11;
-        let t13 = k4 - t12 * t12;
-        let t14 = t13 + k4 * eps;
+        let t11 = lengths_sq - t10;
+        let t12 = half * t11;
+        let t13 = rho_sq - t12 * t12;
+        let t14 = t13 + rho_sq * eps;
         let t15 = t13.max(T::zero()).sqrt();
-        let t16 = k5 * t11;
-        let t17 = k6 * t15;
-        let t19 = k7 * t11;
-        let t20 = k8 * t15;
+        let t16 = half_rho_cos * t11;
+        let t17 = rho_cos * t15;
+        let t19 = half_inv_rho_cos * t11;
+        let t20 = inv_rho_cos * t15;
         let t22 = -t20;
-        let t23 = k9 * t15;
-        let t24 = k10 + k11 * t11;
+        let t23 = neg_inv_a1 * t15;
+        let t24 = a1 + neg_half_inv_a1 * t11;
         let t25 = target[(1, 3)] * t24;
         let t26 = target[(0, 3)] * t23;
         let t27 = t25 - t26;
@@ -1097,7 +1059,7 @@ impl<
         let t52 = t8 * t48 - t7 * t49;
         let t53 = t19 * t51 - t20 * t52;
         let t54 = t19 * t52 + t20 * t51;
-        let [t5, t18, t21, t35, t46] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([
+        let [t5, t18, t21, t35, t46] = atan2_or_zero_all([
             [target[(1, 0)], target[(0, 0)], t2, t4],
             [t17, t16, T::one(), T::one()],
             [-t17, t16, T::one(), T::one()],
@@ -1106,25 +1068,22 @@ impl<
         ]);
         let t39 = t5 - t35 - t18;
         let t50 = t5 - t46 - t21;
-        let accept = ::denavit::__private::denavit_runtime::closed_form::Acceptance::planar(
-            &::denavit::__private::nalgebra::Vector3::new(
-                ::denavit::__private::nalgebra::convert::<f64, T>(0.0),
-                ::denavit::__private::nalgebra::convert::<f64, T>(0.0),
-                ::denavit::__private::nalgebra::convert::<f64, T>(1.0),
+        let accept = Acceptance::planar(
+            &Vector3::new(
+                convert::<f64, T>(0.0),
+                convert::<f64, T>(0.0),
+                convert::<f64, T>(1.0),
             ),
             true,
             true,
-            ::denavit::__private::nalgebra::convert::<f64, T>(0.796),
+            convert::<f64, T>(0.796),
         );
         if t14 >= T::zero() {
             accept
                 .push_with(
                     self,
                     target,
-                    ::denavit::__private::nalgebra::SVector::<
-                        T,
-                        4,
-                    >::from_column_slice(&[t35, t18, t9, t39]),
+                    SVector::<T, 4>::from_column_slice(&[t35, t18, t9, t39]),
                     |q| Self::__fk_cos_sin(
                         q,
                         &[[t37, t38], [t19, t20], [T::one(), T::zero()], [t42, t43]],
@@ -1137,10 +1096,7 @@ impl<
                 .push_with(
                     self,
                     target,
-                    ::denavit::__private::nalgebra::SVector::<
-                        T,
-                        4,
-                    >::from_column_slice(&[t46, t21, t9, t50]),
+                    SVector::<T, 4>::from_column_slice(&[t46, t21, t9, t50]),
                     |q| Self::__fk_cos_sin(
                         q,
                         &[[t48, t49], [t19, t22], [T::one(), T::zero()], [t53, t54]],
@@ -1162,9 +1118,10 @@ impl Scara {
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
         cs: &[[T; 2]; 4],
     ) -> ::denavit::__private::nalgebra::Matrix4<T> {
-        let a1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.125);
-        let a2: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.225);
-        let d1: T = ::denavit::__private::nalgebra::convert::<f64, T>(0.246);
+        use ::denavit::__private::nalgebra::{convert, Matrix4};
+        let a1: T = convert(0.125);
+        let a2: T = convert(0.225);
+        let d1: T = convert(0.246);
         let q12 = q[0] + q[1];
         let q124 = q12 + q[3];
         let (s124, c124) = (
@@ -1182,7 +1139,7 @@ impl Scara {
         let px = a1 * c1 + a2 * c12;
         let py = a1 * s1 + a2 * s12;
         let pz = d1 + q[2];
-        ::denavit::__private::nalgebra::Matrix4::new(
+        Matrix4::new(
             c124,
             r12,
             T::zero(),

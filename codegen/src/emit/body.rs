@@ -1,8 +1,9 @@
 //! One generated function's body: the `let` list of the DAG nodes its outputs depend on
 //! (dead-code elimination), part by part, with the lecture's names.
 //!
-//! - Constants first, named after their table cell (`let a1: T = …(0.125);`), derived
-//!   ones `k1`, `k2`, … in order of first use.
+//! - Constants first, named after their table cell (`let a1: T = convert(0.125);`), a
+//!   derived one after what it is (`rho_sq`, `neg_d3`: [`Dag::constant_name`]), the
+//!   rest `k1`, `k2`, … in order of first use.
 //! - Sine and cosine of every angle computed from the inputs alone in one call,
 //!   `let ([s1, s12], [c1, c12]) = trig::sin_cos_all([q[0], q12]);` (`q12` the sum
 //!   q1 + q2), before the rest; `let ([sa], [ca]) = trig::sin_cos_all([a]);` for
@@ -56,6 +57,10 @@ pub(crate) struct Body<'a> {
 /// grouped by level ([`Body::grouped`]). Every robot of `robots/` stays below (the
 /// longest, the Panda's Coriolis matrix, has 857).
 const MAX_LETS: usize = 2000;
+
+/// Names of the generated functions' other locals and parameters, which no constant
+/// takes (nor the names the functions import, [`super::IMPORTS`]).
+const RESERVED: [&str; 13] = ["q", "qd", "qdd", "tau", "target", "eps", "axis_eps", "q_free", "cs", "out", "accept", "positive", "self"];
 
 /// One statement of [`levels`]: a node's `let`, a batch of atan2 nodes, or the sin and
 /// cos of a batch of angles.
@@ -266,19 +271,40 @@ impl<'a> Body<'a> {
         }
     }
 
-    /// Names the constants other than 0 and 1 after their table cell, else `k1`, `k2`, …
-    /// in order of first use.
+    /// Names the constants other than 0 and 1 as [`Dag::constant_name`] does (`a2`,
+    /// `rho_sq`, `neg_d3`), else `k1`, `k2`, … in order of first use; a name another
+    /// local has is followed by `_alt` (`d4_alt`: a second constant near d4).
     fn name_constants(&mut self, order: &[(usize, Id)], roots: &[Id]) {
         let mut seen = Vec::new();
         for &(_, id) in order.iter().filter(|(_, id)| !self.inlined[id.index()]) {
             self.dag.children(id).into_iter().for_each(|c| self.constants_of(c, &mut seen));
         }
         roots.iter().for_each(|&r| self.constants_of(r, &mut seen));
+        let mut taken: std::collections::HashSet<String> = self.names.values().map(ToString::to_string).chain(RESERVED.iter().chain(super::IMPORTS.iter().map(|(_, name)| name)).map(|&r| r.to_owned())).collect();
+        // The exact values first, so that a cell's own value takes its plain name and
+        // another within rounding of it the `_alt`.
+        let names: Vec<Option<(String, bool)>> = seen.iter().map(|&id| self.dag.constant_name(id)).collect();
+        let exact = |i: &usize| names[*i].as_ref().is_some_and(|(_, exact)| *exact);
+        let (mut order, rest): (Vec<usize>, Vec<usize>) = (0..seen.len()).partition(exact);
+        order.extend(rest);
+        let mut chosen: Vec<Option<String>> = vec![None; seen.len()];
+        for i in order {
+            if let Some((base, _)) = &names[i] {
+                let (mut name, mut alt) = (base.clone(), 1);
+                while !taken.insert(name.clone()) {
+                    name = if alt == 1 { format!("{base}_alt") } else { format!("{base}_alt{alt}") };
+                    alt += 1;
+                }
+                chosen[i] = Some(name);
+            }
+        }
         let mut next = 0;
-        for &id in &seen {
-            let name = self.dag.cell_name(id).unwrap_or_else(|| {
+        for (&id, name) in seen.iter().zip(chosen) {
+            let name = name.unwrap_or_else(|| loop {
                 next += 1;
-                format!("k{next}")
+                if taken.insert(format!("k{next}")) {
+                    break format!("k{next}");
+                }
             });
             self.names.insert(id, Ident::new(&name, Span::call_site()));
         }
@@ -299,8 +325,8 @@ impl<'a> Body<'a> {
     /// ([`Body::grouped`]), without the parts' section comments.
     fn emit(&mut self, order: &[(usize, Id)], function: &Function, method: &'static str) {
         for &id in &self.constants {
-            let (name, value) = (self.operand(id), convert(self.dag.as_const(id).unwrap_or(f64::NAN)));
-            self.statements.push(quote!(let #name: T = #value;));
+            let (name, value) = (self.operand(id), literal(self.dag.as_const(id).unwrap_or(f64::NAN)));
+            self.statements.push(quote!(let #name: T = convert(#value);));
         }
         let nodes: Vec<(usize, Id)> = order.iter().copied().filter(|(_, id)| !self.inlined[id.index()]).collect();
         let nodes = self.gathered_sin_cos(&nodes, method);
@@ -342,7 +368,7 @@ impl<'a> Body<'a> {
             }
             _ => quote!(::core::compile_error!("not an atan2")),
         });
-        quote!(let [#(#names),*] = ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all([#(#args),*]);)
+        quote!(let [#(#names),*] = atan2_or_zero_all([#(#args),*]);)
     }
 
     /// Emits sin and cos of every angle of `nodes` that depends on the inputs only (a
@@ -429,7 +455,7 @@ impl<'a> Body<'a> {
         if let Some(last) = args.last().filter(|_| args.len() % 2 == 1 && args.len() > 1).cloned() {
             (s.push(quote!(_)), c.push(quote!(_)), args.push(last));
         }
-        quote!(let ([#(#s),*], [#(#c),*]) = ::denavit::__private::denavit_runtime::trig::sin_cos_all([#(#args),*]);)
+        quote!(let ([#(#s),*], [#(#c),*]) = sin_cos_all([#(#args),*]);)
     }
 
     /// The statements of `nodes` as one `let (t1, t2, …) = (…, …, …);` per level, a
@@ -485,7 +511,7 @@ impl<'a> Body<'a> {
                 let used = |node| self.dag.find(node).and_then(|x| self.names.get(&x)).map_or(quote!(_), ToTokens::to_token_stream);
                 let (s, c, angle) = (used(Node::Sin(a)), used(Node::Cos(a)), self.operand(a));
                 // One angle through the same `sin_cos_all`, so that f32 stays in f32.
-                let call = quote!(::denavit::__private::denavit_runtime::trig::sin_cos_all([#angle]));
+                let call = quote!(sin_cos_all([#angle]));
                 (quote!(([#s], [#c])), call, format!("sin_cos_all([{}]);", self.printed(a)))
             }
             node => {
@@ -569,7 +595,7 @@ impl<'a> Body<'a> {
             }
             Node::Atan2(y, x, a, b) => {
                 let [y, x, a, b] = [y, x, a, b].map(|i| self.term(i, 0));
-                quote!(::denavit::__private::denavit_runtime::closed_form::atan2_or_zero(#y, #x, #a, #b))
+                quote!(atan2_or_zero(#y, #x, #a, #b))
             }
             Node::Const(_) | Node::Var(_) | Node::Sin(_) | Node::Cos(_) => quote!(::core::compile_error!("not an operation")),
         }
@@ -642,9 +668,15 @@ fn variable(v: Var) -> TokenStream {
     quote!(#name[#i])
 }
 
-/// `convert::<f64, T>(x)`.
-pub(crate) fn convert(x: f64) -> TokenStream {
+/// The literal of x, `-0.15005` for a negative one.
+fn literal(x: f64) -> TokenStream {
     let lit = Literal::f64_unsuffixed(x.abs());
     let sign = (x < 0.0).then(|| quote!(-));
-    quote!(::denavit::__private::nalgebra::convert::<f64, T>(#sign #lit))
+    quote!(#sign #lit)
+}
+
+/// `convert::<f64, T>(x)`, `convert` imported by the function's `use` ([`super::uses`]).
+pub(crate) fn convert(x: f64) -> TokenStream {
+    let lit = literal(x);
+    quote!(convert::<f64, T>(#lit))
 }

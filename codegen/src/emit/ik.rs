@@ -9,7 +9,7 @@ use proc_macro2::{Ident, Literal, TokenStream};
 use quote::quote;
 
 use super::body::{convert, Body};
-use super::Emitted;
+use super::{uses, Emitted};
 use crate::ik::{IkModel, Task};
 use crate::kinematics::KinematicsModel;
 
@@ -38,14 +38,12 @@ fn doc(model: &IkModel) -> TokenStream {
 /// `Acceptance::full_pose(scale)` or `Acceptance::planar(h, …)`, `.holding(free)` for
 /// `ik_all_free`.
 fn acceptance(model: &IkModel) -> TokenStream {
-    let rt = quote!(::denavit::__private::denavit_runtime);
-    let na = quote!(::denavit::__private::nalgebra);
     let scale = convert(model.scale);
     let accept = match model.task {
-        Task::Full => quote!(#rt::closed_form::Acceptance::full_pose(#scale)),
+        Task::Full => quote!(Acceptance::full_pose(#scale)),
         Task::Planar { h, rotation, along_h } => {
             let [x, y, z] = h.map(convert);
-            quote!(#rt::closed_form::Acceptance::planar(&#na::Vector3::new(#x, #y, #z), #rotation, #along_h, #scale))
+            quote!(Acceptance::planar(&Vector3::new(#x, #y, #z), #rotation, #along_h, #scale))
         }
     };
     match model.free {
@@ -60,8 +58,6 @@ fn acceptance(model: &IkModel) -> TokenStream {
 /// The body of `ik_all` (`ik_all_free`): the candidates' straight-line code, the test of
 /// each one's conditions and its acceptance.
 fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
-    let rt = quote!(::denavit::__private::denavit_runtime);
-    let na = quote!(::denavit::__private::nalgebra);
     let n = Literal::usize_unsuffixed(model.kinds.len());
     let lets = body.statements();
     let eps = (body.reads("eps") || body.reads("axis_eps")).then(|| {
@@ -73,8 +69,8 @@ fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
         quote!(let axis_eps = eps.min(#cap);)
     });
     let kinds = model.kinds.iter().map(|k| match k {
-        JointKind::Revolute => quote!(#rt::JointKind::Revolute),
-        JointKind::Prismatic => quote!(#rt::JointKind::Prismatic),
+        JointKind::Revolute => quote!(JointKind::Revolute),
+        JointKind::Prismatic => quote!(JointKind::Prismatic),
     });
     let accept = acceptance(model);
     let pushes = model.candidates.iter().map(|c| {
@@ -82,7 +78,7 @@ fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
         valid.sort_unstable();
         valid.dedup();
         let q = c.q.iter().map(|&x| body.operand(x));
-        let q = quote!(#na::SVector::<T, #n>::from_column_slice(&[#(#q),*]));
+        let q = quote!(SVector::<T, #n>::from_column_slice(&[#(#q),*]));
         let cs: Option<Vec<TokenStream>> = c
             .cs
             .iter()
@@ -110,9 +106,9 @@ fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
             quote!(if #(#conditions)&&* { #push })
         }
     });
-    quote! {
-        let mut out = #rt::closed_form::IkSolutions::new([#(#kinds),*]);
-        if !#rt::closed_form::is_rigid(target) {
+    uses(quote! {
+        let mut out = IkSolutions::new([#(#kinds),*]);
+        if !is_rigid(target) {
             return out;
         }
         #eps
@@ -121,7 +117,7 @@ fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
         let accept = #accept;
         #(#pushes)*
         out
-    }
+    })
 }
 
 /// `impl #ident { fn __fk_cos_sin(q, cs) }`: K(q) of the kinematics model `kin` from the
@@ -133,6 +129,7 @@ fn fk_cos_sin(kin: &KinematicsModel, ident: &Ident, n: &Literal) -> TokenStream 
     let body = Body::from_cos_sin(&kin.dag, &functions[0], "__fk_cos_sin");
     let lets = body.statements();
     let entries = kin.fk.iter().map(|&id| body.operand(id));
+    let code = uses(quote!(#(#lets)* Matrix4::new(#(#entries,)* T::zero(), T::zero(), T::zero(), T::one())));
     quote! {
         #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
         impl #ident {
@@ -142,8 +139,7 @@ fn fk_cos_sin(kin: &KinematicsModel, ident: &Ident, n: &Literal) -> TokenStream 
             #[inline]
             #[allow(unused_variables)]
             pub fn __fk_cos_sin<T: #na::RealField + Copy>(q: &#na::SVector<T, #n>, cs: &[[T; 2]; #n]) -> #na::Matrix4<T> {
-                #(#lets)*
-                #na::Matrix4::new(#(#entries,)* T::zero(), T::zero(), T::zero(), T::one())
+                #code
             }
         }
     }

@@ -8,7 +8,7 @@ mod body;
 mod ik;
 
 use denavit_runtime::DhTable;
-use proc_macro2::{Ident, Literal, TokenStream};
+use proc_macro2::{Delimiter, Ident, Literal, Spacing, Span, TokenStream, TokenTree};
 use quote::quote;
 
 pub use body::Section;
@@ -44,13 +44,77 @@ fn method(function: &Function) -> &'static str {
     }
 }
 
+/// The short names that generated bodies write, each with the module of `::denavit::__private` it
+/// is imported from by [`uses`].
+const IMPORTS: [(&str, &str); 23] = [
+    ("nalgebra", "convert"),
+    ("nalgebra", "Matrix4"),
+    ("nalgebra", "SMatrix"),
+    ("nalgebra", "SVector"),
+    ("nalgebra", "Vector3"),
+    ("denavit_runtime", "ChainJoint"),
+    ("denavit_runtime", "Convention"),
+    ("denavit_runtime", "DhChain"),
+    ("denavit_runtime", "DhTable"),
+    ("denavit_runtime", "DynamicsError"),
+    ("denavit_runtime", "Inertial"),
+    ("denavit_runtime", "Joint"),
+    ("denavit_runtime", "JointKind"),
+    ("denavit_runtime", "Transform"),
+    ("denavit_runtime::batch", "many"),
+    ("denavit_runtime::closed_form", "atan2_or_zero"),
+    ("denavit_runtime::closed_form", "is_rigid"),
+    ("denavit_runtime::closed_form", "Acceptance"),
+    ("denavit_runtime::closed_form", "IkSolutions"),
+    ("denavit_runtime::dynamics", "pivot_is_positive"),
+    ("denavit_runtime::table", "truncated"),
+    ("denavit_runtime::trig", "atan2_or_zero_all"),
+    ("denavit_runtime::trig", "sin_cos_all"),
+];
+
+/// Which of [`IMPORTS`] the tokens name as a path's first segment (not after `::`).
+fn used_imports(tokens: TokenStream, used: &mut [bool; IMPORTS.len()]) {
+    let mut colons = 0;
+    for tree in tokens {
+        match &tree {
+            TokenTree::Group(g) if g.delimiter() != Delimiter::None || colons < 2 => used_imports(g.stream(), used),
+            TokenTree::Ident(i) if colons < 2 => {
+                let i = i.to_string();
+                IMPORTS.iter().zip(used.iter_mut()).filter(|((_, name), _)| *name == i).for_each(|(_, u)| *u = true);
+            }
+            _ => {}
+        }
+        colons = match &tree {
+            TokenTree::Punct(p) if p.as_char() == ':' && (colons == 1 || p.spacing() == Spacing::Joint) => colons + 1,
+            _ => 0,
+        };
+    }
+}
+
+/// A generated function's body with the `use` items first of the short names it
+/// writes (`use ::denavit::__private::nalgebra::{convert, Matrix4};`): a function-local
+/// `use` shadows nothing outside the function, so a user's own `Matrix4` or
+/// `convert` beside the robot is left alone.
+pub(crate) fn uses(body: TokenStream) -> TokenStream {
+    let mut used = [false; IMPORTS.len()];
+    used_imports(body.clone(), &mut used);
+    let mut modules: Vec<&str> = IMPORTS.iter().zip(&used).filter(|(_, &u)| u).map(|((m, _), _)| *m).collect();
+    modules.dedup();
+    let items = modules.into_iter().map(|module| {
+        let path = module.split("::").map(|m| Ident::new(m, Span::call_site()));
+        let names = IMPORTS.iter().zip(&used).filter(|((m, _), &u)| u && *m == module).map(|((_, n), _)| Ident::new(n, Span::call_site()));
+        quote!(use ::denavit::__private::#(#path)::*::{#(#names),*};)
+    });
+    quote!(#(#items)* #body)
+}
+
 /// `Self::<kernel of function>` of every scalar of `batch::many` (T, lanes of f64 and
 /// of f32) over the parameters `params`: the body of a `…_many` method.
 fn batch(function: &Function, params: &[&str]) -> TokenStream {
     let kernel = Ident::new(method(function), proc_macro2::Span::call_site());
     let params: Vec<Ident> = params.iter().map(|p| Ident::new(p, proc_macro2::Span::call_site())).collect();
     let call = quote!(|[#(#params),*]| Self::#kernel(#(#params),*));
-    quote!(::denavit::__private::denavit_runtime::batch::many([#(#params),*], out, #call, #call, #call))
+    uses(quote!(many([#(#params),*], out, #call, #call, #call)))
 }
 
 /// What a generated method returns, its units and frame, as doc lines.
@@ -119,26 +183,32 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
     });
     let matrix4 = |body: &Body<'_>, top: &[Id; 12]| {
         let entries = top.iter().map(|&id| body.operand(id));
-        quote!(#na::Matrix4::new(#(#entries,)* T::zero(), T::zero(), T::zero(), T::one()))
+        quote!(Matrix4::new(#(#entries,)* T::zero(), T::zero(), T::zero(), T::one()))
     };
     let jacobian = |body: &Body<'_>| {
         let entries = model.jacobian.iter().flatten().map(|&id| body.operand(id));
-        quote!(#na::SMatrix::<T, 6, #n>::from_column_slice(&[#(#entries),*]))
+        quote!(SMatrix::<T, 6, #n>::from_column_slice(&[#(#entries),*]))
     };
     let fk_value = matrix4(&bodies[0], &model.fk);
     let frame_values = model.frames.iter().map(|f| matrix4(&bodies[1], f));
     let jac_value = jacobian(&bodies[2]);
     let (fk_jac_k, fk_jac_j) = (matrix4(&bodies[3], &model.fk), jacobian(&bodies[3]));
     let jdq_values = model.jacobian_dot_qd.iter().map(|&id| bodies[4].operand(id));
-    let limits = table.joints.iter().map(|j| match j.limits {
+    let limits: Vec<TokenStream> = table.joints.iter().map(|j| match j.limits {
         Some([lo, hi]) => {
             let (lo, hi) = (convert(lo), convert(hi));
             quote!(::core::option::Option::Some([#lo, #hi]))
         }
         None => quote!(::core::option::Option::None),
-    });
+    }).collect();
+    let limits = uses(quote!([#(#limits),*]));
     let ((fk, fk_doc), (frames, frames_doc), (jac, jac_doc)) = (fk, frames, jac);
     let ((fk_jac, fk_jac_doc), (jdq, jdq_doc)) = (fk_jac, jdq);
+    let fk = uses(quote!(#fk #fk_value));
+    let frames = uses(quote!(#frames [#(#frame_values),*]));
+    let jac = uses(quote!(#jac #jac_value));
+    let fk_jac = uses(quote!(#fk_jac (#fk_jac_k, #fk_jac_j)));
+    let jdq = uses(quote!(#jdq SVector::<T, 6>::new(#(#jdq_values),*)));
     let reach = reach(table);
     let real = quote!(::denavit::__private::denavit_runtime::lanes::Real);
     let (fk_many, jacobian_many) = (batch(&functions[0], params[0]), batch(&functions[2], params[2]));
@@ -149,14 +219,12 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
             #[inline]
             fn fk_lanes<T: #real>(q: &#na::SVector<T, #n>) -> #na::Matrix4<T> {
                 #fk
-                #fk_value
             }
 
             /// The body of `jacobian` and `jacobian_many`, on one configuration (`T: RealField`) or on lanes of configurations.
             #[inline]
             fn jacobian_lanes<T: #real>(q: &#na::SVector<T, #n>) -> #na::SMatrix<T, 6, #n> {
                 #jac
-                #jac_value
             }
         }
 
@@ -172,7 +240,6 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
             #[inline]
             fn frames(&self, q: &#na::SVector<T, #n>) -> [#na::Matrix4<T>; #n] {
                 #frames
-                [#(#frame_values),*]
             }
 
             #jac_doc
@@ -197,20 +264,18 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
             #[inline]
             fn fk_jacobian(&self, q: &#na::SVector<T, #n>) -> (#na::Matrix4<T>, #na::SMatrix<T, 6, #n>) {
                 #fk_jac
-                (#fk_jac_k, #fk_jac_j)
             }
 
             #jdq_doc
             #[inline]
             fn jacobian_dot_qd(&self, q: &#na::SVector<T, #n>, qd: &#na::SVector<T, #n>) -> #na::SVector<T, 6> {
                 #jdq
-                #na::SVector::<T, 6>::new(#(#jdq_values),*)
             }
 
             /// The joint limits `[lower, upper]` of each q_i from the table (rad, or m at prismatic joints).
             #[inline]
             fn joint_limits(&self) -> [::core::option::Option<[T; 2]>; #n] {
-                [#(#limits),*]
+                #limits
             }
 
             #reach
@@ -225,11 +290,12 @@ fn reach(table: &DhTable) -> Option<TokenStream> {
     let na = quote!(::denavit::__private::nalgebra);
     let ([x, y, z], r) = table.reach()?;
     let (x, y, z, r) = (convert(x), convert(y), convert(z), convert(r));
+    let ball = uses(quote!(::core::option::Option::Some((Vector3::new(#x, #y, #z), #r))));
     Some(quote! {
         /// The ball (c, R) that holds the tool point for every q within the limits: c the origin of frame 0, R = Σ_i √(a_i² + d_i²) + ‖tool xyz‖ (m).
         #[inline]
         fn reach(&self) -> ::core::option::Option<(#na::Vector3<T>, T)> {
-            ::core::option::Option::Some((#na::Vector3::new(#x, #y, #z), #r))
+            #ball
         }
     })
 }
@@ -244,14 +310,12 @@ fn pivot_test(body: &Body<'_>, model: &DynamicsModel) -> TokenStream {
     let pivots = fd.pivots.iter().map(|&p| body.operand(p));
     let qdd = fd.qdd.iter().map(|&x| body.operand(x));
     let nn = Literal::usize_unsuffixed(n);
-    let na = quote!(::denavit::__private::nalgebra);
-    let rt = quote!(::denavit::__private::denavit_runtime);
     quote! {
-        let positive = #rt::dynamics::pivot_is_positive::<T>;
+        let positive = pivot_is_positive::<T>;
         if !(#(positive(#nn, #pivots, #diagonal))&&*) {
-            return ::core::result::Result::Err(#rt::DynamicsError::SingularMassMatrix);
+            return ::core::result::Result::Err(DynamicsError::SingularMassMatrix);
         }
-        ::core::result::Result::Ok(#na::SVector::<T, #nn>::from_column_slice(&[#(#qdd),*]))
+        ::core::result::Result::Ok(SVector::<T, #nn>::from_column_slice(&[#(#qdd),*]))
     }
 }
 
@@ -266,8 +330,8 @@ pub fn dynamics_impl(model: &DynamicsModel, ident: &Ident) -> Emitted {
     let functions = functions::dynamics(model);
     let bodies: Vec<Body<'_>> = functions.iter().map(|f| Body::new(dag, f, method(f))).collect();
     let params: [&[&str]; 6] = [&["q"], &["q", "qd"], &["q"], &["q", "qd", "qdd"], &["q", "qd"], &["q", "qd", "tau"]];
-    let matrix = quote!(#na::SMatrix::<T, #nn, #nn>::from_row_slice);
-    let vector = quote!(#na::SVector::<T, #nn>::from_column_slice);
+    let matrix = quote!(SMatrix::<T, #nn, #nn>::from_row_slice);
+    let vector = quote!(SVector::<T, #nn>::from_column_slice);
     let returns = [
         (&model.mass_matrix, &matrix),
         (&model.coriolis, &matrix),
@@ -285,7 +349,7 @@ pub fn dynamics_impl(model: &DynamicsModel, ident: &Ident) -> Emitted {
             }
             None => pivot_test(body, model),
         };
-        (doc, quote!(#(#unused)* #(#lets)* #value))
+        (doc, uses(quote!(#(#unused)* #(#lets)* #value)))
     });
     let vec = quote!(#na::SVector<T, #nn>);
     let ((d_doc, d), (c_doc, c), (g_doc, g), (tau_doc, tau), (fd_doc, fd)) = (d, c, g, tau, fd);

@@ -16,6 +16,7 @@ use crate::settings::Settings;
 
 mod cost;
 mod diff;
+mod names;
 mod poly;
 mod sexpr;
 
@@ -158,7 +159,10 @@ pub struct Dag {
     memo: HashMap<Node, Id>,
     fired: Vec<&'static str>,
     derivatives: HashMap<(Id, Var), Id>,
-    cells: HashMap<u64, Vec<String>>,
+    /// The values of named table cells, first named first, with their cells.
+    cells: Vec<(u64, Vec<String>)>,
+    /// Named derived quantities (`rho_sq`), first name of a value only.
+    quantities: Vec<(u64, String)>,
 }
 
 impl Dag {
@@ -221,19 +225,28 @@ impl Dag {
     pub fn name_cell(&mut self, x: f64, cell: String) {
         let x = snap(x);
         if ![0.0, 1.0, -1.0].contains(&x) {
-            let names = self.cells.entry(x.to_bits()).or_default();
+            let bits = x.to_bits();
+            let at = match self.cells.iter().position(|(b, _)| *b == bits) {
+                Some(at) => at,
+                None => {
+                    self.cells.push((bits, Vec::new()));
+                    self.cells.len() - 1
+                }
+            };
+            let names = &mut self.cells[at].1;
             if !names.contains(&cell) {
                 names.push(cell);
             }
         }
     }
 
-    /// The name of a constant after the table cells that hold its value (`a1`, `a2_d4`).
-    #[must_use]
-    pub fn cell_name(&self, id: Id) -> Option<String> {
-        match self.node(id) {
-            Node::Const(b) => self.cells.get(&b).map(|names| names.join("_")),
-            _ => None,
+    /// Records that the value x is the derived quantity `name` (`rho_sq`: the ρ² of a
+    /// subproblem), for the emitted code to name the constant x after it when no table
+    /// cell holds x; the first name of a value stays. No node is created.
+    pub fn name_quantity(&mut self, x: f64, name: &str) {
+        let x = snap(x);
+        if ![0.0, 1.0, -1.0].contains(&x) && !self.quantities.iter().any(|(b, _)| *b == x.to_bits()) {
+            self.quantities.push((x.to_bits(), name.to_owned()));
         }
     }
 

@@ -137,6 +137,8 @@ fn model_n<const N: usize>(table: &DhTable) -> Result<IkModel, ClosedFormIkError
     let plan = g.classify()?;
     let axes = axes(&g, None);
     let mut dag = Dag::new();
+    crate::kinematics::name_cells(&mut dag, table);
+    dag.name_quantity(g.scale, "scale");
     let mut sym = Sym { dag: &mut dag, scale: g.scale };
     let (candidates, task) = solver(&mut sym, &axes, &plan);
     Ok(IkModel { dag, family: plan.family(), candidates, task, scale: g.scale, kinds: axes.kind, free: None })
@@ -174,6 +176,8 @@ pub fn model_free(table: &DhTable, free: usize) -> Result<IkModel, ClosedFormIkE
     let g = Geometry::new(&chain);
     let (six, plan, slot) = held::reduced(&g, free)?;
     let mut dag = Dag::new();
+    crate::kinematics::name_cells(&mut dag, table);
+    dag.name_quantity(six.scale, "scale");
     let mut sym = Sym { dag: &mut dag, scale: six.scale };
     let held = held::Held::new(&mut sym, &g, free, slot);
     let axes = axes(&six, Some(held));

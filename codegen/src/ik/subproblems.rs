@@ -71,9 +71,16 @@ impl Sym<'_> {
     pub(crate) fn cos_sin_roots(&mut self, a: Id, b: Id, d: Id) -> [Root; 2] {
         let (aa, bb, dd) = (self.dag.mul(a, a), self.dag.mul(b, b), self.dag.mul(d, d));
         let rho2 = self.dag.add(aa, bb);
+        // A constant A = ρ cos φ, B = ρ sin φ, ρ² named for the emitted code.
+        for (x, name) in [(a, "rho_cos"), (b, "rho_sin"), (rho2, "rho_sq")] {
+            if let Some(x) = self.dag.as_const(x) {
+                self.dag.name_quantity(x, name);
+            }
+        }
         if self.dag.as_const(rho2) == Some(0.0) {
             let eps = self.dag.var(Var::Eps);
             let size = self.k((1.0 + self.scale).powi(2));
+            self.dag.name_quantity((1.0 + self.scale).powi(2), "one_plus_scale_sq");
             let tol = self.dag.mul(eps, size);
             let tt = self.dag.mul(tol, tol);
             let valid = self.dag.sub(tt, dd);
@@ -126,6 +133,9 @@ impl Sym<'_> {
         let kd = self.dot(&kv, &diff);
         let (p2, q2, kd2) = (self.dot(&pp, &pp), self.dot(&qp, &qp), self.dag.mul(kd, kd));
         let sum = self.sum(&[p2, q2, kd2]);
+        if let Some(x) = self.dag.as_const(sum) {
+            self.dag.name_quantity(x, "lengths_sq");
+        }
         let num = self.dag.sub(sum, delta2);
         let half = self.k(0.5);
         let d = self.dag.mul(half, num);
