@@ -1,6 +1,6 @@
 // The generated functions write short names (`convert`, `Matrix4`, `sin_cos_all`, …)
 // imported by `use` items inside their bodies. Items of those names beside the robot,
-// and robots named like them, neither break the expansion nor draw a warning
+// a type `T` beside the generic parameter, and robots named like them, neither break the expansion nor draw a warning
 // (`deny(warnings)`: no unused import, no ambiguity), and the robots still compute.
 #![deny(warnings)]
 #![allow(dead_code)]
@@ -17,6 +17,10 @@ fn many() {}
 fn truncated() {}
 fn pivot_is_positive() {}
 struct Matrix4;
+struct SVector;
+struct T;
+struct DhTable;
+struct DhChain;
 struct SMatrix;
 struct Vector3;
 struct Acceptance;
@@ -43,13 +47,13 @@ struct IkSolutions;
 struct ChainJoint;
 
 fn main() {
-    let q = SVector::<f64, 6>::new(0.1, 0.2, -0.3, 0.4, 0.5, 0.6);
+    let q = denavit::prelude::SVector::<f64, 6>::new(0.1, 0.2, -0.3, 0.4, 0.5, 0.6);
     assert!(Joint.ik_all(&Joint.fk(&q)).iter().any(|s| (s - q).amax() < 1e-9));
     assert!(Joint.mass_matrix(&q)[(0, 0)] > 0.0);
-    let q = SVector::<f32, 2>::new(0.3, 1.2);
+    let q = denavit::prelude::SVector::<f32, 2>::new(0.3, 1.2);
     assert_eq!(IkSolutions.ik_all(&IkSolutions.fk(&q)).len(), 2);
-    let q = SVector::<f64, 3>::new(0.3, 0.1, -0.2);
-    let chain: DhChain<f64, 3> = ChainJoint::chain();
+    let q = denavit::prelude::SVector::<f64, 3>::new(0.3, 0.1, -0.2);
+    let chain: denavit::prelude::DhChain<f64, 3> = ChainJoint::chain();
     assert!((ChainJoint.fk(&q) - chain.fk(&q)).amax() < 1e-12);
     assert_eq!(ChainJoint::table().joints.len(), 3);
 }
