@@ -2103,6 +2103,7 @@ impl<
             return out;
         }
         let eps = T::default_epsilon() * convert::<f64, T>(1000.0);
+        let axis_eps = eps.min(convert::<f64, T>(0.000001));
         let scale_sq: T = convert(1.0690526024999998);
         let lengths_sq: T = convert(0.3958295725);
         let half: T = convert(0.5);
@@ -2149,7 +2150,7 @@ impl<
         let t30 = t28 - t29;
         let t31 = t1 + t30;
         let t32 = t30.max(T::zero()).sqrt();
-        let t33 = eps * eps;
+        let t33 = axis_eps * axis_eps;
         let t34 = t3 - t4 * t33;
         let t35 = t26 + t27 - t28 * t33;
         let t36 = if t34 > T::zero() {

@@ -976,6 +976,7 @@ impl<
             return out;
         }
         let eps = T::default_epsilon() * convert::<f64, T>(1000.0);
+        let axis_eps = eps.min(convert::<f64, T>(0.000001));
         let d1: T = convert(0.246);
         let lengths_sq: T = convert(0.06624999999999999);
         let half: T = convert(0.5);
@@ -988,7 +989,7 @@ impl<
         let a1: T = convert(0.125);
         let neg_half_inv_a1: T = convert(-4.0);
         // every candidate of the SCARA (task: x, y, z and the angle about the axes) solver
-        let t1 = eps * eps;
+        let t1 = axis_eps * axis_eps;
         let t2 = T::one() - t1;
         let t3 = target[(0, 0)] * target[(0, 0)] + target[(1, 0)] * target[(1, 0)];
         let t4 = t3 - t1 * (t3 + target[(2, 0)] * target[(2, 0)]);
