@@ -5,8 +5,8 @@
 //!   derived one after what it is (`rho_sq`, `neg_d3`: [`Dag::constant_name`]), the
 //!   rest `k1`, `k2`, … in order of first use.
 //! - Sine and cosine of every angle computed from the inputs alone in one call,
-//!   `let ([s1, s12], [c1, c12]) = trig::sin_cos_all([q[0], q12]);` (`q12` the sum
-//!   q1 + q2), before the rest; `let ([sa], [ca]) = trig::sin_cos_all([a]);` for
+//!   `let ([s1, s12], [c1, c12]) = sin_cos_all([q[0], q12]);` (`q12` the sum
+//!   q1 + q2), before the rest; `let ([sa], [ca]) = sin_cos_all([a]);` for
 //!   another angle (one that depends on a sine or cosine, in inverse kinematics).
 //! - The atan2 of the closed-form IK level by level, each level in one call,
 //!   `let [t3, t8] = trig::atan2_or_zero_all([[y3, x3, a3, b3], …]);`, and the sin_cos
@@ -373,7 +373,7 @@ impl<'a> Body<'a> {
 
     /// Emits sin and cos of every angle of `nodes` that depends on the inputs only (a
     /// joint variable, a sum of them, `q[2] + 2 q[1]`) in one call,
-    /// `let ([s1, s23], [c1, c23]) = trig::sin_cos_all([q[0], q23]);`, after the
+    /// `let ([s1, s23], [c1, c23]) = sin_cos_all([q[0], q23]);`, after the
     /// statements its angles read (section "sin and cos of the joint angles"); returns
     /// the other nodes, in order.
     fn gathered_sin_cos(&mut self, nodes: &[(usize, Id)], method: &'static str) -> Vec<(usize, Id)> {
