@@ -1,8 +1,13 @@
-//! The `sin_cos` floor of a generated function: straight-line code that performs only
-//! the distinct `sin_cos` calls of the generated body — the same angles, angle sums
-//! included, summed as the generated code sums them — and returns the sum of the sines
-//! and cosines the body uses, so that none is optimised away. A benchmark of the floor
-//! is what no closed form of that function in these angles can go below.
+//! The `sin_cos` floors of a generated function: straight-line code that performs only
+//! the distinct `sin_cos` of the generated body — the same angles, angle sums included,
+//! summed as the generated code sums them — and returns the sum of the sines and
+//! cosines the body uses, so that none is optimised away.
+//!
+//! - [`sin_cos_floor`], the scalar libm floor: one `T::sin_cos` per angle, what a
+//!   closed form in these angles costs with the platform's libm;
+//! - [`sin_cos_all_floor`], the generated code's own floor: its one `trig::sin_cos_all`
+//!   call alone, the angle array padded as the emitter pads it, so that generated /
+//!   this floor is the cost of the body's arithmetic.
 //!
 //! The angles are read from the model `denavit_codegen::generate` emits: the `Sin` and
 //! `Cos` nodes live in the function's outputs (`denavit_codegen::functions`), so the
@@ -53,14 +58,28 @@ pub(crate) fn trig_uses(dag: &Dag, roots: &[Id]) -> Vec<TrigUse> {
     uses
 }
 
-/// `fn #name<T: RealField + Copy>(q: &SVector<T, N>) -> T`: the floor of the generated
-/// kinematics function `function` (`fk`, `frames` or `jacobian`) of `table`; `None`
-/// for another name. The emitted code names nalgebra as `::denavit::nalgebra`.
+/// `fn #name<T: RealField + Copy>(q: &SVector<T, N>) -> T`: the scalar libm floor of
+/// the generated kinematics function `function` (`fk`, `frames` or `jacobian`) of
+/// `table`; `None` for another name. The emitted code names nalgebra as
+/// `::denavit::nalgebra`.
 #[must_use]
 pub(crate) fn sin_cos_floor(table: &DhTable, function: &str, name: &Ident) -> Option<TokenStream> {
+    floor(table, function, name, libm_calls)
+}
+
+/// As [`sin_cos_floor`], with the generated code's one `trig::sin_cos_all` call
+/// instead of a `sin_cos` per angle.
+#[must_use]
+pub(crate) fn sin_cos_all_floor(table: &DhTable, function: &str, name: &Ident) -> Option<TokenStream> {
+    floor(table, function, name, lane_call)
+}
+
+/// The floor of `function` of `table`, its `sin_cos` written by `calls`.
+fn floor(table: &DhTable, function: &str, name: &Ident, calls: fn(&Dag, &[TrigUse]) -> TokenStream) -> Option<TokenStream> {
     let model = kinematics::model(table);
     let roots = roots(&model, function)?;
-    Some(floor_fn(&model.dag, &trig_uses(&model.dag, &roots), table.dof(), name))
+    let uses = trig_uses(&model.dag, &roots);
+    Some(floor_fn(&model.dag, &uses, calls(&model.dag, &uses), table.dof(), name))
 }
 
 /// The outputs of the generated kinematics function `function` of `model`.
@@ -69,16 +88,34 @@ pub(crate) fn roots(model: &kinematics::KinematicsModel, function: &str) -> Opti
     functions::kinematics(model).into_iter().find(|f| f.name == function).map(|f| f.roots())
 }
 
-/// The floor function of `uses`: a `let` per node of the angles, a `sin_cos` per angle,
-/// the sum of the used results.
-fn floor_fn(dag: &Dag, uses: &[TrigUse], dof: usize, name: &Ident) -> TokenStream {
-    let angles: Vec<Id> = uses.iter().map(|u| u.angle).collect();
-    let live = dag.live(&angles);
-    let lets = (0..live.len()).filter(|&i| live[i]).filter_map(|i| angle_let(dag, Id::from_index(i)));
+/// `let (s7, c7) = t7.sin_cos();` per angle: the `sin_cos` of `T`, libm's for f64.
+fn libm_calls(dag: &Dag, uses: &[TrigUse]) -> TokenStream {
     let calls = uses.iter().map(|u| {
         let (s, c, a) = (sin_name(u), cos_name(u), value(dag, u.angle));
         quote!(let (#s, #c) = #a.sin_cos();)
     });
+    quote!(#(#calls)*)
+}
+
+/// `let ([s7, _], [c7, c9]) = ::denavit::trig::sin_cos_all([t7, t9]);`: the generated
+/// code's call. As the emitter (`codegen/src/emit/body.rs`, `sin_cos_batch`), an odd
+/// count of three or more angles repeats its last, as `_`.
+fn lane_call(dag: &Dag, uses: &[TrigUse]) -> TokenStream {
+    let mut s: Vec<TokenStream> = uses.iter().map(sin_name).collect();
+    let mut c: Vec<TokenStream> = uses.iter().map(cos_name).collect();
+    let mut args: Vec<TokenStream> = uses.iter().map(|u| value(dag, u.angle)).collect();
+    if let Some(last) = args.last().filter(|_| args.len() % 2 == 1 && args.len() > 1).cloned() {
+        (s.push(quote!(_)), c.push(quote!(_)), args.push(last));
+    }
+    quote!(let ([#(#s),*], [#(#c),*]) = ::denavit::trig::sin_cos_all([#(#args),*]);)
+}
+
+/// The floor function of `uses`: a `let` per node of the angles, their `calls`, the
+/// sum of the used results.
+fn floor_fn(dag: &Dag, uses: &[TrigUse], calls: TokenStream, dof: usize, name: &Ident) -> TokenStream {
+    let angles: Vec<Id> = uses.iter().map(|u| u.angle).collect();
+    let live = dag.live(&angles);
+    let lets = (0..live.len()).filter(|&i| live[i]).filter_map(|i| angle_let(dag, Id::from_index(i)));
     let terms = uses.iter().flat_map(|u| [u.sin.then(|| sin_name(u)), u.cos.then(|| cos_name(u))]).flatten();
     let n = Literal::usize_unsuffixed(dof);
     quote! {
@@ -86,7 +123,7 @@ fn floor_fn(dag: &Dag, uses: &[TrigUse], dof: usize, name: &Ident) -> TokenStrea
         #[inline]
         fn #name<T: ::denavit::nalgebra::RealField + Copy>(q: &::denavit::nalgebra::SVector<T, #n>) -> T {
             #(#lets)*
-            #(#calls)*
+            #calls
             T::zero() #(+ #terms)*
         }
     }

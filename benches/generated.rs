@@ -1,9 +1,10 @@
 //! Generated code against the runtime and against its `sin_cos` floor, per robot: the
 //! `Kinematics` + `Dynamics` impls that `#[robot]` emits (`<function>/generated`, and in
 //! f32 `<function>/generated_f32`), the same functions of the robot's `DhChain<f64, N>`
-//! twin `X::chain()` (`<function>/runtime`), and for fk and jacobian the floor
-//! (`<function>/floor`, from `build.rs`): only the distinct `sin_cos` calls of the
-//! generated body. One criterion group per robot, as in `peers.rs`, so that
+//! twin `X::chain()` (`<function>/runtime`), and for fk and jacobian two floors (from
+//! `build.rs`): only the distinct `sin_cos` of the generated body, one libm `sin_cos`
+//! per angle (`<function>/libm_floor`) or the body's own `trig::sin_cos_all` call
+//! (`<function>/sin_cos_all_floor`). One criterion group per robot, as in `peers.rs`, so that
 //! `bench-report` puts them in one table. Every benchmark cycles through the robot's
 //! 1024 random configurations (`support/cycle.rs`), the floor too. Before timing, the
 //! generated code is checked against the runtime at every one of them (f64 to 1e-9, f32
@@ -58,18 +59,6 @@ fn apart(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).fold(0.0, |m: f64, (x, y)| m.max((x - y).abs())) / scale
 }
 
-/// The inputs in f32.
-fn to_f32<const N: usize>(x: &Inputs<f64, N>) -> Inputs<f32, N> {
-    Inputs {
-        q: x.q.cast(),
-        qd: x.qd.cast(),
-        qdd: x.qdd.cast(),
-        tau: x.tau.cast(),
-        target: x.target.cast(),
-        q0: x.q0.cast(),
-    }
-}
-
 /// Each quantity of `robot` at `x`, by name, as f64 entries. For `ik` that is K(q) − the
 /// target for the solution q, K by `chain` (0 for every q that reaches the target: a
 /// redundant arm has many), empty where the IK did not converge.
@@ -113,19 +102,24 @@ fn check(robot: &str, implementation: &str, got: &[(&str, Vec<f64>)], want: &[(&
     }
 }
 
-fn bench_robot<R, const N: usize>(
-    c: &mut Criterion,
-    name: &str,
-    robot: &R,
-    table: &DhTable,
-    chain: &DhChain<f64, N>,
-    fk_floor: impl Fn(&SVector<f64, N>) -> f64,
-    jacobian_floor: impl Fn(&SVector<f64, N>) -> f64,
-) where
+/// The floors of one robot's fk and jacobian (`build.rs`), in f64.
+struct Floors<A, B, C, D> {
+    fk_libm: A,
+    jacobian_libm: B,
+    fk_sin_cos_all: C,
+    jacobian_sin_cos_all: D,
+}
+
+fn bench_robot<R, A, B, C, D, const N: usize>(c: &mut Criterion, name: &str, robot: &R, table: &DhTable, chain: &DhChain<f64, N>, floors: Floors<A, B, C, D>)
+where
     R: Dynamics<f64, N> + Dynamics<f32, N>,
+    A: Fn(&SVector<f64, N>) -> f64,
+    B: Fn(&SVector<f64, N>) -> f64,
+    C: Fn(&SVector<f64, N>) -> f64,
+    D: Fn(&SVector<f64, N>) -> f64,
 {
     let xs = Inputs::cycle(table, chain);
-    let xs32: Vec<Inputs<f32, N>> = xs.iter().map(to_f32).collect();
+    let xs32: Vec<Inputs<f32, N>> = xs.iter().map(Inputs::to_f32).collect();
     // The f32 IK (not timed) is not compared: in f32 the solver's convergence and
     // branch follow the rounding on ill-conditioned configurations.
     let without_ik = |v: Vec<(&'static str, Vec<f64>)>| v.into_iter().filter(|(f, _)| *f != "ik").collect::<Vec<_>>();
@@ -137,8 +131,10 @@ fn bench_robot<R, const N: usize>(
     let mut group = c.benchmark_group(name);
     timing::time_all(&mut group, "generated", robot, &xs);
     timing::time_all(&mut group, "runtime", chain, &xs);
-    bench_cycled(&mut group, BenchmarkId::new("fk", "floor"), &xs, |x| fk_floor(&x.q));
-    bench_cycled(&mut group, BenchmarkId::new("jacobian", "floor"), &xs, |x| jacobian_floor(&x.q));
+    bench_cycled(&mut group, BenchmarkId::new("fk", "libm_floor"), &xs, |x| (floors.fk_libm)(&x.q));
+    bench_cycled(&mut group, BenchmarkId::new("jacobian", "libm_floor"), &xs, |x| (floors.jacobian_libm)(&x.q));
+    bench_cycled(&mut group, BenchmarkId::new("fk", "sin_cos_all_floor"), &xs, |x| (floors.fk_sin_cos_all)(&x.q));
+    bench_cycled(&mut group, BenchmarkId::new("jacobian", "sin_cos_all_floor"), &xs, |x| (floors.jacobian_sin_cos_all)(&x.q));
     let f32_id = |function| BenchmarkId::new(function, "generated_f32");
     bench_cycled(&mut group, f32_id("fk"), &xs32, |x| Kinematics::<f32, N>::fk(robot, &x.q));
     bench_cycled(&mut group, f32_id("jacobian"), &xs32, |x| Kinematics::<f32, N>::jacobian(robot, &x.q));
@@ -149,20 +145,22 @@ fn bench_robot<R, const N: usize>(
     group.finish();
 }
 
-/// [`bench_robot`] of the `#[robot]` struct `$robot` as `$name`, with its floors.
+/// [`bench_robot`] of the `#[robot]` struct `$robot` as `$name`, with its floors
+/// (`build.rs`: libm's fk and jacobian, then `sin_cos_all`'s).
 macro_rules! bench {
-    ($c:expr, $name:literal, $robot:ident, $fk_floor:ident, $jacobian_floor:ident) => {
-        bench_robot($c, $name, &$robot, &$robot::table(), &$robot::chain(), $fk_floor::<f64>, $jacobian_floor::<f64>)
+    ($c:expr, $name:literal, $robot:ident, [$a:ident, $b:ident, $cc:ident, $d:ident]) => {
+        let floors = Floors { fk_libm: $a::<f64>, jacobian_libm: $b::<f64>, fk_sin_cos_all: $cc::<f64>, jacobian_sin_cos_all: $d::<f64> };
+        bench_robot($c, $name, &$robot, &$robot::table(), &$robot::chain(), floors)
     };
 }
 
 fn robots(c: &mut Criterion) {
-    bench!(c, "scara", Scara, scara_fk_floor, scara_jacobian_floor);
-    bench!(c, "puma560", Puma560, puma560_fk_floor, puma560_jacobian_floor);
-    bench!(c, "ur5", Ur5, ur5_fk_floor, ur5_jacobian_floor);
-    bench!(c, "panda", Panda, panda_fk_floor, panda_jacobian_floor);
-    bench!(c, "iiwa7", Iiwa7, iiwa7_fk_floor, iiwa7_jacobian_floor);
-    bench!(c, "stanford", Stanford, stanford_fk_floor, stanford_jacobian_floor);
+    bench!(c, "scara", Scara, [scara_fk_libm_floor, scara_jacobian_libm_floor, scara_fk_sin_cos_all_floor, scara_jacobian_sin_cos_all_floor]);
+    bench!(c, "puma560", Puma560, [puma560_fk_libm_floor, puma560_jacobian_libm_floor, puma560_fk_sin_cos_all_floor, puma560_jacobian_sin_cos_all_floor]);
+    bench!(c, "ur5", Ur5, [ur5_fk_libm_floor, ur5_jacobian_libm_floor, ur5_fk_sin_cos_all_floor, ur5_jacobian_sin_cos_all_floor]);
+    bench!(c, "panda", Panda, [panda_fk_libm_floor, panda_jacobian_libm_floor, panda_fk_sin_cos_all_floor, panda_jacobian_sin_cos_all_floor]);
+    bench!(c, "iiwa7", Iiwa7, [iiwa7_fk_libm_floor, iiwa7_jacobian_libm_floor, iiwa7_fk_sin_cos_all_floor, iiwa7_jacobian_sin_cos_all_floor]);
+    bench!(c, "stanford", Stanford, [stanford_fk_libm_floor, stanford_jacobian_libm_floor, stanford_fk_sin_cos_all_floor, stanford_jacobian_sin_cos_all_floor]);
 }
 
 criterion_group!(benches, robots);

@@ -64,7 +64,7 @@ fn angles<const K: usize>(c: &mut Criterion) {
 }
 
 /// The PUMA 560's generated `fk` and the floors of `build.rs` (every robot's; the
-/// PUMA's `fk` floor is used).
+/// PUMA's `fk` libm floor is used).
 mod puma {
     #![allow(dead_code)]
 
@@ -78,7 +78,7 @@ mod puma {
 
     include!(concat!(env!("OUT_DIR"), "/floors.rs"));
 
-    /// `puma560_fk/{generated, floor, generated_f32}` on [`SETS`] configurations within
+    /// `puma560_fk/{generated, libm_floor, generated_f32}` on [`SETS`] configurations within
     /// the joint limits.
     pub(super) fn puma(c: &mut Criterion) {
         let table = Puma560::table();
@@ -94,10 +94,10 @@ mod puma {
                 Puma560.fk(black_box(&qs[i]))
             })
         });
-        group.bench_function("floor", |b| {
+        group.bench_function("libm_floor", |b| {
             b.iter(|| {
                 i = (i + 1) % SETS;
-                puma560_fk_floor(black_box(&qs[i]))
+                puma560_fk_libm_floor(black_box(&qs[i]))
             })
         });
         group.bench_function("generated_f32", |b| {

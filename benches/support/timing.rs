@@ -32,6 +32,11 @@ pub(crate) struct Inputs<T: RealField + Copy, const N: usize> {
 }
 
 impl<const N: usize> Inputs<f64, N> {
+    /// The same inputs in f32.
+    pub(crate) fn to_f32(&self) -> Inputs<f32, N> {
+        Inputs { q: self.q.cast(), qd: self.qd.cast(), qdd: self.qdd.cast(), tau: self.tau.cast(), target: self.target.cast(), q0: self.q0.cast() }
+    }
+
     /// The inputs at each configuration of the cycle of `table` (`chain` its
     /// `DhChain`): q from [`cycle::configurations`], q̇ and q̈ uniform in [−1, 1) and τ
     /// in [−5, 5) (each from its own seed), the target K(q), and q0. A joint's range is

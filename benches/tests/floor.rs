@@ -8,7 +8,7 @@ mod floor;
 use denavit_codegen::expr::Var;
 use denavit_codegen::kinematics;
 use denavit_runtime::DhTable;
-use floor::{roots, sin_cos_floor, trig_uses};
+use floor::{roots, sin_cos_all_floor, sin_cos_floor, trig_uses};
 use quote::format_ident;
 
 fn robot(name: &str) -> DhTable {
@@ -62,4 +62,43 @@ fn the_floor_is_a_function_of_q_returning_t() {
 #[test]
 fn only_kinematics_functions_have_a_floor() {
     assert!(sin_cos_floor(&robot("scara"), "mass_matrix", &format_ident!("f")).is_none());
+}
+
+/// The element count of every `sin_cos_all([…])` call's array in `text`, summed: its non-empty
+/// segments between commas at depth 0 (its elements index `q[i]`; a trailing comma
+/// ends none).
+fn sin_cos_all_lanes(text: &str) -> usize {
+    let array_len = |call: &str| {
+        let (mut depth, mut elements, mut segment) = (0, 0, false);
+        for ch in call.chars().skip_while(|&c| c != '[').skip(1) {
+            match ch {
+                ']' | ')' if depth == 0 => break,
+                '[' | '(' => depth += 1,
+                ']' | ')' => depth -= 1,
+                ',' if depth == 0 => {
+                    elements += usize::from(segment);
+                    segment = false;
+                }
+                c => segment |= !c.is_whitespace(),
+            }
+        }
+        elements + usize::from(segment)
+    };
+    // Calls only, not a `use …::{sin_cos_all}`; token streams print `sin_cos_all (`.
+    text.replace("sin_cos_all (", "sin_cos_all(").split("sin_cos_all(").skip(1).map(array_len).sum()
+}
+
+#[test]
+fn the_sin_cos_all_floor_passes_the_generated_code_its_array() {
+    for name in ["scara", "puma560", "ur5", "panda", "iiwa7", "stanford"] {
+        let path = std::path::PathBuf::from(format!("{}/../robots/{name}.toml", env!("CARGO_MANIFEST_DIR")));
+        for function in ["fk", "jacobian"] {
+            let generated = denavit_codegen::expand_file_functions(&path, &[function.to_owned()]).unwrap();
+            let floor = sin_cos_all_floor(&robot(name), function, &format_ident!("floor")).unwrap().to_string();
+            let lanes = sin_cos_all_lanes(&generated);
+            assert!(lanes >= 2, "{name} {function}: {generated}");
+            assert_eq!(sin_cos_all_lanes(&floor), lanes, "{name} {function}: {floor}");
+            assert_eq!(floor.matches("sin_cos_all").count(), 1, "{name} {function}: {floor}");
+        }
+    }
 }

@@ -93,8 +93,9 @@ pub trait Dynamics<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
 
     /// τ of each configuration: `out[k] = inverse_dynamics(q[k], qd[k], qdd[k])` for k
     /// below the shortest of the four lengths (entries of `out` beyond it are left as
-    /// they are). The generated code computes 4 f64 (8 f32) configurations at once in
-    /// SIMD lanes ([`crate::batch`]), each exactly as `inverse_dynamics`; no heap.
+    /// they are). The generated code computes [`F64_LANES`](crate::lanes::F64_LANES) f64
+    /// ([`F32_LANES`](crate::lanes::F32_LANES) f32) configurations at once in SIMD lanes,
+    /// one vector register ([`crate::batch`]), each exactly as `inverse_dynamics`; no heap.
     #[inline]
     fn inverse_dynamics_many(&self, q: &[SVector<T, N>], qd: &[SVector<T, N>], qdd: &[SVector<T, N>], out: &mut [SVector<T, N>]) {
         for (((q, qd), qdd), out) in q.iter().zip(qd).zip(qdd).zip(out) {

@@ -60,7 +60,8 @@ pub trait Kinematics<T: RealField + Copy, const N: usize> {
 
     /// K(q) of each configuration: `out[k] = fk(q[k])` for k below the shorter of the two
     /// lengths (entries of `out` beyond it are left as they are). The generated code
-    /// computes 4 f64 (8 f32) configurations at once in SIMD lanes ([`crate::batch`]),
+    /// computes [`F64_LANES`](crate::lanes::F64_LANES) f64 ([`F32_LANES`](crate::lanes::F32_LANES)
+    /// f32) configurations at once in SIMD lanes, one vector register ([`crate::batch`]),
     /// each exactly as `fk`; no heap.
     #[inline]
     fn fk_many(&self, q: &[SVector<T, N>], out: &mut [Matrix4<T>]) {
@@ -69,7 +70,9 @@ pub trait Kinematics<T: RealField + Copy, const N: usize> {
         }
     }
 
-    /// J(q) of each configuration: `out[k] = jacobian(q[k])`, as [`Kinematics::fk_many`].
+    /// J(q) of each configuration: `out[k] = jacobian(q[k])` for k below the shorter of
+    /// the two lengths, one at a time (in the generated code too: lanes of
+    /// configurations cost J's light body more than they gain).
     #[inline]
     fn jacobian_many(&self, q: &[SVector<T, N>], out: &mut [SMatrix<T, 6, N>]) {
         for (q, out) in q.iter().zip(out) {

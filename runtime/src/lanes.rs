@@ -1,10 +1,10 @@
 //! Lanes of configurations: one value of each of L configurations side by side, so that
-//! one straight-line body computes K(q), J(q) or τ of L configurations at once
-//! (`fk_many`, `jacobian_many`, `inverse_dynamics_many`, see [`crate::batch`]).
+//! one straight-line body computes K(q) or τ of L configurations at once (`fk_many`,
+//! `inverse_dynamics_many`, see [`crate::batch`]).
 //!
-//! The generated code writes those three bodies once, generic over [`Real`]: the scalar
-//! methods run them on `T: RealField + Copy`, the batches on [`F64s`] (4 f64) and
-//! [`F32s`] (8 f32), SIMD vectors of the `wide` crate whose `sin_cos` is the
+//! The generated code writes its bodies once, generic over [`Real`]: the scalar methods
+//! run them on `T: RealField + Copy`, the batches on [`F64s`] and [`F32s`], one vector
+//! register of the target ([`F64_LANES`]), SIMD vectors of the `wide` crate whose `sin_cos` is the
 //! lane-parallel polynomial of [`crate::trig`] on each angle's lanes. Each lane
 //! computes what the scalar body computes for its configuration, bit for bit.
 
@@ -53,14 +53,24 @@ impl<T: RealField + Copy> Real for T {
 #[repr(transparent)]
 pub struct Lanes<V>(pub V);
 
-/// [`F64_LANES`] f64 configurations side by side.
+/// [`F64_LANES`] f64 configurations side by side: one vector register of the target.
+#[cfg(target_feature = "avx")]
 pub type F64s = Lanes<wide::f64x4>;
-/// [`F32_LANES`] f32 configurations side by side.
+/// [`F64_LANES`] f64 configurations side by side: one vector register of the target.
+#[cfg(not(target_feature = "avx"))]
+pub type F64s = Lanes<wide::f64x2>;
+/// [`F32_LANES`] f32 configurations side by side: one vector register of the target.
+#[cfg(target_feature = "avx")]
 pub type F32s = Lanes<wide::f32x8>;
-/// f64 configurations a batch computes at once.
-pub const F64_LANES: usize = 4;
-/// f32 configurations a batch computes at once.
-pub const F32_LANES: usize = 8;
+/// [`F32_LANES`] f32 configurations side by side: one vector register of the target.
+#[cfg(not(target_feature = "avx"))]
+pub type F32s = Lanes<wide::f32x4>;
+/// f64 configurations a batch computes at once: 4 with AVX's 256-bit registers, else 2
+/// (SSE2, NEON, WASM SIMD: 128 bits). Lanes that span two registers double the body's
+/// register pressure, and its spills cost more than the lanes gain.
+pub const F64_LANES: usize = if cfg!(target_feature = "avx") { 4 } else { 2 };
+/// f32 configurations a batch computes at once: 8 with AVX, else 4, as [`F64_LANES`].
+pub const F32_LANES: usize = 2 * F64_LANES;
 
 /// Lanes of `L` values of `U`, in and out.
 pub trait Pack<U, const L: usize>: Real {
@@ -153,5 +163,11 @@ macro_rules! lanes_of {
     };
 }
 
+#[cfg(target_feature = "avx")]
 lanes_of!(wide::f64x4, f64, F64_LANES, trig::f64_lanes::sin_cos_all);
+#[cfg(target_feature = "avx")]
 lanes_of!(wide::f32x8, f32, F32_LANES, trig::f32_lanes::sin_cos_all);
+#[cfg(not(target_feature = "avx"))]
+lanes_of!(wide::f64x2, f64, F64_LANES, trig::f64_lanes::sin_cos_all);
+#[cfg(not(target_feature = "avx"))]
+lanes_of!(wide::f32x4, f32, F32_LANES, trig::f32_lanes::sin_cos_all);

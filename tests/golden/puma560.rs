@@ -426,7 +426,7 @@ impl Puma560 {
             T::one(),
         )
     }
-    /// The body of `jacobian` and `jacobian_many`, on one configuration (`T: RealField`) or on lanes of configurations.
+    /// The body of `jacobian` and `jacobian_many`.
     #[inline]
     fn jacobian_lanes<T: ::denavit::__private::denavit_runtime::lanes::Real>(
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
@@ -732,7 +732,7 @@ impl<
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 6> {
         Self::jacobian_lanes(q)
     }
-    /// K(q) of each configuration, `out[k] = fk(q[k])` for k below the shorter length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `fk`.
+    /// K(q) of each configuration, `out[k] = fk(q[k])` for k below the shorter length; lanes of configurations at a time (`denavit_runtime::lanes::F64_LANES` f64, `F32_LANES` f32: one vector register), each exactly as `fk`.
     #[inline]
     fn fk_many(
         &self,
@@ -748,21 +748,16 @@ impl<
             |[q]| Self::fk_lanes(q),
         )
     }
-    /// J(q) of each configuration, `out[k] = jacobian(q[k])` for k below the shorter length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `jacobian`.
+    /// J(q) of each configuration, `out[k] = jacobian(q[k])` for k below the shorter length, one configuration at a time: J's body is so light beside its 6·N outputs that lanes of configurations cost more than the loop (docs/benchmarks.md, Batches).
     #[inline]
     fn jacobian_many(
         &self,
         q: &[::denavit::__private::nalgebra::SVector<T, 6>],
         out: &mut [::denavit::__private::nalgebra::SMatrix<T, 6, 6>],
     ) {
-        use ::denavit::__private::denavit_runtime::batch::many;
-        many(
-            [q],
-            out,
-            |[q]| Self::jacobian_lanes(q),
-            |[q]| Self::jacobian_lanes(q),
-            |[q]| Self::jacobian_lanes(q),
-        )
+        for (q, out) in q.iter().zip(out) {
+            *out = Self::jacobian_lanes(q);
+        }
     }
     /// (K(q), J(q)), as `fk` and `jacobian` return them, from one body: each `sin_cos` and every subexpression they share computed once.
     ///
@@ -1652,7 +1647,7 @@ impl<
     ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
         Self::inverse_dynamics_lanes(q, qd, qdd)
     }
-    /// τ of each configuration, `out[k] = inverse_dynamics(q[k], qd[k], qdd[k])` for k below the shortest length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `inverse_dynamics`.
+    /// τ of each configuration, `out[k] = inverse_dynamics(q[k], qd[k], qdd[k])` for k below the shortest length; lanes of configurations at a time (`denavit_runtime::lanes::F64_LANES` f64, `F32_LANES` f32: one vector register), each exactly as `inverse_dynamics`.
     #[inline]
     fn inverse_dynamics_many(
         &self,

@@ -211,7 +211,7 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
     let jdq = uses(quote!(#jdq SVector::<T, 6>::new(#(#jdq_values),*)));
     let reach = reach(table);
     let real = quote!(::denavit::__private::denavit_runtime::lanes::Real);
-    let (fk_many, jacobian_many) = (batch(&functions[0], params[0]), batch(&functions[2], params[2]));
+    let fk_many = batch(&functions[0], params[0]);
     let items = quote! {
         #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
         impl #ident {
@@ -221,7 +221,7 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
                 #fk
             }
 
-            /// The body of `jacobian` and `jacobian_many`, on one configuration (`T: RealField`) or on lanes of configurations.
+            /// The body of `jacobian` and `jacobian_many`.
             #[inline]
             fn jacobian_lanes<T: #real>(q: &#na::SVector<T, #n>) -> #na::SMatrix<T, 6, #n> {
                 #jac
@@ -248,16 +248,18 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
                 Self::jacobian_lanes(q)
             }
 
-            /// K(q) of each configuration, `out[k] = fk(q[k])` for k below the shorter length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `fk`.
+            /// K(q) of each configuration, `out[k] = fk(q[k])` for k below the shorter length; lanes of configurations at a time (`denavit_runtime::lanes::F64_LANES` f64, `F32_LANES` f32: one vector register), each exactly as `fk`.
             #[inline]
             fn fk_many(&self, q: &[#na::SVector<T, #n>], out: &mut [#na::Matrix4<T>]) {
                 #fk_many
             }
 
-            /// J(q) of each configuration, `out[k] = jacobian(q[k])` for k below the shorter length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `jacobian`.
+            /// J(q) of each configuration, `out[k] = jacobian(q[k])` for k below the shorter length, one configuration at a time: J's body is so light beside its 6·N outputs that lanes of configurations cost more than the loop (docs/benchmarks.md, Batches).
             #[inline]
             fn jacobian_many(&self, q: &[#na::SVector<T, #n>], out: &mut [#na::SMatrix<T, 6, #n>]) {
-                #jacobian_many
+                for (q, out) in q.iter().zip(out) {
+                    *out = Self::jacobian_lanes(q);
+                }
             }
 
             #fk_jac_doc
@@ -392,7 +394,7 @@ pub fn dynamics_impl(model: &DynamicsModel, ident: &Ident) -> Emitted {
                 Self::inverse_dynamics_lanes(q, qd, qdd)
             }
 
-            /// τ of each configuration, `out[k] = inverse_dynamics(q[k], qd[k], qdd[k])` for k below the shortest length; 4 f64 (8 f32) configurations at a time in SIMD lanes, each exactly as `inverse_dynamics`.
+            /// τ of each configuration, `out[k] = inverse_dynamics(q[k], qd[k], qdd[k])` for k below the shortest length; lanes of configurations at a time (`denavit_runtime::lanes::F64_LANES` f64, `F32_LANES` f32: one vector register), each exactly as `inverse_dynamics`.
             #[inline]
             fn inverse_dynamics_many(&self, q: &[#vec], qd: &[#vec], qdd: &[#vec], out: &mut [#vec]) {
                 #tau_many

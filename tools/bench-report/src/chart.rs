@@ -10,7 +10,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::error::ReportError;
-use crate::table::{functions, implementations, Row, IK_KNOWN, KNOWN};
+use crate::table::{column_name, functions, implementations, Row, IK_KNOWN, KNOWN};
 
 const PANEL: (u32, u32) = (640, 440);
 /// Panels per row.
@@ -92,7 +92,7 @@ fn panel<DB: DrawingBackend>(
         chart.draw_series(values)?;
         chart
             .draw_series(bars)?
-            .label(imp.as_str())
+            .label(column_name(imp))
             .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], color.filled()));
     }
     chart
@@ -133,10 +133,10 @@ mod tests {
         {
             assert!(svg.lines().any(|l| l == text), "no text {text} in the chart");
         }
-        // The colours of runtime and k (implementations 3 and 4) on the three bars, each also
+        // The colours of runtime and k (implementations 4 and 5) on the three bars, each also
         // in its legend swatch.
         let bars = |rgb: RGBColor| svg.matches(&format!("fill=\"#{:02X}{:02X}{:02X}\"", rgb.0, rgb.1, rgb.2)).count();
-        let (c0, c1) = (Palette99::pick(3).to_rgba(), Palette99::pick(4).to_rgba());
+        let (c0, c1) = (Palette99::pick(4).to_rgba(), Palette99::pick(5).to_rgba());
         assert_eq!(bars(RGBColor(c0.0, c0.1, c0.2)), 2);
         assert_eq!(bars(RGBColor(c1.0, c1.1, c1.2)), 3);
     }

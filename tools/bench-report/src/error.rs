@@ -21,6 +21,15 @@ pub(crate) enum ReportError {
         /// The cause.
         source: serde_json::Error,
     },
+    /// The Pinocchio table is not what `benches/pinocchio/bench.cpp` prints.
+    Pinocchio {
+        /// The file.
+        path: PathBuf,
+        /// The line (from 1) at fault, if one is.
+        line: Option<usize>,
+        /// What is wrong.
+        message: String,
+    },
     /// The command line is wrong; the text says how.
     Usage(String),
     /// No `<function>/<implementation>` benchmark under the directory.
@@ -46,6 +55,8 @@ impl fmt::Display for ReportError {
             Self::Json { path, source } => {
                 write!(f, "{}: {source}; expected a file criterion 0.5 wrote", path.display())
             }
+            Self::Pinocchio { path, line: Some(line), message } => write!(f, "{}:{line}: {message}", path.display()),
+            Self::Pinocchio { path, line: None, message } => write!(f, "{}: {message}", path.display()),
             Self::Usage(msg) => write!(f, "{msg}"),
             Self::NoBenchmarks(root) => write!(
                 f,

@@ -1,18 +1,24 @@
 //! `bench-report`: criterion's estimates of the benchmarks with groups named after the
 //! robot and ids `<function>/<implementation>` (`generated.rs`, `peers.rs`,
 //! `runtime.rs`, `ik.rs`) as markdown on stdout — the times with their ratios, then the
-//! goals met and missed, then the IK solvers (`ik_pose/<solver>`) — and an SVG bar
-//! chart of all of them.
+//! goals met and missed, then the IK solvers (`ik_pose/<solver>`), then the speed-ups
+//! of the generated code over the runtime and Pinocchio — an SVG bar chart of all the
+//! times, `benchmarks.svg`, and one of the speed-ups, `speedup.svg`.
 //!
-//!     cargo run -p denavit-bench-report -- --criterion target/criterion --out docs/
+//!     cargo run -p denavit-bench-report -- --criterion target/criterion --out docs/ \
+//!         --pinocchio pinocchio.md
 //!
-//! Options: `--criterion DIR` (default `target/criterion`), `--out DIR` where
-//! `benchmarks.svg` is written (default `docs`), `--statistic median|mean` (default
-//! median), `--table FILE` to write the table to a file as well.
+//! Options: `--criterion DIR` (default `target/criterion`), `--out DIR` where the charts
+//! are written (default `docs`), `--statistic median|mean` (default median), `--table
+//! FILE` to write the tables to a file as well, `--pinocchio FILE` the table
+//! `benches/pinocchio/run.sh` prints (without it, no Pinocchio comparison).
 
 mod chart;
 mod error;
 mod estimates;
+mod pinocchio;
+mod speedup;
+mod speedup_chart;
 mod table;
 
 use std::path::PathBuf;
@@ -28,9 +34,11 @@ struct Args {
     out: PathBuf,
     statistic: Statistic,
     table: Option<PathBuf>,
+    pinocchio: Option<PathBuf>,
 }
 
-const USAGE: &str = "usage: bench-report [--criterion DIR] [--out DIR] [--statistic median|mean] [--table FILE]";
+const USAGE: &str =
+    "usage: bench-report [--criterion DIR] [--out DIR] [--statistic median|mean] [--table FILE] [--pinocchio FILE]";
 
 fn parse_args(mut args: impl Iterator<Item = String>) -> Result<Args, ReportError> {
     let mut parsed = Args {
@@ -38,6 +46,7 @@ fn parse_args(mut args: impl Iterator<Item = String>) -> Result<Args, ReportErro
         out: PathBuf::from("docs"),
         statistic: Statistic::Median,
         table: None,
+        pinocchio: None,
     };
     while let Some(flag) = args.next() {
         let mut value = || args.next().ok_or_else(|| ReportError::Usage(format!("`{flag}` needs a value; {USAGE}")));
@@ -45,6 +54,7 @@ fn parse_args(mut args: impl Iterator<Item = String>) -> Result<Args, ReportErro
             "--criterion" => parsed.criterion = value()?.into(),
             "--out" => parsed.out = value()?.into(),
             "--table" => parsed.table = Some(value()?.into()),
+            "--pinocchio" => parsed.pinocchio = Some(value()?.into()),
             "--statistic" => {
                 parsed.statistic = match value()?.as_str() {
                     "median" => Statistic::Median,
@@ -63,6 +73,7 @@ fn parse_args(mut args: impl Iterator<Item = String>) -> Result<Args, ReportErro
 }
 
 fn run(args: &Args) -> Result<(), ReportError> {
+    let pinocchio = args.pinocchio.as_deref().map(pinocchio::read).transpose()?.unwrap_or_default();
     let measurements = estimates::collect(&args.criterion, args.statistic)?;
     if measurements.is_empty() {
         return Err(ReportError::NoBenchmarks(args.criterion.clone()));
@@ -74,6 +85,10 @@ fn run(args: &Args) -> Result<(), ReportError> {
     if !ik.is_empty() {
         md = format!("{md}\n{}", table::markdown(&ik, &table::IK));
     }
+    let speedups = speedup::speedups(&kernels, &pinocchio);
+    if !speedups.is_empty() {
+        md = format!("{md}\n{}", speedup::markdown(&speedups));
+    }
     print!("{md}");
     if let Some(path) = &args.table {
         std::fs::write(path, &md).map_err(|e| ReportError::io(path, e))?;
@@ -82,6 +97,13 @@ fn run(args: &Args) -> Result<(), ReportError> {
     let svg = args.out.join("benchmarks.svg");
     chart::write_svg(&rows, &svg)?;
     eprintln!("wrote {}", svg.display());
+    if speedups.is_empty() {
+        eprintln!("no generated code measured with the runtime or Pinocchio: no speedup.svg");
+    } else {
+        let svg = args.out.join("speedup.svg");
+        speedup_chart::write_svg(&speedups, &svg)?;
+        eprintln!("wrote {}", svg.display());
+    }
     Ok(())
 }
 
@@ -105,12 +127,18 @@ mod tests {
 
     #[test]
     fn flags_set_their_values_and_default_otherwise() {
-        let a = args("--criterion c --out o --statistic mean --table t.md").unwrap();
-        let want =
-            Args { criterion: "c".into(), out: "o".into(), statistic: Statistic::Mean, table: Some("t.md".into()) };
+        let a = args("--criterion c --out o --statistic mean --table t.md --pinocchio p.md").unwrap();
+        let want = Args {
+            criterion: "c".into(),
+            out: "o".into(),
+            statistic: Statistic::Mean,
+            table: Some("t.md".into()),
+            pinocchio: Some("p.md".into()),
+        };
         assert_eq!(a, want);
         let d = args("").unwrap();
         assert_eq!((d.criterion, d.out, d.statistic), ("target/criterion".into(), "docs".into(), Statistic::Median));
+        assert_eq!((d.table, d.pinocchio), (None, None));
     }
 
     #[test]

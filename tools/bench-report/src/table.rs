@@ -9,7 +9,9 @@ use std::fmt::Write;
 use crate::estimates::Measurement;
 
 /// The implementations in the order they are shown; others follow, sorted.
-pub(crate) const KNOWN: [&str; 5] = ["generated", "generated_f32", "floor", "runtime", "k"];
+/// The floors: `libm_floor`, one scalar `T::sin_cos` per angle; `sin_cos_all_floor`, the
+/// generated code's own lane-parallel `trig::sin_cos_all` call alone.
+pub(crate) const KNOWN: [&str; 6] = ["generated", "generated_f32", "libm_floor", "sin_cos_all_floor", "runtime", "k"];
 
 /// The functions in the order they are shown; others follow, sorted.
 pub(crate) const FUNCTIONS: [&str; 8] =
@@ -34,11 +36,13 @@ const fn ratio(label: &'static str, numerator: &'static str, denominator: &'stat
     Ratio { label, numerator, denominator }
 }
 
-/// The ratios shown: the speed-up of generated code over the runtime and over k, how
-/// close it is to its `sin_cos` floor, k against the runtime, and f64 against f32.
-pub(crate) const RATIOS: [Ratio; 5] = [
+/// The ratios shown: the speed-up of generated code over the runtime, how close it is
+/// to its libm floor and to its `sin_cos_all` floor (the cost of the body's arithmetic),
+/// the speed-up over k, k against the runtime, and f64 against f32.
+pub(crate) const RATIOS: [Ratio; 6] = [
     ratio("runtime/generated", "runtime", "generated"),
-    ratio("generated/floor", "generated", "floor"),
+    ratio("generated/libm floor", "generated", "libm_floor"),
+    ratio("generated/sin_cos_all floor", "generated", "sin_cos_all_floor"),
     ratio("k/generated", "k", "generated"),
     ratio("k/runtime", "k", "runtime"),
     ratio("f64/f32", "generated", "generated_f32"),
@@ -98,7 +102,7 @@ pub(crate) struct Goal {
 
 /// The goals of the issues: generated code at least 2× (fk), 3× (jacobian,
 /// mass_matrix), 4× (inverse_dynamics), 5× (coriolis) faster than the runtime, and fk
-/// within 15%, jacobian within 30% of the `sin_cos` floor.
+/// within 15%, jacobian within 30% of the libm floor.
 pub(crate) const GOALS: [Goal; 7] = [
     Goal { function: "fk", ratio: RATIOS[0], bound: Bound::AtLeast(2.0) },
     Goal { function: "jacobian", ratio: RATIOS[0], bound: Bound::AtLeast(3.0) },
@@ -178,7 +182,7 @@ pub(crate) fn implementations<'a>(rows: impl IntoIterator<Item = &'a Row>, known
 pub(crate) fn markdown(rows: &[Row], layout: &Layout) -> String {
     let impls = implementations(rows, layout.known);
     let mut header = vec!["robot".to_owned(), "function".to_owned()];
-    header.extend(impls.iter().map(|i| format!("{i} (ns)")));
+    header.extend(impls.iter().map(|i| format!("{} (ns)", column_name(i))));
     header.extend(layout.ratios.iter().map(|r| r.label.to_owned()));
     let mut out = line(&header);
     out.push_str(&rule(header.len(), 2));
@@ -223,6 +227,11 @@ pub(crate) fn goals_markdown(rows: &[Row]) -> String {
     out
 }
 
+/// The heading of an implementation's column: `libm_floor` as `libm floor`.
+pub(crate) fn column_name(implementation: &str) -> String {
+    implementation.strip_suffix("_floor").map_or_else(|| implementation.to_owned(), |i| format!("{i} floor"))
+}
+
 fn check_mark(ok: bool) -> &'static str {
     if ok {
         " ✓"
@@ -233,15 +242,15 @@ fn check_mark(ok: bool) -> &'static str {
 
 /// The rule under a header of `n` columns, the first `text` left-aligned, the others
 /// right-aligned.
-fn rule(n: usize, text: usize) -> String {
+pub(crate) fn rule(n: usize, text: usize) -> String {
     line(&(0..n).map(|i| if i < text { "---" } else { "---:" }.to_owned()).collect::<Vec<_>>())
 }
 
-fn dash() -> String {
+pub(crate) fn dash() -> String {
     "—".to_owned()
 }
 
-fn line(cells: &[String]) -> String {
+pub(crate) fn line(cells: &[String]) -> String {
     let mut s = String::from("|");
     for c in cells {
         // Writing to a String cannot fail.
@@ -264,6 +273,8 @@ mod tests {
             m("ur5", "fk", "k", 900.0),
             m("ur5", "fk", "runtime", 150.0),
             m("ur5", "fk", "generated", 30.0),
+            m("ur5", "fk", "libm_floor", 27.0),
+            m("ur5", "fk", "sin_cos_all_floor", 20.0),
             m("scara", "jacobian", "runtime", 80.0),
             m("scara", "jacobian", "k", 1000.0),
         ])
@@ -276,7 +287,7 @@ mod tests {
             r.iter().map(|r| (r.robot.as_str(), r.function.as_str())).collect::<Vec<_>>(),
             [("scara", "jacobian"), ("ur5", "fk")]
         );
-        assert_eq!(r[1].ns.len(), 3);
+        assert_eq!(r[1].ns.len(), 5);
     }
 
     #[test]
@@ -288,7 +299,7 @@ mod tests {
     #[test]
     fn ratios_divide_the_times_where_both_were_measured() {
         let r = sample();
-        let [runtime_generated, _, k_generated, k_runtime, _] = RATIOS;
+        let [runtime_generated, _, _, k_generated, k_runtime, _] = RATIOS;
         assert_eq!(r[1].ratio(&runtime_generated), Some(5.0));
         assert_eq!(r[1].ratio(&k_generated), Some(30.0));
         assert_eq!(r[0].ratio(&k_runtime), Some(12.5));
@@ -301,11 +312,15 @@ mod tests {
         let lines: Vec<&str> = md.lines().collect();
         assert_eq!(
             lines[0],
-            "| robot | function | generated (ns) | generated_f32 (ns) | floor (ns) | runtime (ns) | k (ns) \
-             | runtime/generated | generated/floor | k/generated | k/runtime | f64/f32 |"
+            "| robot | function | generated (ns) | generated_f32 (ns) | libm floor (ns) | sin_cos_all floor (ns) \
+             | runtime (ns) | k (ns) | runtime/generated | generated/libm floor | generated/sin_cos_all floor \
+             | k/generated | k/runtime | f64/f32 |"
         );
-        assert_eq!(lines[2], "| scara | `jacobian` | — | — | — | 80.0 | 1000.0 | — | — | — | 12.50× | — |");
-        assert_eq!(lines[3], "| ur5 | `fk` | 30.0 | — | — | 150.0 | 900.0 | 5.00× ✓ | — | 30.00× | 6.00× | — |");
+        assert_eq!(lines[2], "| scara | `jacobian` | — | — | — | — | 80.0 | 1000.0 | — | — | — | — | 12.50× | — |");
+        assert_eq!(
+            lines[3],
+            "| ur5 | `fk` | 30.0 | — | 27.0 | 20.0 | 150.0 | 900.0 | 5.00× ✓ | 1.11× ✓ | 1.50× | 30.00× | 6.00× | — |"
+        );
     }
 
     #[test]
@@ -313,7 +328,8 @@ mod tests {
         let r = rows(&[
             m("a", "fk", "runtime", 100.0),
             m("a", "fk", "generated", 40.0),
-            m("a", "fk", "floor", 38.0),
+            m("a", "fk", "libm_floor", 38.0),
+            m("a", "fk", "sin_cos_all_floor", 20.0),
             m("b", "fk", "runtime", 100.0),
             m("b", "fk", "generated", 60.0),
             m("a", "jacobian", "runtime", 100.0),
@@ -326,7 +342,8 @@ mod tests {
         assert_eq!(lines[0], "| goal | a | b | met |");
         assert_eq!(lines[2], "| `fk` runtime/generated ≥ 2× | 2.50× ✓ | 1.67× ✗ | 1 of 2 |");
         assert_eq!(lines[3], "| `jacobian` runtime/generated ≥ 3× | 2.00× ✗ | — | 0 of 1 |");
-        assert_eq!(lines[7], "| `fk` generated/floor ≤ 1.15× | 1.05× ✓ | — | 1 of 1 |");
+        assert_eq!(lines[7], "| `fk` generated/libm floor ≤ 1.15× | 1.05× ✓ | — | 1 of 1 |");
+        assert_eq!(lines[8], "| `jacobian` generated/libm floor ≤ 1.3× | — | — | 0 of 0 |");
     }
 
     #[test]
@@ -334,7 +351,7 @@ mod tests {
         let r = rows(&[m("a", "fk", "zeta", 1.0), m("a", "fk", "alpha", 1.0), m("a", "fk", "k", 1.0)]);
         assert_eq!(
             implementations(&r, &KNOWN),
-            ["generated", "generated_f32", "floor", "runtime", "k", "alpha", "zeta"]
+            ["generated", "generated_f32", "libm_floor", "sin_cos_all_floor", "runtime", "k", "alpha", "zeta"]
         );
     }
 
