@@ -13,6 +13,7 @@
 //! FILE` to write the tables to a file as well, `--pinocchio FILE` the table
 //! `benches/pinocchio/run.sh` prints (without it, no Pinocchio comparison).
 
+mod batches;
 mod chart;
 mod error;
 mod estimates;
@@ -84,6 +85,10 @@ fn run(args: &Args) -> Result<(), ReportError> {
     let mut md = format!("{}\n{}", table::markdown(&kernels, &table::KERNELS), table::goals_markdown(&kernels));
     if !ik.is_empty() {
         md = format!("{md}\n{}", table::markdown(&ik, &table::IK));
+    }
+    let batches = batches::markdown(&kernels);
+    if !batches.is_empty() {
+        md = format!("{md}\n{batches}");
     }
     let speedups = speedup::speedups(&kernels, &pinocchio);
     if !speedups.is_empty() {
