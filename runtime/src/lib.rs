@@ -3,6 +3,19 @@
 //! chain ([`DhChain`]) that computes every quantity of the lecture with loops over the
 //! links and is the reference the generated code is checked against.
 //!
+//! The crate is laid out by the lecture's parts, each a folder that imports only the
+//! ones before it (and [`kinematics`]'s numeric IK from [`ik`]):
+//!
+//! - [`model`]: what a robot is: the table, its loader, the inertial parameters, the
+//!   elementary transforms, and the chain of a table in a scalar type;
+//! - [`kinematics`]: K(q), the frames, the Jacobian and what follows from them;
+//! - [`dynamics`]: D, C, G and τ, one algorithm a file;
+//! - [`ik`]: inverse kinematics, numeric and in closed form;
+//! - [`simd`]: lanes of configurations, lane-parallel trig, batches.
+//!
+//! The modules of the earlier flat layout keep their paths (`denavit_runtime::table`,
+//! `denavit_runtime::lanes`, …): they are re-exported here.
+//!
 //! `#![no_std]`; feature `std` (default) adds the TOML loader, `libm` gives trig
 //! without std.
 #![cfg_attr(not(feature = "std"), no_std)]
@@ -10,32 +23,20 @@
 // (the provided methods of `Kinematics` on a `#[robot]` struct), go to docs.rs.
 #![doc(html_root_url = "https://docs.rs/denavit-runtime/0.1.0")]
 
-pub mod batch;
-pub mod chain;
-mod chain_dynamics;
-pub mod closed_form;
-pub mod crba;
-mod dispatch;
 pub mod dynamics;
 pub mod ik;
-pub mod inertial;
-pub mod jacobian_dot;
 pub mod kinematics;
-pub mod lanes;
-pub mod lagrange;
+pub mod model;
+pub mod simd;
+
+// The paths of the flat layout, which the generated code and other crates use.
+pub use dynamics::{crba, lagrange, rnea};
+pub use ik::closed_form;
+pub use kinematics::{jacobian_dot, pose, reach, singularity, task};
 #[cfg(feature = "std")]
-pub mod load;
-pub mod pose;
-pub mod pseudo_inertia;
-pub mod reach;
-pub mod rnea;
-pub mod sample;
-pub mod singularity;
-mod spatial;
-pub mod table;
-pub mod task;
-pub mod transform;
-pub mod trig;
+pub use model::load;
+pub use model::{chain, inertial, pseudo_inertia, sample, table, transform};
+pub use simd::{batch, lanes, trig};
 
 pub use chain::{ChainJoint, DhChain};
 pub use closed_form::{ClosedFormIk, ClosedFormIkError, IkFamily, IkSolutions};

@@ -1,0 +1,55 @@
+//! `impl Dynamics for DhChain`: each quantity by the fastest of the algorithms in
+//! [`crate::dynamics::lagrange`], [`crate::dynamics::rnea`] and [`crate::dynamics::crba`] (measured by the
+//! `dynamics_algorithms` bench on a 6-DoF PUMA 560), all of which stay public and are
+//! tested against each other.
+//!
+//! A link without inertial parameters counts as massless, so on a table without any
+//! (`DhChain::has_dynamics() == false`) D, C, G and τ are all zero, and
+//! [`Dynamics::try_forward_dynamics`] returns [`SingularMassMatrix`](crate::DynamicsError::SingularMassMatrix)
+//! (`forward_dynamics` NaN): never a panic.
+
+use nalgebra::{RealField, SMatrix, SVector};
+
+use crate::model::chain::DhChain;
+use crate::dynamics::{self, Dynamics, DynamicsError};
+use crate::dynamics::{crba, lagrange, rnea};
+
+impl<T: RealField + Copy, const N: usize> Dynamics<T, N> for DhChain<T, N> {
+    /// D(q) by the composite-rigid-body algorithm ([`crba::mass_matrix`]).
+    fn mass_matrix(&self, q: &SVector<T, N>) -> SMatrix<T, N, N> {
+        crba::mass_matrix(self, q)
+    }
+
+    /// The Christoffel C(q, q̇) of the lecture, by [`lagrange::coriolis_summed`] (tested
+    /// equal to [`lagrange::coriolis`], 3× faster on the PUMA).
+    fn coriolis(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SMatrix<T, N, N> {
+        lagrange::coriolis_summed(self, q, qd)
+    }
+
+    /// G(q) by one Newton–Euler pass ([`rnea::gravity`]; as fast as [`lagrange::gravity`]
+    /// within the noise of the bench).
+    fn gravity(&self, q: &SVector<T, N>) -> SVector<T, N> {
+        rnea::gravity(self, q, &self.gravity)
+    }
+
+    /// τ by one Newton–Euler pass ([`rnea::inverse_dynamics`]).
+    fn inverse_dynamics(&self, q: &SVector<T, N>, qd: &SVector<T, N>, qdd: &SVector<T, N>) -> SVector<T, N> {
+        rnea::inverse_dynamics(self, q, qd, qdd, &self.gravity)
+    }
+
+    /// q̈ = D⁻¹ (τ − C q̇ − G) as the trait's provided method (each pivot against its
+    /// own diagonal entry, [`dynamics::pivot_is_positive`]), and besides each D_jj above
+    /// the rounding of its own world-frame sum: D_jj > (N + 1) ε σ_j with σ_j of
+    /// [`crba::mass_matrix_and_scales`], so that a joint that moves no mass (D_jj = 0,
+    /// computed as a residue of order ε σ_j) makes D singular here too.
+    fn try_forward_dynamics(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        tau: &SVector<T, N>,
+    ) -> Result<SVector<T, N>, DynamicsError> {
+        let (d, scales) = crba::mass_matrix_and_scales(self, q);
+        let significant = |j: usize| dynamics::pivot_is_positive(N, d[(j, j)], scales[j]);
+        super::interface::solve_checked(&d, significant, || tau - self.bias(q, qd))
+    }
+}

@@ -1,0 +1,15 @@
+//! Kinematics: the [`Kinematics`] trait (K(q), the frames, the geometric Jacobian, and
+//! what follows from them for any implementor, `interface.rs`), the generic chain's
+//! implementation (`chain_kinematics.rs`), and the pieces the trait is written with: the
+//! task and pose error ([`task`]), the pose vector and its analytic Jacobian ([`pose`]),
+//! singularity measures ([`singularity`]), J̇ q̇ ([`jacobian_dot`]) and the reach of a
+//! chain ([`reach`]).
+
+mod interface;
+pub mod jacobian_dot;
+pub mod pose;
+pub mod reach;
+pub mod singularity;
+pub mod task;
+
+pub use interface::Kinematics;

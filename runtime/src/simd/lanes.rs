@@ -1,0 +1,173 @@
+//! Lanes of configurations: one value of each of L configurations side by side, so that
+//! one straight-line body computes K(q) or τ of L configurations at once (`fk_many`,
+//! `inverse_dynamics_many`, see [`crate::simd::batch`]).
+//!
+//! The generated code writes its bodies once, generic over [`Real`]: the scalar methods
+//! run them on `T: RealField + Copy`, the batches on [`F64s`] and [`F32s`], one vector
+//! register of the target ([`F64_LANES`]), SIMD vectors of the `wide` crate whose `sin_cos` is the
+//! lane-parallel polynomial of [`crate::simd::trig`] on each angle's lanes. Each lane
+//! computes what the scalar body computes for its configuration, bit for bit.
+
+use core::ops::{Add, Mul, Neg, Sub};
+
+use nalgebra::{RealField, Scalar};
+use simba::scalar::{SubsetOf, SupersetOf};
+
+use crate::simd::trig;
+
+/// The scalar of a generated body: what `fk`, `jacobian` and `inverse_dynamics` need
+/// (+, −, ×, negation, constants from f64, `sin_cos` of their angles). Every
+/// `RealField + Copy` type is one, and so are [`Lanes`] of f64 and f32.
+pub trait Real:
+    Scalar + Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self> + SupersetOf<f64>
+{
+    /// 0.
+    fn zero() -> Self;
+    /// 1.
+    fn one() -> Self;
+    /// `(sin x_i, cos x_i)` of every angle, as [`trig::sin_cos_all`].
+    fn sin_cos_each<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]);
+}
+
+impl<T: RealField + Copy> Real for T {
+    #[inline(always)]
+    fn zero() -> Self {
+        nalgebra::zero()
+    }
+
+    #[inline(always)]
+    fn one() -> Self {
+        nalgebra::one()
+    }
+
+    #[inline(always)]
+    fn sin_cos_each<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
+        trig::sin_cos_scalars(x)
+    }
+}
+
+/// Values side by side, one per configuration, in a SIMD vector of the `wide` crate
+/// (SSE2, AVX, NEON or WASM SIMD where the target has them, else plain arrays): +, −
+/// and × lane by lane, negation by the sign bit (−0 stays −0, as for a scalar).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(transparent)]
+pub struct Lanes<V>(pub V);
+
+/// [`F64_LANES`] f64 configurations side by side: one vector register of the target.
+#[cfg(target_feature = "avx")]
+pub type F64s = Lanes<wide::f64x4>;
+/// [`F64_LANES`] f64 configurations side by side: one vector register of the target.
+#[cfg(not(target_feature = "avx"))]
+pub type F64s = Lanes<wide::f64x2>;
+/// [`F32_LANES`] f32 configurations side by side: one vector register of the target.
+#[cfg(target_feature = "avx")]
+pub type F32s = Lanes<wide::f32x8>;
+/// [`F32_LANES`] f32 configurations side by side: one vector register of the target.
+#[cfg(not(target_feature = "avx"))]
+pub type F32s = Lanes<wide::f32x4>;
+/// f64 configurations a batch computes at once: 4 with AVX's 256-bit registers, else 2
+/// (SSE2, NEON, WASM SIMD: 128 bits). Lanes that span two registers double the body's
+/// register pressure, and its spills cost more than the lanes gain.
+pub const F64_LANES: usize = if cfg!(target_feature = "avx") { 4 } else { 2 };
+/// f32 configurations a batch computes at once: 8 with AVX, else 4, as [`F64_LANES`].
+pub const F32_LANES: usize = 2 * F64_LANES;
+
+/// Lanes of `L` values of `U`, in and out.
+pub trait Pack<U, const L: usize>: Real {
+    /// The lanes `x`, lane l from `x[l]`.
+    fn pack(x: [U; L]) -> Self;
+    /// The lanes as an array.
+    fn unpack(self) -> [U; L];
+}
+
+/// `impl $op for Lanes<V>` by V's own.
+macro_rules! lane_op {
+    ($op:ident, $method:ident) => {
+        impl<V: $op<Output = V>> $op for Lanes<V> {
+            type Output = Self;
+            #[inline(always)]
+            fn $method(self, rhs: Self) -> Self {
+                Self(self.0.$method(rhs.0))
+            }
+        }
+    };
+}
+
+lane_op!(Add, add);
+lane_op!(Sub, sub);
+lane_op!(Mul, mul);
+
+/// `Real`, `Pack` and `convert::<f64, _>` (the generated constants) for the lanes of a
+/// `wide` vector of `$t`.
+macro_rules! lanes_of {
+    ($v:ty, $t:ty, $l:expr, $sin_cos:path) => {
+        impl Neg for Lanes<$v> {
+            type Output = Self;
+            #[inline(always)]
+            fn neg(self) -> Self {
+                Self(self.0 ^ <$v>::splat(-0.0))
+            }
+        }
+
+        impl SubsetOf<Lanes<$v>> for f64 {
+            #[inline(always)]
+            fn to_superset(&self) -> Lanes<$v> {
+                Lanes(<$v>::splat(*self as $t))
+            }
+
+            #[inline(always)]
+            fn from_superset_unchecked(element: &Lanes<$v>) -> Self {
+                f64::from(element.0.to_array()[0])
+            }
+
+            #[inline(always)]
+            fn is_in_subset(element: &Lanes<$v>) -> bool {
+                element.0.to_array().windows(2).all(|w| w[0] == w[1])
+            }
+        }
+
+        impl Real for Lanes<$v> {
+            #[inline(always)]
+            fn zero() -> Self {
+                Self(<$v>::splat(0.0))
+            }
+
+            #[inline(always)]
+            fn one() -> Self {
+                Self(<$v>::splat(1.0))
+            }
+
+            #[inline(always)]
+            fn sin_cos_each<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
+                // Angle by angle, the scalar path's lane-parallel call on its lanes.
+                let (mut s, mut c) = ([Self::zero(); K], [Self::zero(); K]);
+                for i in 0..K {
+                    let (si, ci) = $sin_cos(x[i].0.to_array());
+                    (s[i], c[i]) = (Self(<$v>::new(si)), Self(<$v>::new(ci)));
+                }
+                (s, c)
+            }
+        }
+
+        impl Pack<$t, $l> for Lanes<$v> {
+            #[inline(always)]
+            fn pack(x: [$t; $l]) -> Self {
+                Self(<$v>::new(x))
+            }
+
+            #[inline(always)]
+            fn unpack(self) -> [$t; $l] {
+                self.0.to_array()
+            }
+        }
+    };
+}
+
+#[cfg(target_feature = "avx")]
+lanes_of!(wide::f64x4, f64, F64_LANES, trig::f64_lanes::sin_cos_all);
+#[cfg(target_feature = "avx")]
+lanes_of!(wide::f32x8, f32, F32_LANES, trig::f32_lanes::sin_cos_all);
+#[cfg(not(target_feature = "avx"))]
+lanes_of!(wide::f64x2, f64, F64_LANES, trig::f64_lanes::sin_cos_all);
+#[cfg(not(target_feature = "avx"))]
+lanes_of!(wide::f32x4, f32, F32_LANES, trig::f32_lanes::sin_cos_all);
