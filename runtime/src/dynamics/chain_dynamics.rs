@@ -1,7 +1,6 @@
 //! `impl Dynamics for DhChain`: each quantity by the fastest of the algorithms in
-//! [`crate::dynamics::lagrange`], [`crate::dynamics::rnea`] and [`crate::dynamics::crba`] (measured by the
-//! `dynamics_algorithms` bench on a 6-DoF PUMA 560), all of which stay public and are
-//! tested against each other.
+//! [`lagrange`], [`rnea`] and [`crba`] (measured by the `dynamics_algorithms` bench on a
+//! 6-DoF PUMA 560), all of which stay public and are tested against each other.
 //!
 //! A link without inertial parameters counts as massless, so on a table without any
 //! (`DhChain::has_dynamics() == false`) D, C, G and τ are all zero, and
@@ -10,9 +9,10 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
+use super::forward::{pivot_is_positive, solve_checked, DynamicsError};
+use super::interface::Dynamics;
+use super::{crba, lagrange, rnea};
 use crate::model::chain::DhChain;
-use crate::dynamics::{self, Dynamics, DynamicsError};
-use crate::dynamics::{crba, lagrange, rnea};
 
 impl<T: RealField + Copy, const N: usize> Dynamics<T, N> for DhChain<T, N> {
     /// D(q) by the composite-rigid-body algorithm ([`crba::mass_matrix`]).
@@ -38,7 +38,7 @@ impl<T: RealField + Copy, const N: usize> Dynamics<T, N> for DhChain<T, N> {
     }
 
     /// q̈ = D⁻¹ (τ − C q̇ − G) as the trait's provided method (each pivot against its
-    /// own diagonal entry, [`dynamics::pivot_is_positive`]), and besides each D_jj above
+    /// own diagonal entry, [`pivot_is_positive`]), and besides each D_jj above
     /// the rounding of its own world-frame sum: D_jj > (N + 1) ε σ_j with σ_j of
     /// [`crba::mass_matrix_and_scales`], so that a joint that moves no mass (D_jj = 0,
     /// computed as a residue of order ε σ_j) makes D singular here too.
@@ -49,7 +49,7 @@ impl<T: RealField + Copy, const N: usize> Dynamics<T, N> for DhChain<T, N> {
         tau: &SVector<T, N>,
     ) -> Result<SVector<T, N>, DynamicsError> {
         let (d, scales) = crba::mass_matrix_and_scales(self, q);
-        let significant = |j: usize| dynamics::pivot_is_positive(N, d[(j, j)], scales[j]);
-        super::interface::solve_checked(&d, significant, || tau - self.bias(q, qd))
+        let significant = |j: usize| pivot_is_positive(N, d[(j, j)], scales[j]);
+        solve_checked(&d, significant, || tau - self.bias(q, qd))
     }
 }

@@ -12,8 +12,8 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-use crate::model::chain::DhChain;
 use crate::dynamics::spatial::{Spatial, SpatialInertia, WorldLinks};
+use crate::model::chain::DhChain;
 
 /// The inertia matrix D(q), D_ij = s_iᵀ I^c_max(i,j) s_j, N×N symmetric. O(N²).
 #[must_use]

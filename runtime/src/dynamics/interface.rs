@@ -2,68 +2,8 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
+use super::forward::{solve_checked, DynamicsError};
 use crate::kinematics::Kinematics;
-
-/// Why a dynamics computation has no answer.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[non_exhaustive]
-pub enum DynamicsError {
-    /// The mass matrix D(q) is not (numerically) positive definite, so D q̈ = b has no
-    /// unique solution.
-    SingularMassMatrix,
-}
-
-impl core::fmt::Display for DynamicsError {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        match self {
-            Self::SingularMassMatrix => write!(f, "the mass matrix D(q) is not positive definite"),
-        }
-    }
-}
-
-#[cfg(feature = "std")]
-impl std::error::Error for DynamicsError {}
-
-/// Whether the pivot p_j of D = L diag(p) Lᵀ (p_j = L_jj² of D = L Lᵀ) of an N×N mass
-/// matrix is positive beyond rounding: p_j > c ε |D_jj| with c = N + 1 and ε the
-/// machine epsilon of `T`. The factors of a symmetric D computed in floating point are
-/// those of D + ΔD with |ΔD_jj| ≤ (N + 1) ε D_jj to first order (Higham, *Accuracy and
-/// Stability of Numerical Algorithms*, 2nd ed., Thm. 10.3), so a smaller pivot cannot be
-/// told from zero; the test is relative to the pivot's own diagonal entry, never to the
-/// largest one. NaN fails. The runtime and the generated code both decide with it.
-///
-/// ```
-/// use denavit_runtime::dynamics::pivot_is_positive;
-/// // A 1e-6 kg·m² flange whose pivot is half its diagonal entry, in f32: positive.
-/// assert!(pivot_is_positive(7, 0.5e-6_f32, 1e-6));
-/// // A pivot that is rounding noise of its diagonal entry, or zero: singular.
-/// assert!(!pivot_is_positive(7, 1e-7_f32 * 1e-6, 1e-6));
-/// assert!(!pivot_is_positive(7, 0.0_f64, 0.0));
-/// assert!(!pivot_is_positive(2, f64::NAN, 1.0));
-/// ```
-#[inline]
-#[must_use]
-pub fn pivot_is_positive<T: RealField + Copy>(n: usize, pivot: T, d_jj: T) -> bool {
-    pivot > T::default_epsilon() * nalgebra::convert::<f64, T>((n + 1) as f64) * d_jj.abs()
-}
-
-/// x = D⁻¹ b by Cholesky factorisation D = L Lᵀ, `b` computed only for a D that passes:
-/// every pivot L_jj² [`pivot_is_positive`] against D_jj, and `significant(j)` for every j.
-///
-/// # Errors
-/// [`DynamicsError::SingularMassMatrix`] otherwise.
-pub(crate) fn solve_checked<T: RealField + Copy, const N: usize>(
-    d: &SMatrix<T, N, N>,
-    significant: impl Fn(usize) -> bool,
-    b: impl FnOnce() -> SVector<T, N>,
-) -> Result<SVector<T, N>, DynamicsError> {
-    let chol = d.cholesky().ok_or(DynamicsError::SingularMassMatrix)?;
-    let l = chol.l_dirty();
-    match (0..N).all(|j| pivot_is_positive(N, l[(j, j)] * l[(j, j)], d[(j, j)]) && significant(j)) {
-        true => Ok(chol.solve(&b())),
-        false => Err(DynamicsError::SingularMassMatrix),
-    }
-}
 
 /// Rigid-body dynamics of an N-joint chain: D(q) q̈ + C(q, q̇) q̇ + G(q) = τ, with C in the
 /// Christoffel form of the lecture, so that Ḋ − 2C is skew-symmetric.
@@ -114,8 +54,8 @@ pub trait Dynamics<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
 
     /// Forward dynamics q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by Cholesky factorisation
     /// D = L Lᵀ, with C q̇ + G = [`Dynamics::bias`]. D counts as singular unless every pivot
-    /// p_j = L_jj² passes [`pivot_is_positive`], p_j > (N + 1) ε |D_jj|: each pivot
-    /// against its own diagonal entry, so a light wrist next to a heavy shoulder is not
+    /// p_j = L_jj² passes [`pivot_is_positive`](super::pivot_is_positive), p_j > (N + 1) ε |D_jj|:
+    /// each pivot against its own diagonal entry, so a light wrist next to a heavy shoulder is not
     /// mistaken for a singular D, and a D that is singular up to rounding is reported
     /// rather than inverted.
     ///

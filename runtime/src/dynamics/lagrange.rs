@@ -24,8 +24,8 @@
 
 use nalgebra::{Matrix4, RealField, SMatrix, SVector, Vector3};
 
-use crate::model::chain::DhChain;
 use crate::kinematics::Kinematics;
+use crate::model::chain::DhChain;
 use crate::model::pseudo_inertia::pseudo_inertia;
 
 /// The per-configuration terms every Lagrange quantity is built from.

@@ -7,9 +7,11 @@
 
 mod chain_dynamics;
 pub mod crba;
+mod forward;
 mod interface;
 pub mod lagrange;
 pub mod rnea;
 mod spatial;
 
-pub use interface::{pivot_is_positive, Dynamics, DynamicsError};
+pub use forward::{pivot_is_positive, DynamicsError};
+pub use interface::Dynamics;

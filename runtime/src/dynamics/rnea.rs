@@ -17,8 +17,8 @@
 
 use nalgebra::{RealField, SMatrix, SVector, Vector3};
 
-use crate::model::chain::DhChain;
 use crate::dynamics::spatial::{Spatial, WorldLinks};
+use crate::model::chain::DhChain;
 
 /// One pass of the recursion at the configuration of `links`, base acceleration `a_0`.
 fn recurse<T: RealField + Copy, const N: usize>(

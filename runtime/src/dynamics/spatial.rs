@@ -1,15 +1,15 @@
 //! Spatial vectors and inertias in the world frame, about the world origin (Featherstone's
-//! notation), for [`crate::dynamics::rnea`] and [`crate::dynamics::crba`]: every quantity of every link is
-//! expressed in the one frame, so the DH convention and the base only enter through the
-//! link frames T_k and the joint twists.
+//! notation), for [`rnea`](super::rnea) and [`crba`](super::crba): every quantity of every
+//! link is expressed in the one frame, so the DH convention and the base only enter
+//! through the link frames T_k and the joint twists.
 
 use core::ops::{Add, AddAssign, Mul};
 
 use nalgebra::{Matrix3, Matrix4, RealField, SVector, Vector3};
 
+use crate::kinematics::Kinematics;
 use crate::model::chain::DhChain;
 use crate::model::inertial::Inertial;
-use crate::kinematics::Kinematics;
 
 /// A motion (ω, v) or force (n, f) vector, the linear part taken at the world origin.
 #[derive(Clone, Copy, Debug, PartialEq)]

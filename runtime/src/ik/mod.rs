@@ -1,4 +1,4 @@
-//! Inverse kinematics: numeric, for any table and task (`numeric.rs`: Newton and damped
+//! Inverse kinematics: numeric, for any table and task ([`numeric`]: Newton and damped
 //! least squares within the joint limits, what [`Kinematics::ik`](crate::Kinematics::ik)
 //! calls), and every solution in closed form for the families that have one
 //! ([`closed_form`]).

@@ -5,6 +5,7 @@
 //! singularity measures ([`singularity`]), J̇ q̇ ([`jacobian_dot`]) and the reach of a
 //! chain ([`reach`]).
 
+mod chain_kinematics;
 mod interface;
 pub mod jacobian_dot;
 pub mod pose;

@@ -10,7 +10,7 @@ use core::any::TypeId;
 use nalgebra::{RealField, SMatrix, SVector};
 use simba::scalar::SubsetOf;
 
-use crate::simd::lanes::{Pack, F32s, F64s, F32_LANES, F64_LANES};
+use crate::simd::lanes::{F32s, F64s, Pack, F32_LANES, F64_LANES};
 
 /// `out[k] = body(inputs[0][k], …, inputs[M−1][k])` for every k below the shortest
 /// length of `out` and the inputs (entries beyond it are left as they are).

@@ -10,41 +10,10 @@
 
 use core::ops::{Add, Mul, Neg, Sub};
 
-use nalgebra::{RealField, Scalar};
-use simba::scalar::{SubsetOf, SupersetOf};
+use simba::scalar::SubsetOf;
 
-use crate::simd::trig;
-
-/// The scalar of a generated body: what `fk`, `jacobian` and `inverse_dynamics` need
-/// (+, −, ×, negation, constants from f64, `sin_cos` of their angles). Every
-/// `RealField + Copy` type is one, and so are [`Lanes`] of f64 and f32.
-pub trait Real:
-    Scalar + Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self> + SupersetOf<f64>
-{
-    /// 0.
-    fn zero() -> Self;
-    /// 1.
-    fn one() -> Self;
-    /// `(sin x_i, cos x_i)` of every angle, as [`trig::sin_cos_all`].
-    fn sin_cos_each<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]);
-}
-
-impl<T: RealField + Copy> Real for T {
-    #[inline(always)]
-    fn zero() -> Self {
-        nalgebra::zero()
-    }
-
-    #[inline(always)]
-    fn one() -> Self {
-        nalgebra::one()
-    }
-
-    #[inline(always)]
-    fn sin_cos_each<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
-        trig::sin_cos_scalars(x)
-    }
-}
+pub use super::real::Real;
+use super::trig::{f32_lanes, f64_lanes};
 
 /// Values side by side, one per configuration, in a SIMD vector of the `wide` crate
 /// (SSE2, AVX, NEON or WASM SIMD where the target has them, else plain arrays): +, −
@@ -164,10 +133,10 @@ macro_rules! lanes_of {
 }
 
 #[cfg(target_feature = "avx")]
-lanes_of!(wide::f64x4, f64, F64_LANES, trig::f64_lanes::sin_cos_all);
+lanes_of!(wide::f64x4, f64, F64_LANES, f64_lanes::sin_cos_all);
 #[cfg(target_feature = "avx")]
-lanes_of!(wide::f32x8, f32, F32_LANES, trig::f32_lanes::sin_cos_all);
+lanes_of!(wide::f32x8, f32, F32_LANES, f32_lanes::sin_cos_all);
 #[cfg(not(target_feature = "avx"))]
-lanes_of!(wide::f64x2, f64, F64_LANES, trig::f64_lanes::sin_cos_all);
+lanes_of!(wide::f64x2, f64, F64_LANES, f64_lanes::sin_cos_all);
 #[cfg(not(target_feature = "avx"))]
-lanes_of!(wide::f32x4, f32, F32_LANES, trig::f32_lanes::sin_cos_all);
+lanes_of!(wide::f32x4, f32, F32_LANES, f32_lanes::sin_cos_all);

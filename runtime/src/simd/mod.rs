@@ -5,4 +5,5 @@
 
 pub mod batch;
 pub mod lanes;
+mod real;
 pub mod trig;

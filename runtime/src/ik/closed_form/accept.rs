@@ -6,10 +6,10 @@
 
 use nalgebra::{Matrix3, Matrix4, RealField, SMatrix, SVector, Vector3, Vector6};
 
-use super::{wrap_angle, IkSolutions};
+use super::solutions::{wrap_angle, IkSolutions};
+use crate::kinematics::task::pose_error;
 use crate::kinematics::Kinematics;
 use crate::model::table::JointKind;
-use crate::kinematics::task::pose_error;
 
 /// atan2(y, x), or 0 when `a` ≤ 0 or `b` ≤ 0: the angle of subproblem 1 when one of
 /// its vectors is (within rounding) on the axis, where every angle fits and 0 is taken.

@@ -11,8 +11,8 @@ use core::fmt;
 
 use nalgebra::{Matrix4, RealField, SVector, Vector3};
 
-use crate::model::chain::DhChain;
 use crate::kinematics::Kinematics;
+use crate::model::chain::DhChain;
 use crate::model::table::JointKind;
 
 /// The closed-form family of a table, from [`DhChain::ik_family`].

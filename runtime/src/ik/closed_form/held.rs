@@ -9,11 +9,15 @@
 
 use nalgebra::{Matrix4, RealField, SVector, Vector3};
 
+use super::accept::Acceptance;
 use super::family::{ClosedFormIkError, Geometry, IkFamily, Plan};
+use super::nearest;
+use super::rigid::is_rigid;
+use super::solutions::IkSolutions;
+use super::solver::candidates;
 use super::subproblems::rotation;
-use super::{candidates, is_rigid, Acceptance, IkSolutions};
-use crate::model::chain::DhChain;
 use crate::kinematics::Kinematics;
+use crate::model::chain::DhChain;
 use crate::model::table::JointKind;
 
 /// F = Δ_f(q_f) as a 4 × 4 transform: the rotation by q_f about the axis through c_f
@@ -124,6 +128,6 @@ impl<T: RealField + Copy> DhChain<T, 7> {
     ) -> Result<Option<SVector<T, 7>>, ClosedFormIkError> {
         let all = self.ik_all_free(target, free, q_free)?;
         let solve = |t: &Matrix4<T>| self.ik_all_free(t, free, q_free).unwrap_or_else(|_| IkSolutions::new(self.joints.map(|j| j.kind)));
-        Ok(super::nearest::with_first_from(self, target, q_ref, Some(free), all, solve).nearest_of(self, q_ref, Some(free)))
+        Ok(nearest::with_first_from(self, target, q_ref, Some(free), all, solve).nearest_of(self, q_ref, Some(free)))
     }
 }

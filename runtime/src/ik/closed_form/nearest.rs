@@ -8,7 +8,7 @@
 use nalgebra::{Matrix4, RealField, SVector};
 
 use super::accept::within_limits;
-use super::{wrap_angle, IkSolutions};
+use super::solutions::{wrap_angle, IkSolutions};
 use crate::kinematics::Kinematics;
 use crate::model::table::JointKind;
 

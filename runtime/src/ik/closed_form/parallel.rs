@@ -19,9 +19,9 @@ use nalgebra::{Matrix3, RealField, SVector, Vector3};
 
 use super::family::Geometry;
 use super::planar::normal_to;
+use super::solutions::Candidates;
 use super::subproblems::{rotation, sp1, sp3, sp4};
 use super::wrist::turns_to_angle;
-use super::Candidates;
 
 /// Every candidate for the pose (R_E, t_E) = T K(0)⁻¹.
 pub(crate) fn solve<T: RealField + Copy, const N: usize>(

@@ -15,8 +15,8 @@
 use nalgebra::{Matrix3, RealField, SVector, Vector3};
 
 use super::family::Geometry;
+use super::solutions::Candidates;
 use super::subproblems::{normal_part, rotation, sp1, sp3};
-use super::Candidates;
 
 /// A unit vector normal to the unit vector h.
 pub(crate) fn normal_to<T: RealField + Copy>(h: &Vector3<T>) -> Vector3<T> {

@@ -18,8 +18,8 @@
 use nalgebra::{Matrix3, RealField, SVector, Vector3};
 
 use super::family::{Geometry, Shoulder};
+use super::solutions::Candidates;
 use super::subproblems::{normal_part, on_axis, rotation, sp1, sp2, sp3, sp4, Roots};
-use super::Candidates;
 use crate::model::table::JointKind;
 
 /// Every candidate for the pose (R_E, t_E) = T K(0)⁻¹; `w` the wrist centre at q = 0.

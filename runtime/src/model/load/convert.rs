@@ -5,8 +5,8 @@
 
 use core::ops::Range;
 
+use super::errors::LoadErrorKind;
 use super::raw::{one_of, Num, Nums, Place, Problem, RawJoint, RawTable, RawTransform, RawUnits, Spanned};
-use super::LoadErrorKind;
 use crate::model::inertial::Inertial;
 use crate::model::table::{Convention, DhTable, Joint, JointKind, TableError, Transform, DEFAULT_GRAVITY, MAX_JOINTS};
 

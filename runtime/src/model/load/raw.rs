@@ -10,7 +10,7 @@ use core::ops::Range;
 
 use toml_edit::{ArrayOfTables, ImDocument, Item, Table, Value};
 
-use super::LoadErrorKind;
+use super::errors::LoadErrorKind;
 
 /// A value and the byte range of its text.
 #[derive(Clone, Debug, PartialEq)]

@@ -176,11 +176,11 @@ fn all<F: Float, const K: usize>(y: [F; K], x: [F; K]) -> [F; K] {
 pub fn atan2_all<T: RealField + Copy, const K: usize>(y: [T; K], x: [T; K]) -> [T; K] {
     let any: &dyn core::any::Any = &(y, x);
     if let Some((y, x)) = any.downcast_ref::<([f64; K], [f64; K])>() {
-        if let Some(out) = super::cast_one(all(*y, *x)) {
+        if let Some(out) = super::scalars::cast_one(all(*y, *x)) {
             return out;
         }
     } else if let Some((y, x)) = any.downcast_ref::<([f32; K], [f32; K])>() {
-        if let Some(out) = super::cast_one(all(*y, *x)) {
+        if let Some(out) = super::scalars::cast_one(all(*y, *x)) {
             return out;
         }
     }

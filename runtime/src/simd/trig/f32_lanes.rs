@@ -2,7 +2,7 @@
 //! (16 + 16 + 16 + 24 bits) for |x| < 256, an integer Payne–Hanek reduction beyond, and
 //! Cephes' single-precision minimax kernels.
 
-use super::{quadrant, Lane};
+use super::float::{quadrant, Lane};
 
 /// 2/π.
 const INV_PIO2: f32 = core::f32::consts::FRAC_2_PI;

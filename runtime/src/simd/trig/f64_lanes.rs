@@ -3,7 +3,7 @@
 
 use nalgebra::ComplexField;
 
-use super::{quadrant, Lane};
+use super::float::{quadrant, Lane};
 
 /// 2/π.
 const INV_PIO2: f64 = core::f64::consts::FRAC_2_PI;

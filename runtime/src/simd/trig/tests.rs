@@ -1,7 +1,8 @@
 //! [`sin_cos_all`] against libm (std's `sin` and `cos`): random and adversarial angles,
 //! every lane of arrays of several lengths.
 
-use super::{scalar, sin_cos_all};
+use super::scalars::scalar;
+use super::sin_cos_all;
 use crate::SplitMix64;
 
 /// The distance of `a` from `b` in units in the last place (0 for two NaNs).

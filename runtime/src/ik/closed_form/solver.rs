@@ -1,0 +1,131 @@
+//! The runtime twin of the generated solver: [`DhChain::ik_family`], [`DhChain::ik_all`]
+//! and [`DhChain::ik_nearest`]. The table's family ([`Geometry::classify`]), the raw
+//! candidates of its solver (planar, wrist or parallel), each passed through the family's
+//! [`Acceptance`].
+
+use nalgebra::{Matrix3, Matrix4, RealField, SVector, Vector3};
+
+use super::accept::Acceptance;
+use super::family::{ClosedFormIkError, Geometry, IkFamily, Plan};
+use super::rigid::is_rigid;
+use super::solutions::{Candidates, IkSolutions};
+use super::{nearest, parallel, planar, wrist};
+use crate::model::chain::DhChain;
+
+/// E = T K(0)⁻¹ as (R_E, t_E), for T = (r_t, p_t) and K(0) = `m`.
+fn pose_over_home<T: RealField + Copy>(m: &Matrix4<T>, r_t: &Matrix3<T>, p_t: &Vector3<T>) -> (Matrix3<T>, Vector3<T>) {
+    let r_m = m.fixed_view::<3, 3>(0, 0).into_owned();
+    let p_m: Vector3<T> = m.fixed_view::<3, 1>(0, 3).into_owned();
+    let r_e = r_t * r_m.transpose();
+    (r_e, p_t - r_e * p_m)
+}
+
+/// The acceptance test of a family: the full pose, or the task of a planar arm
+/// (position normal to h, plus along h for the SCARA; the rotation about h for 3R and
+/// SCARA).
+fn acceptance<T: RealField + Copy>(plan: &Plan<T>, scale: T) -> Acceptance<T> {
+    match plan {
+        Plan::Planar { h, count, prismatic, .. } => Acceptance::planar(h, *count == 3, prismatic.is_some(), scale),
+        _ => Acceptance::full_pose(scale),
+    }
+}
+
+/// The raw candidates of the solver of `plan` for `target` (a rigid transform).
+pub(super) fn candidates<T: RealField + Copy, const N: usize>(g: &Geometry<T, N>, plan: &Plan<T>, target: &Matrix4<T>) -> Candidates<T, N> {
+    let eps = T::default_epsilon() * nalgebra::convert(1e3);
+    let r_t: Matrix3<T> = target.fixed_view::<3, 3>(0, 0).into_owned();
+    let p_t: Vector3<T> = target.fixed_view::<3, 1>(0, 3).into_owned();
+    let mut raw = Candidates::new();
+    match plan {
+        Plan::Planar { h, revolute, count, prismatic } => {
+            planar::solve(g, h, &revolute[..*count], *prismatic, &r_t, &p_t, eps, &mut raw);
+        }
+        Plan::Wrist { w, shoulder } => {
+            let (r_e, t_e) = pose_over_home(&g.m, &r_t, &p_t);
+            wrist::solve(g, w, shoulder, &r_e, &t_e, eps, &mut raw);
+        }
+        Plan::Parallel { p56 } => {
+            let (r_e, t_e) = pose_over_home(&g.m, &r_t, &p_t);
+            parallel::solve(g, p56, &r_e, &t_e, eps, &mut raw);
+        }
+    }
+    raw
+}
+
+impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
+    /// The closed-form family of the table, or why it has none, e.g.
+    /// "axes 4, 5, 6 do not meet: axes 5 and 6 are 0.1 m apart". Axes are compared as
+    /// lines at q = 0 with a tolerance of max(1e-10, 100 ε) relative to the arm's size
+    /// (Σ |a_i| + |d_i| + stroke + base and tool offsets): a calibrated wrist that misses
+    /// by 1e-7 m is not spherical.
+    ///
+    /// ```
+    /// use denavit_runtime::closed_form::IkFamily;
+    /// use denavit_runtime::{Convention, DhChain, DhTable, Joint};
+    /// let table = DhTable::new("2R", Convention::Standard)
+    ///     .with_joints([Joint::revolute(0.0, 0.0, 1.0, 0.0), Joint::revolute(0.0, 0.0, 0.8, 0.0)])?;
+    /// assert_eq!(DhChain::<f64, 2>::from_table(&table)?.ik_family(), Ok(IkFamily::Planar2R));
+    /// # Ok::<(), denavit_runtime::TableError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// The [`ClosedFormIkError`] naming the condition that fails.
+    pub fn ik_family(&self) -> Result<IkFamily, ClosedFormIkError> {
+        Geometry::new(self).classify().map(|p| p.family())
+    }
+
+    /// Every solution q of K(q) = `target` in closed form (see [`closed_form`](super)):
+    /// within the joint limits, duplicates merged, each reproducing the target's task to
+    /// min(1e4 ε, 1e-5) relative to the arm's size; empty when unreachable. Degenerate poses give
+    /// finite solutions: at the wrist singularity q_4 = 0, with the wrist centre on
+    /// axis 1 q_1 = 0, a stretched elbow once.
+    ///
+    /// ```
+    /// use denavit_runtime::{Convention, DhChain, DhTable, Joint, Kinematics};
+    /// use denavit_runtime::nalgebra::Vector2;
+    /// let table = DhTable::new("2R", Convention::Standard)
+    ///     .with_joints([Joint::revolute(0.0, 0.0, 1.0, 0.0), Joint::revolute(0.0, 0.0, 0.8, 0.0)])?;
+    /// let arm = DhChain::<f64, 2>::from_table(&table)?;
+    /// let q = Vector2::new(0.3, 1.2);
+    /// let all = arm.ik_all(&arm.fk(&q)).unwrap();
+    /// // elbow up and elbow down: q_2 = ±1.2
+    /// assert_eq!(all.len(), 2);
+    /// assert!(all.iter().any(|s| (s - q).norm() < 1e-12));
+    /// assert!(all.iter().any(|s| (s[1] + 1.2).abs() < 1e-12));
+    /// # Ok::<(), denavit_runtime::TableError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`ClosedFormIkError`]: the table is in no family, or the target is no finite
+    /// rigid transform.
+    pub fn ik_all(&self, target: &Matrix4<T>) -> Result<IkSolutions<T, N>, ClosedFormIkError> {
+        let g = Geometry::new(self);
+        let plan = g.classify()?;
+        if !is_rigid(target) {
+            return Err(ClosedFormIkError::InvalidTarget);
+        }
+        let raw = candidates(&g, &plan, target);
+        let accept = acceptance(&plan, g.scale);
+        let mut out = IkSolutions::new(g.kind);
+        for q in raw {
+            accept.push(self, target, q, &mut out);
+        }
+        Ok(out)
+    }
+
+    /// The solution of [`DhChain::ik_all`] nearest to `q_ref` (2π-aware joint
+    /// distance, the free angle of coaxial joints from `q_ref`:
+    /// [`IkSolutions::nearest_of`]); `Ok(None)` when unreachable.
+    ///
+    /// # Errors
+    /// As [`DhChain::ik_all`].
+    pub fn ik_nearest(
+        &self,
+        target: &Matrix4<T>,
+        q_ref: &SVector<T, N>,
+    ) -> Result<Option<SVector<T, N>>, ClosedFormIkError> {
+        let all = self.ik_all(target)?;
+        let all = nearest::with_first_from(self, target, q_ref, None, all, |t| self.ik_all(t).unwrap_or_else(|_| IkSolutions::new(self.joints.map(|j| j.kind))));
+        Ok(all.nearest_of(self, q_ref, None))
+    }
+}
