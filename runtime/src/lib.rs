@@ -4,14 +4,16 @@
 //! links and is the reference the generated code is checked against.
 //!
 //! The crate is laid out by the lecture's parts, each a folder that imports only the
-//! ones before it (and [`kinematics`]'s numeric IK from [`ik`]):
+//! ones before it (no file or folder imports one that imports it back):
 //!
 //! - [`model`]: what a robot is: the table, its loader, the inertial parameters, the
 //!   elementary transforms, and the chain of a table in a scalar type;
-//! - [`kinematics`]: K(q), the frames, the Jacobian and what follows from them;
-//! - [`dynamics`]: D, C, G and τ, one algorithm a file;
-//! - [`ik`]: inverse kinematics, numeric and in closed form;
-//! - [`simd`]: lanes of configurations, lane-parallel trig, batches.
+//! - [`kinematics`]: K(q), the frames, the Jacobian and what follows from them, numeric
+//!   IK included (it needs only K, J and the task);
+//! - [`dynamics`]: D, C, G and τ, one algorithm a file (on `model` and `kinematics`);
+//! - [`ik`]: inverse kinematics in closed form (on `model` and `kinematics`), and the
+//!   numeric solver under its flat-layout paths;
+//! - [`simd`]: lanes of configurations, lane-parallel trig, batches (on nothing else).
 //!
 //! The modules of the earlier flat layout keep their paths (`denavit_runtime::table`,
 //! `denavit_runtime::lanes`, …): they are re-exported here.

@@ -6,8 +6,8 @@ use nalgebra::{
     Isometry3, Matrix4, Point3, RealField, Rotation3, SMatrix, SVector, Translation3, UnitQuaternion, Vector3, Vector6,
 };
 
-use crate::ik::numeric::{self, IkError, IkOptions, IkSolution};
 use crate::kinematics::jacobian_dot;
+use crate::kinematics::numeric_ik::{self, IkError, IkOptions, IkSolution};
 use crate::kinematics::pose::{self, PoseError};
 use crate::kinematics::singularity;
 use crate::kinematics::task::Task;
@@ -186,7 +186,7 @@ pub trait Kinematics<T: RealField + Copy, const N: usize> {
     /// Numeric inverse kinematics from `q0`: a q within the joint limits with
     /// ‖S e(q)‖ ≤ `options.tolerance`, e = [p_target − p(q); ω(R_target R(q)ᵀ)] and S the
     /// task selection. Newton δq = J⁻¹ e for a square task, damped least squares
-    /// δq = Jᵀ(J Jᵀ + λ² I)⁻¹ e otherwise (see [`ik::numeric`](crate::ik::numeric)). A
+    /// δq = Jᵀ(J Jᵀ + λ² I)⁻¹ e otherwise (see [`numeric_ik`](crate::kinematics::numeric_ik)). A
     /// target farther from the base than [`Kinematics::reach`] is [`IkError::Unreachable`]
     /// before any step.
     ///
@@ -213,7 +213,7 @@ pub trait Kinematics<T: RealField + Copy, const N: usize> {
         q0: &SVector<T, N>,
         options: &IkOptions<T>,
     ) -> Result<IkSolution<T, N>, IkError<T, N>> {
-        numeric::solve_within(self.reach(), |q| self.fk(q), |q| self.jacobian(q), self.joint_limits(), target, q0, options)
+        numeric_ik::solve_within(self.reach(), |q| self.fk(q), |q| self.jacobian(q), self.joint_limits(), target, q0, options)
     }
 
     /// The singular values σ_1 ≥ … ≥ σ_N of the task Jacobian S J(q); those past

@@ -13,7 +13,7 @@ use core::ops::{Add, Mul, Neg, Sub};
 use simba::scalar::SubsetOf;
 
 pub use super::real::Real;
-use super::trig::{f32_lanes, f64_lanes};
+use super::trig::{f32_lanes, f64_lanes, SinCos};
 
 /// Values side by side, one per configuration, in a SIMD vector of the `wide` crate
 /// (SSE2, AVX, NEON or WASM SIMD where the target has them, else plain arrays): +, −
@@ -66,7 +66,7 @@ lane_op!(Add, add);
 lane_op!(Sub, sub);
 lane_op!(Mul, mul);
 
-/// `Real`, `Pack` and `convert::<f64, _>` (the generated constants) for the lanes of a
+/// `Real`, `SinCos`, `Pack` and `convert::<f64, _>` (the generated constants) for the lanes of a
 /// `wide` vector of `$t`.
 macro_rules! lanes_of {
     ($v:ty, $t:ty, $l:expr, $sin_cos:path) => {
@@ -105,7 +105,9 @@ macro_rules! lanes_of {
             fn one() -> Self {
                 Self(<$v>::splat(1.0))
             }
+        }
 
+        impl SinCos for Lanes<$v> {
             #[inline(always)]
             fn sin_cos_each<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
                 // Angle by angle, the scalar path's lane-parallel call on its lanes.

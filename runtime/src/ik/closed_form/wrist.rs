@@ -32,50 +32,12 @@ pub(crate) fn solve<T: RealField + Copy, const N: usize>(
     eps: T,
     out: &mut Candidates<T, N>,
 ) {
-    let (h, c) = (&g.h, &g.c);
+    let h = &g.h;
     let p_w = r_e * w + t_e;
-    // (q1, q2, q3) up to 4
-    let mut arm: heapless::Vec<[T; 3], 4> = heapless::Vec::new();
-    match shoulder {
-        Shoulder::Meet(o) => {
-            let delta = (p_w - o).norm();
-            let mut q3s = Roots::new();
-            if g.kind[2] == JointKind::Revolute {
-                q3s = sp3(&h[2], &(w - c[2]), &(o - c[2]), delta, eps);
-            } else {
-                // |w + q3 h3 − o|² = δ²: q3² + 2 b q3 + (|w − o|² − δ²) = 0
-                let v = w - o;
-                let b = h[2].dot(&v);
-                let x = b * b - (v.norm_squared() - delta * delta);
-                let tiny = eps * (v.norm_squared() + delta * delta);
-                if x > T::zero() {
-                    let _ = q3s.push(-b + x.sqrt());
-                    let _ = q3s.push(-b - x.sqrt());
-                } else if x >= -tiny {
-                    let _ = q3s.push(-b);
-                }
-            }
-            for &q3 in &q3s {
-                let w3 = match g.kind[2] {
-                    JointKind::Revolute => rotation(&h[2], q3) * (w - c[2]) + c[2],
-                    JointKind::Prismatic => w + h[2] * q3,
-                };
-                for &(q1, q2) in &sp2(&h[0], &h[1], &(w3 - o), &(p_w - o), eps) {
-                    let _ = arm.push([q1, q2, q3]);
-                }
-            }
-        }
-        Shoulder::Parallel => {
-            for &q1 in &sp4(&h[0], &h[1], &(p_w - c[0]), h[1].dot(&(w - c[0])), eps) {
-                let p1 = rotation(&h[0], q1).transpose() * (p_w - c[0]) + c[0];
-                for &q3 in &sp3(&h[2], &(w - c[2]), &(c[1] - c[2]), (p1 - c[1]).norm(), eps) {
-                    let w3 = rotation(&h[2], q3) * (w - c[2]) + c[2];
-                    let q2 = sp1(&h[1], &(w3 - c[1]), &(p1 - c[1]), eps);
-                    let _ = arm.push([q1, q2, q3]);
-                }
-            }
-        }
-    }
+    let arm = match shoulder {
+        Shoulder::Meet(o) => meeting_shoulder(g, w, o, &p_w, eps),
+        Shoulder::Parallel => parallel_shoulder(g, w, &p_w, eps),
+    };
     let v = normal_part(&h[5], &h[4]).try_normalize(T::zero()).unwrap_or_else(Vector3::zeros);
     for &[q1, q2, q3] in &arm {
         let mut r123 = rotation(&h[0], q1) * rotation(&h[1], q2);
@@ -84,8 +46,7 @@ pub(crate) fn solve<T: RealField + Copy, const N: usize>(
         }
         let r_r = r123.transpose() * r_e;
         let target6 = r_r * h[5];
-        let wrists = wrist_angles(h, &target6, g.tol, eps);
-        for &(q4, q5) in &wrists {
+        for &(q4, q5) in &wrist_angles(h, &target6, g.tol, eps) {
             let r45 = rotation(&h[3], q4) * rotation(&h[4], q5);
             let q6 = sp1(&h[5], &v, &(r45.transpose() * r_r * v), eps);
             let mut q = SVector::<T, N>::zeros();
@@ -97,6 +58,74 @@ pub(crate) fn solve<T: RealField + Copy, const N: usize>(
             let _ = out.push(q);
         }
     }
+}
+
+/// The arm's angles (q_1, q_2, q_3) that put the wrist centre `w` on `p_w` (up to 4).
+type Arm<T> = heapless::Vec<[T; 3], 4>;
+
+/// [`Arm`] for axes 1, 2 meeting in `o`: q_3 from |Δ_3 w − o| = |p_w − o|, then
+/// (q_1, q_2) by [`sp2`].
+fn meeting_shoulder<T: RealField + Copy, const N: usize>(
+    g: &Geometry<T, N>,
+    w: &Vector3<T>,
+    o: &Vector3<T>,
+    p_w: &Vector3<T>,
+    eps: T,
+) -> Arm<T> {
+    let (h, c) = (&g.h, &g.c);
+    let delta = (p_w - o).norm();
+    let q3s = match g.kind[2] {
+        JointKind::Revolute => sp3(&h[2], &(w - c[2]), &(o - c[2]), delta, eps),
+        JointKind::Prismatic => prismatic_q3(&h[2], &(w - o), delta, eps),
+    };
+    let mut arm = Arm::new();
+    for &q3 in &q3s {
+        let w3 = match g.kind[2] {
+            JointKind::Revolute => rotation(&h[2], q3) * (w - c[2]) + c[2],
+            JointKind::Prismatic => w + h[2] * q3,
+        };
+        for &(q1, q2) in &sp2(&h[0], &h[1], &(w3 - o), &(p_w - o), eps) {
+            let _ = arm.push([q1, q2, q3]);
+        }
+    }
+    arm
+}
+
+/// The q_3 of a prismatic joint 3 with |v + q_3 h_3| = δ (v = w − o):
+/// q_3² + 2 b q_3 + (|v|² − δ²) = 0, b = h_3 · v (up to 2).
+fn prismatic_q3<T: RealField + Copy>(h3: &Vector3<T>, v: &Vector3<T>, delta: T, eps: T) -> Roots<T> {
+    let mut q3s = Roots::new();
+    let b = h3.dot(v);
+    let x = b * b - (v.norm_squared() - delta * delta);
+    let tiny = eps * (v.norm_squared() + delta * delta);
+    if x > T::zero() {
+        let _ = q3s.push(-b + x.sqrt());
+        let _ = q3s.push(-b - x.sqrt());
+    } else if x >= -tiny {
+        let _ = q3s.push(-b);
+    }
+    q3s
+}
+
+/// [`Arm`] for axes 2 ∥ 3: q_1 by [`sp4`] (h_2 · Δ_1⁻¹ p_w = h_2 · w), q_3 by [`sp3`],
+/// then q_2 by [`sp1`].
+fn parallel_shoulder<T: RealField + Copy, const N: usize>(
+    g: &Geometry<T, N>,
+    w: &Vector3<T>,
+    p_w: &Vector3<T>,
+    eps: T,
+) -> Arm<T> {
+    let (h, c) = (&g.h, &g.c);
+    let mut arm = Arm::new();
+    for &q1 in &sp4(&h[0], &h[1], &(p_w - c[0]), h[1].dot(&(w - c[0])), eps) {
+        let p1 = rotation(&h[0], q1).transpose() * (p_w - c[0]) + c[0];
+        for &q3 in &sp3(&h[2], &(w - c[2]), &(c[1] - c[2]), (p1 - c[1]).norm(), eps) {
+            let w3 = rotation(&h[2], q3) * (w - c[2]) + c[2];
+            let q2 = sp1(&h[1], &(w3 - c[1]), &(p1 - c[1]), eps);
+            let _ = arm.push([q1, q2, q3]);
+        }
+    }
+    arm
 }
 
 /// (q_4, q_5) with R_4 R_5 h_6 = `target6` (up to 2): q_5 from [`turns_to_angle`] with

@@ -25,28 +25,10 @@ mod atan2_tests;
 pub(crate) mod f32_lanes;
 pub(crate) mod f64_lanes;
 mod float;
-pub(crate) mod scalars;
+mod scalars;
+mod sin_cos;
 #[cfg(test)]
 mod tests;
 
-use super::real::Real;
-
 pub use atan2::{atan2_all, atan2_or_zero_all};
-
-/// `(sin x_i, cos x_i)` of every angle, as two arrays in the order of `x`.
-///
-/// For f64 and f32 a lane-parallel polynomial (within 1 ulp of libm, `docs/trig.md`);
-/// for another `RealField` type its own `sin_cos` per angle. The choice is made on the
-/// concrete type at compile time. [`Lanes`](crate::simd::lanes::Lanes) of f64 or f32 (the
-/// batches' L configurations) take the same polynomial, lane by lane.
-///
-/// ```
-/// use denavit_runtime::trig::sin_cos_all;
-/// let (s, c) = sin_cos_all([0.5_f64, -2.0, 1e7]);
-/// assert!((s[1] - (-2.0_f64).sin()).abs() <= 2e-16 && (c[2] - 1e7_f64.cos()).abs() <= 2e-16);
-/// ```
-#[inline]
-#[must_use]
-pub fn sin_cos_all<T: Real, const K: usize>(x: [T; K]) -> ([T; K], [T; K]) {
-    T::sin_cos_each(x)
-}
+pub use sin_cos::{sin_cos_all, SinCos};

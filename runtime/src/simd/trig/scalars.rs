@@ -1,17 +1,25 @@
 //! The concrete type behind a generic array of angles: f64 and f32 arrays go to the
 //! lane-parallel kernels ([`f64_lanes`], [`f32_lanes`]),
-//! any other `RealField` type to its own `sin_cos` per angle; and the casts that hand a
-//! kernel's result back as the caller's generic type.
+//! any other `RealField` type to its own `sin_cos` per angle (its [`SinCos`]); and the
+//! casts that hand a kernel's result back as the caller's generic type.
 
 use core::any::Any;
 
 use nalgebra::RealField;
 
+use super::sin_cos::SinCos;
 use super::{f32_lanes, f64_lanes};
+
+impl<T: RealField + Copy> SinCos for T {
+    #[inline(always)]
+    fn sin_cos_each<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
+        sin_cos_scalars(x)
+    }
+}
 
 /// [`sin_cos_all`](super::sin_cos_all) of a `RealField` type.
 #[inline]
-pub(crate) fn sin_cos_scalars<T: RealField + Copy, const K: usize>(x: [T; K]) -> ([T; K], [T; K]) {
+fn sin_cos_scalars<T: RealField + Copy, const K: usize>(x: [T; K]) -> ([T; K], [T; K]) {
     let any: &dyn Any = &x;
     if let Some(x) = any.downcast_ref::<[f64; K]>() {
         if let Some(out) = cast(f64_lanes::sin_cos_all(*x)) {
