@@ -46,6 +46,11 @@
 //! `path:line:column: message` for a problem in the text (validation errors name the
 //! joint, `joint 2: mass is negative; …`, at the offending value), and
 //! `path: cannot read the table file: no such file` when there is no text.
+//!
+//! The pieces: the walk of the TOML text into the raw format (`raw.rs`), raw → table in
+//! SI units (`convert.rs`), the warnings only the file shows (`angles.rs`: bare angles,
+//! `lengths.rs`: millimetre-like lengths), what a load reports (`errors.rs`) and the
+//! warnings as lines for a user ([`summary()`], `summary.rs`).
 
 mod angles;
 mod convert;

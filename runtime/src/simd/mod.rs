@@ -1,7 +1,8 @@
-//! SIMD: what the generated bodies run on. Lanes of configurations ([`lanes`]) behind
-//! the scalar trait of a generated body ([`Real`](lanes::Real)), sine, cosine and atan2
-//! of many angles at once ([`trig`]), and batches of configurations through the
-//! generated bodies ([`batch`]).
+//! SIMD: what the generated bodies run on. Sine, cosine and atan2 of many angles at
+//! once ([`trig`], on nothing else of the crate), the scalar trait of a generated body
+//! ([`Real`](lanes::Real), `real.rs`, on [`trig::SinCos`]), lanes of configurations
+//! that are one ([`lanes`]), and batches of configurations through the generated
+//! bodies ([`batch`], on the lanes).
 
 pub mod batch;
 pub mod lanes;

@@ -35,6 +35,13 @@
 //! shoulder axes). Not here: general 6R arms (no wrist point, no three
 //! parallel axes), and so the Franka Panda (its wrist axes 6 and 7 are 88 mm apart).
 //!
+//! The pieces: the traits the macro implements (`interface.rs`), the families and the
+//! axes' geometry (`family.rs`), the subproblems ([`subproblems`]), one solver a family
+//! (`planar.rs`, `wrist.rs`, `parallel.rs`), the runtime twin that picks and runs them
+//! (`solver.rs`) and its held-joint variant (`held.rs`), the check every candidate
+//! passes (`accept.rs`, on `rigid.rs`), the list of solutions (`solutions.rs`) and the
+//! nearest of them (`nearest.rs`).
+//!
 //! [`DhChain::ik_all`]: crate::DhChain::ik_all
 //! [`DhChain::ik_family`]: crate::DhChain::ik_family
 //! [`DhChain::ik_all_free`]: crate::DhChain::ik_all_free
