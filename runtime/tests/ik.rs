@@ -203,20 +203,23 @@ proptest! {
     }
 
     /// N < 6: w = √det(Jᵀ J); N > 6: w = √det(J Jᵀ), and the singular values square to
-    /// the eigenvalues of J Jᵀ.
+    /// the eigenvalues of J Jᵀ. Compared as w² against the determinant: at a singular
+    /// configuration the determinant is 0 to rounding (maybe −1e-18), and its square
+    /// root would turn that rounding into 1e-9 (or NaN).
     #[test]
     fn manipulability_of_a_non_square_jacobian_is_the_gram_root(u in prop::array::uniform7(-1.0..1.0)) {
         let scara = scara::<f64>();
         let q4 = config(&scara, [u[0], u[1], u[2], u[3]]);
         let j = scara.jacobian(&q4);
-        let w = (j.transpose() * j).determinant().sqrt();
-        prop_assert!((scara.manipulability(&q4) - w).abs() <= 1e-12);
+        let w = scara.manipulability(&q4);
+        prop_assert!((w * w - (j.transpose() * j).determinant()).abs() <= 1e-12);
 
         let panda = panda();
         let q7 = config(&panda, u);
         let j = panda.jacobian(&q7);
         let jjt: Matrix6<f64> = j * j.transpose();
-        prop_assert!((panda.manipulability(&q7) - jjt.determinant().sqrt()).abs() <= 1e-12);
+        let w = panda.manipulability(&q7);
+        prop_assert!((w * w - jjt.determinant()).abs() <= 1e-12);
         let mut eig: [f64; 6] = jjt.symmetric_eigenvalues().into();
         eig.sort_by(|a, b| b.total_cmp(a));
         let s = panda.singular_values(&q7, Task::full());
