@@ -93,11 +93,12 @@ fn every_family_finds_q_and_equals_the_runtime() {
     completeness::<6, _>("ur5", &Ur5);
 }
 
-/// The generated set at `q`, equal to the runtime's within `tol`, every solution
-/// reproducing K(q) to 1e-10.
+/// The generated set at `q`, not empty (K(q) is reachable), equal to the runtime's
+/// within `tol`, every solution reproducing K(q) to 1e-10.
 fn both<const N: usize, R: ClosedFormIk<f64, N>>(robot: &R, arm: &DhChain<f64, N>, q: [f64; N], tol: f64) -> IkSolutions<f64, N> {
     let target = arm.fk(&SVector::from(q));
     let got = robot.ik_all(&target);
+    assert!(!got.is_empty(), "no solution of the reachable K(q) at q = {q:?}");
     assert_same("degenerate pose", &got, &arm.ik_all(&target).unwrap(), tol);
     for s in &got {
         assert!(residual(arm, &target, s, Task::full()) <= 1e-10, "{s:?}");
