@@ -93,7 +93,7 @@ pub fn expand_table(table: &DhTable, item: &ItemStruct) -> Result<TokenStream, G
 /// `denavit expand` prints them (without its header), or a compile error should they
 /// not format.
 fn listing(ident: &Ident, items: TokenStream, generated: &Generated) -> TokenStream {
-    match crate::write::formatted(items, &generated.sections) {
+    match crate::format::formatted(items, &generated.sections) {
         Ok(text) => quote! {
             impl #ident {
                 /// The code `#[robot]` generated for this robot, formatted as `denavit

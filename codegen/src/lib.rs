@@ -15,6 +15,7 @@ pub mod emit;
 pub mod error;
 pub mod expand;
 pub mod expr;
+mod format;
 pub mod functions;
 pub mod generate;
 pub mod ik;

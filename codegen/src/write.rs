@@ -17,6 +17,7 @@ use denavit_runtime::{DhTable, LoadErrors};
 
 use crate::emit::Section;
 use crate::expand;
+use crate::format::{commented, formatted};
 use crate::error::GenerateError;
 use crate::generate::generate;
 
@@ -133,16 +134,6 @@ fn functions(file: &syn::File) -> impl Iterator<Item = &syn::ImplItemFn> {
     })
 }
 
-/// Generated items as text: formatted with prettyplease, a `// …` line where each of
-/// `sections` starts. The text of `denavit expand` and of `#[robot(listing = true)]`.
-///
-/// # Errors
-/// The parse error, as text, when `tokens` are not Rust items (a bug of the generator).
-pub(crate) fn formatted(tokens: proc_macro2::TokenStream, sections: &[Section]) -> Result<String, String> {
-    let file: syn::File = syn::parse2(tokens).map_err(|e| e.to_string())?;
-    Ok(commented(&prettyplease::unparse(&file), sections))
-}
-
 /// The table's path as a generated header names it, never absolute and with `/`
 /// separators, so that the file is the same on every machine: relative to
 /// `CARGO_MANIFEST_DIR` when the file lies under it (a build.rs that passes an absolute
@@ -172,28 +163,6 @@ fn relative_path(path: &Path, manifest_dir: Option<&Path>, current_dir: Option<&
         .map(|c| c.as_os_str().to_string_lossy().into_owned())
         .collect();
     parts.join("/")
-}
-
-/// The formatted source with `// label` before the first statement of each section,
-/// indented as that statement; a section applies inside its function only.
-fn commented(text: &str, sections: &[Section]) -> String {
-    let mut out = String::with_capacity(text.len() + 64 * sections.len());
-    let mut pending: Vec<&Section> = Vec::new();
-    for line in text.lines() {
-        let code = line.trim_start();
-        if let Some(name) = code.strip_prefix("fn ").and_then(|r| r.split(['(', '<']).next()) {
-            pending = sections.iter().filter(|s| s.function == name).collect();
-        }
-        if code.starts_with("let ") {
-            if let Some(i) = pending.iter().position(|s| code.contains(s.binding.as_str())) {
-                let indent = &line[..line.len() - code.len()];
-                out.push_str(&format!("{indent}// {}\n", pending.remove(i).label));
-            }
-        }
-        out.push_str(line);
-        out.push('\n');
-    }
-    out
 }
 
 /// Writes [`expand_file`] of `table_path` to `out`, creating its directory; the file is
