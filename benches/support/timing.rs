@@ -103,7 +103,9 @@ pub(crate) fn time_all<T: RealField + Copy, R: Dynamics<T, N>, const N: usize>(
 }
 
 /// Times fk_many, jacobian_many and inverse_dynamics_many of `robot` over `xs`, per
-/// configuration, as `<function>/<implementation>` in `group`.
+/// configuration, as `<function>/<implementation>` in `group`, and beside each the loop
+/// it replaces, `<function>_loop`: the scalar method per configuration, its result
+/// stored into the same `out`.
 pub(crate) fn time_batches<T: RealField + Copy, R: Dynamics<T, N>, const N: usize>(
     group: &mut BenchmarkGroup<'_, WallTime>,
     implementation: &str,
@@ -117,5 +119,20 @@ pub(crate) fn time_batches<T: RealField + Copy, R: Dynamics<T, N>, const N: usiz
     bench_batched(group, id("jacobian_many"), xs.len(), SMatrix::zeros(), |n, out| robot.jacobian_many(&q[..n], out));
     bench_batched(group, id("inverse_dynamics_many"), xs.len(), SVector::zeros(), |n, out| {
         robot.inverse_dynamics_many(&q[..n], &qd[..n], &qdd[..n], out);
+    });
+    bench_batched(group, id("fk_loop"), xs.len(), Matrix4::zeros(), |n, out| {
+        for (q, out) in q[..n].iter().zip(out) {
+            *out = robot.fk(q);
+        }
+    });
+    bench_batched(group, id("jacobian_loop"), xs.len(), SMatrix::zeros(), |n, out| {
+        for (q, out) in q[..n].iter().zip(out) {
+            *out = robot.jacobian(q);
+        }
+    });
+    bench_batched(group, id("inverse_dynamics_loop"), xs.len(), SVector::zeros(), |n, out| {
+        for (k, out) in out[..n].iter_mut().enumerate() {
+            *out = robot.inverse_dynamics(&q[k], &qd[k], &qdd[k]);
+        }
     });
 }

@@ -1,6 +1,7 @@
 //! The batches against the loop: per robot and scalar type, the time per configuration
-//! of `fk_many`, `jacobian_many` and `inverse_dynamics_many` beside one call of the
-//! scalar method (`benches/generated.rs`: `<function>_many/<implementation>`).
+//! of `fk_many`, `jacobian_many` and `inverse_dynamics_many` beside the loop they replace,
+//! the scalar method per configuration storing into the same `out` (`<function>_loop`;
+//! where that was not measured, one cycled call of the scalar method, `<function>`).
 
 use crate::table::{dash, line, rule, Row};
 
@@ -15,9 +16,9 @@ fn ns(rows: &[Row], robot: &str, function: &str, implementation: &str) -> Option
     rows.iter().find(|r| r.robot == robot && r.function == function)?.ns.get(implementation).copied()
 }
 
-/// The markdown table: robot, type, then per batched function the scalar call and the
-/// batch (with batch / loop, ✓ when ≤ 1), ns per configuration; and the count of batches
-/// at most their loop's time. Empty when no batch was measured.
+/// The markdown table: robot, type, then per batched function the loop and the batch
+/// (with batch / loop, ✓ when ≤ 1), ns per configuration; and the count of batches at
+/// most their loop's time. Empty when no batch was measured.
 #[must_use]
 pub(crate) fn markdown(rows: &[Row]) -> String {
     let mut robots: Vec<&str> = rows.iter().filter(|r| r.function.ends_with("_many")).map(|r| r.robot.as_str()).collect();
@@ -26,7 +27,7 @@ pub(crate) fn markdown(rows: &[Row]) -> String {
         return String::new();
     }
     let mut header = vec!["robot".to_owned(), "type".to_owned()];
-    header.extend(BATCHED.iter().flat_map(|f| [format!("`{f}`"), format!("`{f}_many`")]));
+    header.extend(BATCHED.iter().flat_map(|f| [format!("`{f}` loop"), format!("`{f}_many`")]));
     let mut out = line(&header);
     out.push_str(&rule(header.len(), 2));
     let (mut met, mut all) = (0, 0);
@@ -34,7 +35,7 @@ pub(crate) fn markdown(rows: &[Row]) -> String {
         for (implementation, ty) in TYPES {
             let mut cells = vec![robot.to_owned(), ty.to_owned()];
             for function in BATCHED {
-                let one = ns(rows, robot, function, implementation);
+                let one = ns(rows, robot, &format!("{function}_loop"), implementation).or_else(|| ns(rows, robot, function, implementation));
                 let many = ns(rows, robot, &format!("{function}_many"), implementation);
                 cells.push(one.map_or_else(dash, |t| format!("{t:.1}")));
                 cells.push(match (one, many) {
@@ -75,10 +76,16 @@ mod tests {
         ]);
         let md = markdown(&r);
         let lines: Vec<&str> = md.lines().collect();
-        assert_eq!(lines[0], "| robot | type | `fk` | `fk_many` | `jacobian` | `jacobian_many` | `inverse_dynamics` | `inverse_dynamics_many` |");
+        assert_eq!(lines[0], "| robot | type | `fk` loop | `fk_many` | `jacobian` loop | `jacobian_many` | `inverse_dynamics` loop | `inverse_dynamics_many` |");
         assert_eq!(lines[2], "| puma560 | f64 | 50.0 | 40.0 (0.80× ✓) | 50.0 | 60.0 (1.20× ✗) | — | — |");
         assert_eq!(lines[3], "| puma560 | f32 | 70.0 | 20.0 (0.29× ✓) | — | — | — | — |");
         assert_eq!(lines[5], "2 of 3 batches take at most their loop's time per configuration.");
+    }
+
+    #[test]
+    fn the_stored_loop_is_preferred_to_one_call() {
+        let r = rows(&[m("fk", "generated", 50.0), m("fk_loop", "generated", 45.0), m("fk_many", "generated", 46.0)]);
+        assert_eq!(markdown(&r).lines().nth(2), Some("| puma560 | f64 | 45.0 | 46.0 (1.02× ✗) | — | — | — | — |"));
     }
 
     #[test]
