@@ -426,7 +426,7 @@ impl Puma560 {
             T::one(),
         )
     }
-    /// The body of `jacobian` and `jacobian_many`.
+    /// The body of `jacobian` (and so of the trait's `jacobian_many`, which calls it per configuration).
     #[inline]
     fn jacobian_lanes<T: ::denavit::__private::denavit_runtime::lanes::Real>(
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
@@ -747,17 +747,6 @@ impl<
             |[q]| Self::fk_lanes(q),
             |[q]| Self::fk_lanes(q),
         )
-    }
-    /// J(q) of each configuration, `out[k] = jacobian(q[k])` for k below the shorter length, one configuration at a time: J's body is so light beside its 6·N outputs that lanes of configurations cost more than the loop (docs/benchmarks.md, Batches).
-    #[inline]
-    fn jacobian_many(
-        &self,
-        q: &[::denavit::__private::nalgebra::SVector<T, 6>],
-        out: &mut [::denavit::__private::nalgebra::SMatrix<T, 6, 6>],
-    ) {
-        for (q, out) in q.iter().zip(out) {
-            *out = Self::jacobian_lanes(q);
-        }
     }
     /// (K(q), J(q)), as `fk` and `jacobian` return them, from one body: each `sin_cos` and every subexpression they share computed once.
     ///

@@ -221,7 +221,7 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
                 #fk
             }
 
-            /// The body of `jacobian` and `jacobian_many`.
+            /// The body of `jacobian` (and so of the trait's `jacobian_many`, which calls it per configuration).
             #[inline]
             fn jacobian_lanes<T: #real>(q: &#na::SVector<T, #n>) -> #na::SMatrix<T, 6, #n> {
                 #jac
@@ -252,14 +252,6 @@ pub fn kinematics_impl(table: &DhTable, model: &KinematicsModel, ident: &Ident) 
             #[inline]
             fn fk_many(&self, q: &[#na::SVector<T, #n>], out: &mut [#na::Matrix4<T>]) {
                 #fk_many
-            }
-
-            /// J(q) of each configuration, `out[k] = jacobian(q[k])` for k below the shorter length, one configuration at a time: J's body is so light beside its 6·N outputs that lanes of configurations cost more than the loop (docs/benchmarks.md, Batches).
-            #[inline]
-            fn jacobian_many(&self, q: &[#na::SVector<T, #n>], out: &mut [#na::SMatrix<T, 6, #n>]) {
-                for (q, out) in q.iter().zip(out) {
-                    *out = Self::jacobian_lanes(q);
-                }
             }
 
             #fk_jac_doc
