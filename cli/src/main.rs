@@ -1,6 +1,6 @@
 //! `denavit`: the generated code of a DH table file (`expand`), its operation counts
-//! (`ops`), the runtime's values at a configuration (`eval`), and its closed-form IK
-//! family (`ik`).
+//! (`ops`), the runtime's values at a configuration (`eval`), its closed-form IK
+//! family (`ik`), and a URDF chain as a table file (`urdf`).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -10,6 +10,7 @@ use clap::{Parser, Subcommand};
 mod eval;
 mod ik;
 mod ops;
+mod urdf;
 
 /// Closed-form Rust from a Denavit–Hartenberg table.
 #[derive(Debug, Parser)]
@@ -54,6 +55,8 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Print a URDF chain as a DH table file (TOML), warnings to stderr.
+    Urdf(urdf::UrdfArgs),
 }
 
 /// Prints the warnings of the table file at `path` (bare angles in one line, lengths
@@ -70,6 +73,7 @@ fn main() -> ExitCode {
     match &command {
         Command::Expand { table, .. } | Command::Ops { table, .. } | Command::Ik { table, .. } => warn(table),
         Command::Eval(args) => warn(args.table()),
+        Command::Urdf(_) => {}
     }
     let result = match command {
         Command::Expand { table, functions } if functions.is_empty() => denavit_codegen::expand_file(&table).map_err(|e| e.to_string()),
@@ -77,6 +81,7 @@ fn main() -> ExitCode {
         Command::Ops { table, json } => ops::run(&table, json),
         Command::Eval(args) => eval::run(&args),
         Command::Ik { table, free, json } => ik::run(&table, free.as_deref(), json),
+        Command::Urdf(args) => urdf::run(&args),
     };
     match result {
         Ok(out) => {

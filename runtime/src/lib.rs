@@ -47,9 +47,11 @@ pub use ik::{IkError, IkMethod, IkOptions, IkSolution, OutOfReach};
 pub use inertial::Inertial;
 pub use kinematics::Kinematics;
 #[cfg(feature = "std")]
+pub use load::urdf;
+#[cfg(feature = "std")]
 pub use load::{LoadError, LoadErrorKind, LoadErrors, LoadWarning, Loaded, WarningLine};
 pub use nalgebra;
 pub use pose::PoseError;
 pub use sample::SplitMix64;
-pub use table::{Convention, DhTable, Joint, JointKind, TableError, TableWarning, Transform};
+pub use table::{Convention, DhTable, Joint, JointKind, TableError, TableWarning, Transform, UrdfWarning};
 pub use task::Task;

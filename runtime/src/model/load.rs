@@ -58,6 +58,8 @@ mod errors;
 mod lengths;
 mod raw;
 mod summary;
+pub mod urdf;
+mod write;
 
 use std::ops::Range;
 use std::path::Path;
@@ -67,6 +69,7 @@ use errors::line_column;
 pub use errors::{LoadError, LoadErrorKind, LoadErrors, LoadWarning};
 use raw::Problem;
 pub use summary::{summary, WarningLine};
+pub use write::to_toml;
 
 /// A table read from a file, with the warnings it raised.
 #[derive(Clone, Debug, PartialEq)]
@@ -111,7 +114,7 @@ pub fn parse(source: &str, path: Option<&Path>) -> Result<Loaded, LoadErrors> {
         .into_iter()
         .map(|(warning, span)| {
             let (line, column) = line_column(source, span.start);
-            LoadWarning { warning, path: path.map(Path::to_path_buf), line, column, span }
+            LoadWarning { warning, message: warning.to_string(), path: path.map(Path::to_path_buf), line, column, span }
         })
         .collect();
     Ok(Loaded { table, warnings })

@@ -331,14 +331,34 @@ pub enum TableWarning {
         /// The joint (from 0).
         joint: usize,
     },
+    /// Something a URDF said that the table made from it takes with a caveat; the
+    /// loader's [`LoadWarning`](crate::load::LoadWarning) names the URDF's joints.
+    Urdf(UrdfWarning),
+}
+
+/// The caveats of a table made from a URDF.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum UrdfWarning {
+    /// A joint's `<axis>` is not of unit length: normalised.
+    AxisNormalised,
+    /// Consecutive axes nearly but not exactly parallel (a calibrated URDF): their
+    /// common normal lies far from the chain, so d is large and K(q) loses precision to
+    /// the cancelling terms. Exact otherwise.
+    NearlyParallel,
+    /// A movable joint off the chain, carried by a chain link, held at 0 and lumped
+    /// with its child into that link (a gripper's fingers).
+    HeldAtZero,
 }
 
 impl TableWarning {
-    /// The joint (from 0) the warning is about; `None` for the base and tool.
+    /// The joint (from 0) the warning is about; `None` for the base and tool, and for
+    /// a URDF's warnings (their message names the URDF's joints).
     #[must_use]
     pub fn joint(&self) -> Option<usize> {
         match *self {
             Self::BareAngle { joint, .. } => joint,
+            Self::Urdf(_) => None,
             Self::LengthsLikeMillimetres { joint, .. } | Self::TriangleInequality { joint } | Self::MasslessWithInertia { joint } => {
                 Some(joint)
             }
@@ -374,6 +394,11 @@ impl fmt::Display for TableWarning {
                 "joint {}: a massless link with a non-zero inertia (physically impossible, accepted as published)",
                 joint + 1
             ),
+            Self::Urdf(UrdfWarning::AxisNormalised) => write!(f, "a joint axis is not of unit length; normalised"),
+            Self::Urdf(UrdfWarning::NearlyParallel) => {
+                write!(f, "nearly parallel joint axes: their common normal lies far away, exact but less precise")
+            }
+            Self::Urdf(UrdfWarning::HeldAtZero) => write!(f, "a movable joint off the chain is held at 0"),
         }
     }
 }

@@ -54,6 +54,9 @@ pub enum LoadErrorKind {
 pub struct LoadWarning {
     /// What is doubtful.
     pub warning: TableWarning,
+    /// What is doubtful, in words: the warning's own, or with the names only the file
+    /// has (a URDF's joints).
+    pub message: String,
     /// The file, if the source came from one.
     pub path: Option<PathBuf>,
     /// Line of the value it is about (a joint's `inertia`, an angle), from 1.
@@ -186,6 +189,6 @@ impl fmt::Display for LoadWarning {
     /// `path:line:column: warning: message`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write_place(f, self.path.as_deref(), self.line, self.column)?;
-        write!(f, "warning: {}", self.warning)
+        write!(f, "warning: {}", self.message)
     }
 }

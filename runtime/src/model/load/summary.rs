@@ -32,7 +32,7 @@ pub fn summary(warnings: &[LoadWarning]) -> Vec<WarningLine<'_>> {
                     out.push(WarningLine { first: w, message: bare_angles(&bare) });
                 }
             }
-            _ => out.push(WarningLine { first: w, message: w.warning.to_string() }),
+            _ => out.push(WarningLine { first: w, message: w.message.clone() }),
         }
     }
     out
