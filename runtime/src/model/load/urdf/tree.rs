@@ -215,6 +215,7 @@ fn text(span: Range<usize>, message: String) -> Fault {
 fn nearest(urdf: &Urdf, name: &str) -> String {
     let mut names: Vec<(usize, &str)> = urdf.links.iter().map(|l| (strsim::levenshtein(name, &l.name), l.name.as_str())).collect();
     names.sort_unstable();
+    names.dedup();
     let list: Vec<String> = names.iter().take(3).map(|(_, n)| format!("`{n}`")).collect();
     if list.is_empty() {
         String::new()
