@@ -338,3 +338,51 @@ fn ik_free_holds_a_joint_of_a_seven_joint_arm() {
     let (ok, _, stderr) = denavit(&["ik", "robots/iiwa7.toml", "--free", "A9"]);
     assert!(!ok && stderr.contains("--free A9: the table has no joint \"A9\" (its joints: A1, A2, A3, A4, A5, A6, A7)"), "{stderr}");
 }
+
+/// The repository's URDFs, each with the chain its derived table is of: (URDF, root,
+/// tip, derived table).
+const URDFS: [(&str, &str, &str, &str); 4] = [
+    ("robots/urdf/ur5_robot.urdf", "base_link", "tool0", "robots/urdf/ur5.toml"),
+    ("robots/urdf/panda.urdf", "panda_link0", "panda_hand_tcp", "robots/urdf/panda.toml"),
+    ("robots/urdf/kinova.urdf", "base", "j2s6s200_end_effector", "robots/urdf/kinova.toml"),
+    ("robots/urdf/twodofs.urdf", "world", "Tip", "robots/urdf/twodofs.toml"),
+];
+
+#[test]
+fn urdf_prints_the_table_of_the_chain_that_reads_back_as_the_same_robot() {
+    for (urdf, root, tip, derived) in URDFS {
+        let (ok, stdout, stderr) = denavit(&["urdf", urdf, "--root", root, "--tip", tip, "--check"]);
+        assert!(ok, "denavit urdf {urdf}: {stderr}");
+        let printed = denavit_runtime::DhTable::from_toml_str(&stdout).unwrap_or_else(|e| panic!("{urdf}: {e}\n{stdout}"));
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(urdf);
+        let loaded = denavit_runtime::DhTable::from_urdf_path(&path, Some(root), tip).unwrap();
+        assert!(printed.same_model(&loaded), "{urdf}: the printed table reads back as another robot");
+        assert_eq!(printed.dof(), loaded.dof());
+        // Each row names its URDF joint and child link.
+        for j in &loaded.joints {
+            assert!(stdout.contains(&format!("# URDF joint `{}` → link `", j.name)), "{urdf}: no comment for {}", j.name);
+        }
+        let worst: f64 = stderr
+            .lines()
+            .find_map(|l| l.split("worst difference ").nth(1))
+            .and_then(|w| w.split_whitespace().next())
+            .and_then(|w| w.parse().ok())
+            .unwrap_or_else(|| panic!("{urdf}: no check line in {stderr}"));
+        assert!(worst < 1e-12, "{urdf}: the table is {worst:e} off the URDF");
+        // The derived table beside the URDF is this output (regenerate with the command in
+        // robots/urdf/README.md).
+        let committed = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(derived)).unwrap();
+        assert!(committed == stdout, "{derived} is not what `denavit urdf {urdf} --root {root} --tip {tip}` prints now");
+    }
+}
+
+#[test]
+fn urdf_warns_on_stderr_and_names_an_unknown_tip_with_the_nearest_links() {
+    let (ok, stdout, stderr) = denavit(&["urdf", "robots/urdf/panda.urdf", "--tip", "panda_link8", "--convention", "modified"]);
+    assert!(ok, "{stderr}");
+    assert!(stdout.contains("convention = \"modified\""));
+    assert!(stderr.contains("robots/urdf/panda.urdf:334:18: warning: joint `panda_finger_joint1` is not on the chain: held at 0"), "{stderr}");
+    let (ok, stdout, stderr) = denavit(&["urdf", "robots/urdf/panda.urdf", "--tip", "panda_link9"]);
+    assert!(!ok && stdout.is_empty());
+    assert_eq!(stderr.trim(), "error: robots/urdf/panda.urdf: unknown link `panda_link9`; the nearest names: `panda_link0`, `panda_link1`, `panda_link2`");
+}
