@@ -1,6 +1,12 @@
 //! The tables made from the repository's URDFs (robots/urdf/) against Pinocchio's numbers
 //! for the same files (`robots/urdf/pinocchio_fixtures.py`, committed with its output):
-//! K(q), J, D, G and τ at 20 states per robot, in both DH conventions.
+//! K(q), J, D, G and τ at 20 states per robot, in both DH conventions, to 1e-9 relative.
+//!
+//! Pinocchio reads `rpy="0 1.57079632679 0"` as written; the loader reads an angle within
+//! 1e-9 rad of a multiple of π/2 as that multiple (`urdf::parse`, a warning says so). On
+//! the UR5 and the Kinova, whose files write π/2 and π with 11 digits, that is the
+//! difference left (about 1e-11, printed with `--nocapture`); the Panda and the 2-DoF
+//! arm agree to rounding.
 
 use std::path::Path;
 

@@ -349,6 +349,9 @@ pub enum UrdfWarning {
     /// A movable joint off the chain, carried by a chain link, held at 0 and lumped
     /// with its child into that link (a gripper's fingers).
     HeldAtZero,
+    /// `rpy` angles within 1e-9 rad of a multiple of π/2 (π/2 written with 9 to 12
+    /// digits, `1.57079632679`) read as that multiple.
+    RightAngles,
 }
 
 impl TableWarning {
@@ -399,6 +402,7 @@ impl fmt::Display for TableWarning {
                 write!(f, "nearly parallel joint axes: their common normal lies far away, exact but less precise")
             }
             Self::Urdf(UrdfWarning::HeldAtZero) => write!(f, "a movable joint off the chain is held at 0"),
+            Self::Urdf(UrdfWarning::RightAngles) => write!(f, "angles near a multiple of π/2 are read as that multiple"),
         }
     }
 }

@@ -55,6 +55,7 @@ pub(super) fn table(urdf: &Urdf, chain: &Chain, convention: Convention, path: Op
     let file = path.and_then(Path::file_name).map_or("URDF".into(), |f| f.to_string_lossy());
     table.source = truncated(&format!("{file}: the chain {} → {}", ends.0, ends.1));
     caveats.extend(chain.held.iter().map(|&j| held(urdf, chain, j)));
+    caveats.extend(right_angles(urdf));
     Ok((table, caveats, scale))
 }
 
@@ -128,8 +129,9 @@ fn inertials(urdf: &Urdf, chain: &Chain, dh_frames: &[Isometry3<f64>], scale: f6
 /// point leaves.
 fn tidy(mut inertial: Inertial<f64>, scale: f64) -> Inertial<f64> {
     let largest = inertial.inertia.amax();
-    inertial.com.apply(|c| *c = if c.abs() < frames::ROUNDING * scale { 0.0 } else { *c });
-    inertial.inertia.apply(|i| *i = if i.abs() < frames::ROUNDING * largest { 0.0 } else { *i });
+    inertial.com.apply(|c| *c = if c.abs() < frames::ROUNDING * scale { 0.0 } else { frames::tidy(*c) });
+    inertial.inertia.apply(|i| *i = if i.abs() < frames::ROUNDING * largest { 0.0 } else { frames::tidy(*i) });
+    inertial.mass = frames::tidy(inertial.mass);
     inertial
 }
 
@@ -139,7 +141,8 @@ fn transform(t: &Isometry3<f64>) -> Option<Transform> {
         return None;
     }
     let v = t.translation.vector;
-    Some(Transform { xyz: [v.x, v.y, v.z], rpy: rpy(&t.rotation.to_rotation_matrix().into_inner()) })
+    let rpy = rpy(&t.rotation.to_rotation_matrix().into_inner()).map(frames::tidy);
+    Some(Transform { xyz: [v.x, v.y, v.z].map(frames::tidy), rpy })
 }
 
 /// Roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll): the pitch from atan2 (not asin,
@@ -178,4 +181,16 @@ fn held(urdf: &Urdf, chain: &Chain, j: usize) -> Caveat {
 /// Per row, its URDF joint and child link: `URDF joint `elbow` → link `forearm``.
 pub(super) fn rows(urdf: &Urdf, chain: &Chain) -> Vec<String> {
     chain.movable.iter().map(|&j| format!("URDF joint `{}` → link `{}`", urdf.joints[j].name, urdf.joints[j].child)).collect()
+}
+
+/// One caveat for every `rpy` angle read as a multiple of π/2, at the first.
+fn right_angles(urdf: &Urdf) -> Option<Caveat> {
+    let first = urdf.right_angles.first()?;
+    let message = format!(
+        "{} `rpy` angles within {:.0e} rad of a multiple of π/2 are read as that multiple (this one is {:.1e} rad off: π/2 written with few digits)",
+        urdf.right_angles.len(),
+        super::xml::RIGHT_ANGLE,
+        urdf.right_angle_offset
+    );
+    Some((UrdfWarning::RightAngles, first.clone(), message))
 }

@@ -276,9 +276,22 @@ fn snap_angle(x: f64) -> f64 {
     }
 }
 
+/// 0 for a rounding-sized length, else [`tidy`].
 fn snap_length(x: f64, scale: f64) -> f64 {
     if x.abs() < ROUNDING * scale {
         0.0
+    } else {
+        tidy(x)
+    }
+}
+
+/// `x` as the nearest number of 15 significant digits where that is within 4 units in
+/// the last place: the URDF's `0.39225` rather than the `0.39225000000000004` that
+/// products of its transforms leave. (No precision is lost that the products had.)
+pub(super) fn tidy(x: f64) -> f64 {
+    let short: f64 = format!("{x:.14e}").parse().unwrap_or(x);
+    if (short - x).abs() <= 4.0 * f64::EPSILON * x.abs() {
+        short
     } else {
         x
     }

@@ -20,7 +20,18 @@ pub(super) struct Urdf {
     pub(super) name: String,
     pub(super) links: Vec<Link>,
     pub(super) joints: Vec<UrdfJoint>,
+    /// The `rpy` values read as a multiple of π/2 ([`RIGHT_ANGLE`]), and how far off
+    /// the first of them was written.
+    pub(super) right_angles: Vec<Range<usize>>,
+    pub(super) right_angle_offset: f64,
 }
+
+/// An `rpy` angle within this of a multiple of π/2 (rad) is read as that multiple:
+/// URDFs write π/2 with 9 to 12 digits (`1.57079632679` is 4.9e-12 short of it), which
+/// would otherwise leave 1e-12-sized twists and offsets in every row, a term each in the
+/// generated code, and keep a UR or a PUMA out of its closed-form family. Six-digit
+/// values (`1.5708`, 3.7e-6 off) are kept as written.
+pub(super) const RIGHT_ANGLE: f64 = 1e-9;
 
 /// A `<link>`: its name and, if it has one, its `<inertial>`.
 #[derive(Debug)]
@@ -97,11 +108,11 @@ pub(super) fn read(source: &str, problems: &mut Vec<Problem>) -> Result<Urdf, Pr
     if robot.tag_name().name() != "robot" {
         return Err(syntax(robot.range(), format!("expected a `<robot>` element, found `<{}>`", robot.tag_name().name())));
     }
-    let mut r = Reader { problems };
+    let mut r = Reader { problems, right_angles: Vec::new(), right_angle_offset: 0.0 };
     let name = robot.attribute("name").unwrap_or_default().to_owned();
     let links = robot.children().filter(|n| n.has_tag_name("link")).map(|n| r.link(n)).collect();
     let joints = robot.children().filter(|n| n.has_tag_name("joint")).map(|n| r.joint(n)).collect();
-    Ok(Urdf { name, links, joints })
+    Ok(Urdf { name, links, joints, right_angles: r.right_angles, right_angle_offset: r.right_angle_offset })
 }
 
 /// A roxmltree error as a problem at its position; an undeclared `xacro:` prefix says
@@ -157,6 +168,8 @@ fn syntax(span: Range<usize>, message: String) -> Problem {
 /// The element reader: reports into `problems` and goes on with placeholders.
 struct Reader<'p> {
     problems: &'p mut Vec<Problem>,
+    right_angles: Vec<Range<usize>>,
+    right_angle_offset: f64,
 }
 
 impl Reader<'_> {
@@ -273,8 +286,24 @@ impl Reader<'_> {
             Some(_) => self.numbers::<3>(o, key, &what).unwrap_or_default(),
             None => [0.0; 3],
         };
-        let ([x, y, z], [roll, pitch, yaw]) = (part("xyz"), part("rpy"));
+        let ([x, y, z], rpy) = (part("xyz"), part("rpy"));
+        let [roll, pitch, yaw] = rpy.map(|a| self.right_angle(a, value_span(o, "rpy")));
         Isometry3::from_parts(Translation3::new(x, y, z), UnitQuaternion::from_euler_angles(roll, pitch, yaw))
+    }
+
+    /// `angle`, or the multiple of π/2 within [`RIGHT_ANGLE`] of it (noted at `span`).
+    fn right_angle(&mut self, angle: f64, span: Range<usize>) -> f64 {
+        let quarter = core::f64::consts::FRAC_PI_2;
+        let multiple = (angle / quarter).round() * quarter;
+        let off = (angle - multiple).abs();
+        if off == 0.0 || off > RIGHT_ANGLE {
+            return angle;
+        }
+        if self.right_angles.is_empty() {
+            self.right_angle_offset = angle - multiple;
+        }
+        self.right_angles.push(span);
+        multiple
     }
 
     /// `K` finite numbers in attribute `key` of `n`, separated by white space.
