@@ -5,7 +5,8 @@ use denavit::nalgebra::SVector;
 use denavit::{sample, DhChain, DhTable, SplitMix64};
 
 /// Calls `$body` as a generic function `fn<const N: usize>(name: &str, chain: DhChain<f64, N>)`
-/// for every robot file in `robots/`.
+/// for every robot file in `robots/`, the tables `denavit urdf` derived from the URDFs in
+/// `robots/urdf/` included.
 #[macro_export]
 macro_rules! for_each_robot {
     ($f:ident) => {{
@@ -17,6 +18,10 @@ macro_rules! for_each_robot {
         $f::<7>("iiwa7");
         $f::<2>("planar2r");
         $f::<3>("planar3r");
+        $f::<6>("urdf/ur5");
+        $f::<7>("urdf/panda");
+        $f::<6>("urdf/kinova");
+        $f::<2>("urdf/twodofs");
     }};
 }
 
@@ -26,7 +31,7 @@ pub fn task(name: &str) -> denavit::Task {
     use denavit::Task;
     match name {
         "scara" => Task::position() | Task::RZ,
-        "planar2r" => Task::X | Task::Y,
+        "planar2r" | "urdf/twodofs" => Task::X | Task::Y,
         "planar3r" => Task::X | Task::Y | Task::RZ,
         _ => Task::full(),
     }
