@@ -65,6 +65,15 @@ fn joint_offset_of_a_quarter_turn_swaps_sin_and_cos() {
 }
 
 #[test]
+fn joint_offset_of_an_eighth_turn_stays_and_ends() {
+    // ±π/4 exactly: no quarter turn to take out (this once recursed until the stack ran out).
+    assert_builds("(sin (+ q7 -0.7853981633974483))", "(sin (+ q7 -0.7853981633974483))");
+    assert_builds("(cos (+ q7 0.7853981633974483))", "(cos (+ q7 0.7853981633974483))");
+    // 5π/4 = π + π/4: sin(x + 5π/4) = −sin(x + π/4).
+    assert_builds("(sin (+ q7 3.9269908169872414))", "(- (sin (+ q7 0.7853981633974483)))");
+}
+
+#[test]
 fn one_zero_and_minus_one_fold() {
     assert_builds("(+ (* 1 q1) (* 0 q2) 0)", "q1");
     assert_builds("(* -1 q1)", "(- q1)");

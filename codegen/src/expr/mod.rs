@@ -138,8 +138,12 @@ pub fn snap_angle(x: f64) -> f64 {
 }
 
 /// x = k·π/2 + rest with k in 0..4 and |rest| ≤ π/4; rest is 0.0 when within [`SNAP`].
+/// An odd multiple of π/4 rounds to the even quarter turn, so that rest = ±π/4 is its
+/// own quadrant (k = 0): rounding half away from zero would split −π/4 as −π/2 + π/4
+/// and π/4 as π/2 − π/4, and `trig` would turn between them for ever (the Panda's
+/// hand, rz = −π/4, in a modified table).
 fn quadrant(x: f64) -> (usize, f64) {
-    let k = (x / FRAC_PI_2).round();
+    let k = (x / FRAC_PI_2).round_ties_even();
     let rest = x - k * FRAC_PI_2;
     let rest = if rest.abs() <= SNAP * x.abs().max(1.0) { 0.0 } else { rest };
     (k.rem_euclid(4.0) as usize, rest)
