@@ -4,12 +4,13 @@
 //! For `struct X` with a table of N joints the expansion is: the struct with its
 //! attributes and an appended rustdoc (the DH table as markdown, the convention, the
 //! operation counts); `impl X { DOF, JOINT_NAMES, JOINT_LIMITS, table(), chain() }`;
-//! the `Kinematics` (and `Dynamics`) impls of [`generate`]; for the file form
-//! `const _: &str = include_str!("/abs/path.toml");` so that cargo rebuilds when the file
-//! changes; for each warning of the input (a bare angle beyond ±2π) a use of a
-//! `#[deprecated]` constant at its tokens, which rustc reports as a warning. On an error
-//! the struct is still emitted beside the `compile_error!`, with its inherent items and
-//! placeholder impls where the rows are known (`fallback`).
+//! the `Kinematics` (and `Dynamics`) impls of [`generate`]; for the file and URDF forms
+//! `const _: &str = include_str!("/abs/path.toml");` (or of the `.urdf`) so that cargo
+//! rebuilds when the file changes; for each warning of the input (a bare angle beyond
+//! ±2π, a URDF joint held at 0) a use of a `#[deprecated]` constant at its tokens, which
+//! rustc reports as a warning. On an error the struct is still emitted beside the
+//! `compile_error!`, with its inherent items and placeholder impls where the rows are
+//! known (`fallback`).
 
 mod doc;
 mod fallback;
@@ -31,9 +32,9 @@ use crate::input;
 use fallback::fallback;
 
 /// Expands `#[robot(args)] item`: the struct, its inherent items and the generated
-/// impls, or the struct beside the compile errors. `file = "…"` paths are relative to
-/// `CARGO_MANIFEST_DIR`, or to `DENAVIT_MANIFEST_DIR` when set (for UI tests, which
-/// trybuild compiles in a package of its own under `target/`).
+/// impls, or the struct beside the compile errors. `file = "…"` and `urdf = "…"` paths
+/// are relative to `CARGO_MANIFEST_DIR`, or to `DENAVIT_MANIFEST_DIR` when set (for UI
+/// tests, which trybuild compiles in a package of its own under `target/`).
 #[must_use]
 pub fn expand_robot(args: TokenStream, item: TokenStream) -> TokenStream {
     let manifest_dir = std::env::var_os("DENAVIT_MANIFEST_DIR")
@@ -42,7 +43,7 @@ pub fn expand_robot(args: TokenStream, item: TokenStream) -> TokenStream {
     expand_in(args, item, manifest_dir.as_deref())
 }
 
-/// [`expand_robot`] with `file = "…"` paths relative to `manifest_dir`.
+/// [`expand_robot`] with `file = "…"` and `urdf = "…"` paths relative to `manifest_dir`.
 pub(crate) fn expand_in(args: TokenStream, item: TokenStream, manifest_dir: Option<&Path>) -> TokenStream {
     let item: ItemStruct = match syn::parse2(item.clone()) {
         Ok(s) => s,
@@ -145,7 +146,8 @@ fn generics_error(item: &ItemStruct) -> Option<syn::Error> {
         .then(|| syn::Error::new_spanned(&item.generics, "a `#[robot]` struct cannot have generic parameters"))
 }
 
-/// `const _: &str = include_str!("/abs/path");`: ties the build to the table file.
+/// `const _: &str = include_str!("/abs/path");`: ties the build to the table file or
+/// the URDF.
 fn include_file(path: &Path) -> TokenStream {
     let path = path.to_string_lossy();
     quote!(const _: &str = ::core::include_str!(#path);)

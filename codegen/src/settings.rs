@@ -24,6 +24,12 @@ pub struct Settings {
     /// The tolerance of the expansion-time self-check, relative to 1 + |runtime value|.
     /// Default 1e-9.
     pub self_check_tolerance: f64,
+    /// How many seeded configurations `#[robot(urdf = …)]` multiplies the URDF out at,
+    /// against the K(q) of the table read from it. Default 256.
+    pub urdf_check_configs: usize,
+    /// The largest difference allowed there (the entries of K(q), translations relative
+    /// to the chain's size); beyond it the attribute is an error. Default 1e-9.
+    pub urdf_check_tolerance: f64,
 }
 
 impl Settings {
@@ -35,6 +41,8 @@ impl Settings {
         snap: 1e-15,
         self_check_configs: 8,
         self_check_tolerance: 1e-9,
+        urdf_check_configs: 256,
+        urdf_check_tolerance: 1e-9,
     };
 }
 

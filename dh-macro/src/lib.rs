@@ -3,9 +3,10 @@
 use proc_macro::TokenStream;
 
 /// Generates closed-form kinematics (and dynamics) for a robot from its
-/// Denavit–Hartenberg table, written inline or read from a TOML file.
+/// Denavit–Hartenberg table, written inline, read from a TOML file or made from a chain
+/// of a URDF.
 ///
-/// # Two forms
+/// # Three forms
 ///
 /// The file form reads a table in denavit's TOML format (see `robots/README.md`), the
 /// path relative to the package's `CARGO_MANIFEST_DIR`; cargo rebuilds when the file
@@ -17,6 +18,30 @@ use proc_macro::TokenStream;
 /// pub struct Scara;
 ///
 /// assert_eq!(Scara::JOINT_NAMES, ["q1", "q2", "q3", "q4"]);
+/// ```
+///
+/// The URDF form reads the chain from link `root` (default: the URDF's root link) to
+/// link `tip` of a URDF as a DH table, exactly the table `denavit urdf FILE --tip LINK
+/// [--root LINK]` prints: q is the URDF's joint positions (same zero, same sign), the
+/// world frame is the root link's, K(q) is the tip link's pose in it, inertials are
+/// re-expressed in the DH link frames and the links carried rigidly by a chain link are
+/// lumped into it. The path is relative to `CARGO_MANIFEST_DIR` as for `file`, and
+/// cargo rebuilds when the URDF changes. At expansion time the URDF is also multiplied
+/// out (its joint origins and motions) at 256 seeded configurations against the table's
+/// K(q); a difference beyond 1e-9 is a compile error.
+///
+/// ```
+/// use denavit::{ClosedFormIk, Kinematics, nalgebra::SVector};
+///
+/// #[denavit::robot(urdf = "../robots/urdf/ur5_robot.urdf", root = "base_link", tip = "tool0")]
+/// pub struct Ur5;
+///
+/// assert_eq!(Ur5::JOINT_NAMES[1], "shoulder_lift_joint");        // the URDF's joints
+/// let q = SVector::<f64, 6>::new(0.1, -0.7, 1.2, 0.3, -0.4, 2.0);
+/// assert!((Ur5.fk(&q) - Ur5::chain().fk(&q)).amax() < 1e-12);
+/// assert!((Ur5.fk(&SVector::<f64, 6>::zeros())[(0, 3)] - 0.81725).abs() < 1e-9);  // tool0 at q = 0
+/// // Three parallel axes: the UR5 is in a closed-form family, so it has `ik_all`.
+/// assert!(Ur5.ik_all(&Ur5.fk(&q)).iter().all(|s| (Ur5.fk(s) - Ur5.fk(&q)).amax() < 1e-9));
 /// ```
 ///
 /// The inline form reads like the lecture's table, one row per link, θ, d, a, α:
@@ -53,9 +78,12 @@ use proc_macro::TokenStream;
 /// | entry | meaning |
 /// |---|---|
 /// | `file = "path.toml"` | the whole table from a file; nothing beside it but the generator options |
+/// | `urdf = "path.urdf"` | the whole table from a URDF chain; beside it `tip` (required), `root`, `convention` and the generator options |
+/// | `tip = "LINK"` | with `urdf`: the chain's last link, whose pose K(q) is |
+/// | `root = "LINK"` | with `urdf`: the chain's first link, whose frame is the world frame (default: the URDF's root link) |
 /// | `name = "…"` | the table's name (default: the struct's name) |
 /// | `source = "…"` | where the numbers come from |
-/// | `convention = standard` or `modified` | standard DH (the lecture) or modified DH (Craig: row i holds a_{i−1}, α_{i−1}) |
+/// | `convention = standard` or `modified` | standard DH (the lecture) or modified DH (Craig: row i holds a_{i−1}, α_{i−1}); inline or with `urdf` |
 /// | `gravity = [gx, gy, gz]` | gravity in the world frame, m/s² (default `[0, 0, -9.81]`) |
 /// | `base = { xyz = [x, y, z], rpy = [r, p, y] }` | world ← frame 0; rpy as in URDF, R = Rz(y)·Ry(p)·Rx(r); either part may be left out |
 /// | `tool = { … }` | frame n ← tool, as `base` |
@@ -140,6 +168,19 @@ use proc_macro::TokenStream;
 /// joint 2: `alpha`: …` on the `file = "…"` string. After a mistake the struct keeps its
 /// inherent items and trait impls (placeholders, for the rows written), so that its
 /// uses, such as `Scara.fk(&q)`, add no errors under the ones that matter.
+///
+/// A URDF's problems are the runtime loader's, on the `urdf = "…"` string, each as
+/// `path:line:column: message`: a value that is not numbers (`joint `J2`: `<origin>`:
+/// `xyz`: expected 3 finite numbers, found "0 0.089"`), a missing attribute or link, a
+/// mimic, floating or planar joint on the chain, a `tip` or `root` that is not a link
+/// (with the nearest names), a tip not below the root, a file that cannot be read (and
+/// where it was looked for), xacro (run xacro first). So are `urdf` without `tip`, and
+/// `tip` or `root` without `urdf`. What the URDF is accepted with but should be known
+/// is a compiler warning on the string, with the URDF's line and column: a movable joint
+/// off the chain held at 0 (a gripper's fingers: ``use of deprecated constant
+/// `_::held_joint`: robots/urdf/panda.urdf:334:18: joint `panda_finger_joint1` is not on
+/// the chain: held at 0, …``), nearly parallel axes (`_::nearly_parallel_axes`) and an
+/// axis not of unit length (`_::normalised_axis`).
 #[proc_macro_attribute]
 pub fn robot(args: TokenStream, item: TokenStream) -> TokenStream {
     denavit_codegen::expand_robot(args.into(), item.into()).into()

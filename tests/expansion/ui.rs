@@ -73,6 +73,26 @@ fn file_form() {
     t.compile_fail("ui/not-toml-with-uses.rs");
 }
 
+/// The URDF form end to end: the UR5 and the Panda from their URDFs; the loader's
+/// errors (file:line:column) on the `urdf` string; the keys it needs and refuses; its
+/// warnings.
+#[test]
+fn urdf_form() {
+    let t = cases();
+    t.pass("ui/pass-urdf.rs");
+    for case in [
+        "urdf-unknown-tip",
+        "urdf-bad-value",
+        "urdf-beside-file",
+        "tip-without-urdf",
+        "urdf-without-tip",
+        "urdf-xacro",
+        "urdf-warnings",
+    ] {
+        t.compile_fail(format!("ui/{case}.rs"));
+    }
+}
+
 /// A method or bound of a trait the robot does not implement, or that is not in scope:
 /// the message names `denavit::…` and says what the table lacks.
 #[test]

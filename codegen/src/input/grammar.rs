@@ -4,6 +4,7 @@
 //! ```text
 //! args    := entry ("," entry)* ","?
 //! entry   := "file" "=" STRING
+//!          | "urdf" "=" STRING | "tip" "=" STRING | "root" "=" STRING
 //!          | "name" "=" STRING | "source" "=" STRING
 //!          | "convention" "=" ("standard" | "modified")
 //!          | "ik" "=" STRING | "ik_free" "=" STRING | "listing" "=" BOOL
@@ -29,6 +30,9 @@ use super::errors::Errors;
 /// The keywords of the grammar.
 mod kw {
     syn::custom_keyword!(file);
+    syn::custom_keyword!(urdf);
+    syn::custom_keyword!(tip);
+    syn::custom_keyword!(root);
     syn::custom_keyword!(name);
     syn::custom_keyword!(source);
     syn::custom_keyword!(convention);
@@ -92,6 +96,12 @@ pub(crate) enum Entry {
 pub(crate) enum Setting {
     /// `file = "…"`, the whole table from a TOML file.
     File(LitStr),
+    /// `urdf = "…"`, the whole table from a chain of a URDF.
+    Urdf(LitStr),
+    /// `tip = "…"`: the URDF link at the chain's end.
+    Tip(LitStr),
+    /// `root = "…"`: the URDF link at the chain's start (default: the URDF's root).
+    Root(LitStr),
     /// `name = "…"`.
     Name(LitStr),
     /// `source = "…"`.
@@ -224,6 +234,12 @@ impl Parse for Entry {
             Ok(Self::Setting(key!(input, listing), Setting::Listing(input.parse()?)))
         } else if la.peek(kw::file) {
             Ok(Self::Setting(key!(input, file), Setting::File(input.parse()?)))
+        } else if la.peek(kw::urdf) {
+            Ok(Self::Setting(key!(input, urdf), Setting::Urdf(input.parse()?)))
+        } else if la.peek(kw::tip) {
+            Ok(Self::Setting(key!(input, tip), Setting::Tip(input.parse()?)))
+        } else if la.peek(kw::root) {
+            Ok(Self::Setting(key!(input, root), Setting::Root(input.parse()?)))
         } else {
             Err(unknown(input, "key", la))
         }

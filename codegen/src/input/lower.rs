@@ -52,6 +52,7 @@ pub(crate) fn lower(args: &Args, default_name: &str) -> Result<DhTable, Rejected
     let mut unreadable = Vec::new();
     for entry in &args.entries {
         match entry {
+            Entry::Setting(key, Setting::Tip(_) | Setting::Root(_)) => errors.at(key.span, super::without_urdf(key.name)),
             Entry::Setting(key, setting) => {
                 if duplicate(&mut seen, key, &mut errors) {
                     continue;
@@ -129,9 +130,9 @@ fn setting_into(table: &mut DhTable, spans: &mut Spans, setting: &Setting, error
         }
         Setting::Base(p) => table.base = errors.ok(pose(p)),
         Setting::Tool(p) => table.tool = errors.ok(pose(p)),
-        // Generator options and the file form are taken apart before lowering (see
-        // `super::read_args`).
-        Setting::Ik(_) | Setting::IkFree(_) | Setting::Listing(_) => {}
+        // Generator options, the file and URDF forms and a URDF chain's ends are taken
+        // apart before lowering (see `super::read_args`, and `lower` for `tip`, `root`).
+        Setting::Ik(_) | Setting::IkFree(_) | Setting::Listing(_) | Setting::Urdf(_) | Setting::Tip(_) | Setting::Root(_) => {}
         Setting::File(lit) => errors.at(lit.span(), "`file` cannot be combined with an inline table"),
     }
 }

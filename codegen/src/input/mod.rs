@@ -1,7 +1,10 @@
-//! The attribute's input: the inline table grammar and the `file = "…"` form.
+//! The attribute's input: the inline table grammar, the `file = "…"` form and the
+//! `urdf = "…", tip = "…"` form.
 //!
 //! Phases: `grammar` parses the shape with syn, `lower` reads numbers and units into a
-//! [`DhTable`] and validates it; `file` reads a TOML table with the runtime's loader.
+//! [`DhTable`] and validates it; `file` reads a TOML table with the runtime's loader,
+//! `urdf` a URDF chain with the runtime's URDF loader (and checks the table against the
+//! URDF multiplied out).
 //! Every error is a `syn::Error` on the offending tokens, all errors of one table
 //! combined; a table that is accepted but most likely wrong has [`Warning`]s.
 
@@ -10,11 +13,12 @@ mod file;
 mod grammar;
 mod lower;
 mod quantity;
+mod urdf;
 mod warnings;
 
 use std::path::{Path, PathBuf};
 
-use denavit_runtime::DhTable;
+use denavit_runtime::{Convention, DhTable};
 use proc_macro2::TokenStream;
 
 use errors::Errors;
@@ -26,7 +30,7 @@ pub use warnings::Warning;
 pub struct Input {
     /// The validated table, SI units.
     pub table: DhTable,
-    /// The absolute path of the table file, for the file form.
+    /// The absolute path of the table file or the URDF, for the file and URDF forms.
     pub file: Option<PathBuf>,
     /// What the table is accepted with but is most likely a mistake (a bare angle
     /// beyond ±2π), for compiler warnings.
@@ -50,7 +54,7 @@ struct Options {
 }
 
 /// Parses the attribute's arguments `args` into a validated table. `manifest_dir` is the
-/// directory a `file = "…"` path is relative to; `default_name` names a table without
+/// directory a `file = "…"` or `urdf = "…"` path is relative to; `default_name` names a table without
 /// `name = "…"`.
 ///
 /// # Errors
@@ -66,7 +70,7 @@ pub struct Rejected {
     pub error: syn::Error,
     /// The table as far as it could be read, one row per row written (the rows of the
     /// file for the file form), placeholders in the bad cells; not a valid robot. `None`
-    /// when the rows are not known (a table file that is not TOML).
+    /// when the rows are not known (a table file that is not TOML, a URDF with errors).
     pub partial: Option<Box<DhTable>>,
 }
 
@@ -86,10 +90,11 @@ pub fn read_args(args: TokenStream, manifest_dir: Option<&Path>, default_name: &
         ik_free: options.ik_free.clone(),
         listing: options.listing,
     };
-    let read = match file_literal(&args) {
+    let read = match form(&args) {
         Err(error) => Err(Rejected { error, partial: None }),
-        Ok(Some(lit)) => file::from_literal(lit, manifest_dir).map(|(table, path, warnings)| input(table, Some(path), warnings)),
-        Ok(None) => lower::lower(&args, default_name).map(|table| input(table, None, warnings::bare_angles(&args))),
+        Ok(Form::File(lit)) => file::from_literal(lit, manifest_dir).map(|(table, path, warnings)| input(table, Some(path), warnings)),
+        Ok(Form::Urdf(chain)) => urdf::from_literal(&chain, manifest_dir).map(|(table, path, warnings)| input(table, Some(path), warnings)),
+        Ok(Form::Inline) => lower::lower(&args, default_name).map(|table| input(table, None, warnings::bare_angles(&args))),
     };
     // The syntax errors of the entries that did not parse come first.
     match (args.error, read) {
@@ -125,31 +130,94 @@ fn options(args: &Args) -> syn::Result<Options> {
     errors.finish(options)
 }
 
-/// The `file = "…"` literal, if the arguments are the file form; then nothing else of
-/// the table may be given (generator options may).
-fn file_literal(args: &Args) -> syn::Result<Option<&syn::LitStr>> {
-    let file = args.entries.iter().find_map(|e| match e {
-        Entry::Setting(_, Setting::File(lit)) => Some(lit),
-        _ => None,
-    });
-    let Some(lit) = file else { return Ok(None) };
+/// Where the table comes from: the rows written, a table file or a URDF.
+#[derive(Debug)]
+enum Form<'a> {
+    /// Rows and settings written in the attribute.
+    Inline,
+    /// `file = "…"`.
+    File(&'a syn::LitStr),
+    /// `urdf = "…", tip = "…"`, maybe `root = "…"` and `convention = …`.
+    Urdf(urdf::Chain<'a>),
+}
+
+/// The form of the arguments. Beside `file` or `urdf` nothing of the table may be
+/// given but the generator options (and for `urdf` its `tip`, `root` and
+/// `convention`), each once; `urdf` needs a `tip`. (`tip` and `root` in an inline table
+/// are errors of the lowering, with the rest of the table's.)
+fn form(args: &Args) -> syn::Result<Form<'_>> {
+    let first = |want: fn(&Setting) -> Option<&syn::LitStr>| {
+        args.entries.iter().find_map(|e| match e {
+            Entry::Setting(_, setting) => want(setting),
+            Entry::Row(_) => None,
+        })
+    };
+    let file = first(|s| if let Setting::File(lit) = s { Some(lit) } else { None });
+    let urdf = first(|s| if let Setting::Urdf(lit) = s { Some(lit) } else { None });
+    let (source, holds) = match (urdf, file) {
+        (Some(_), _) => ("urdf", "the URDF holds the whole robot"),
+        (None, Some(_)) => ("file", "the table file holds the whole robot"),
+        (None, None) => return Ok(Form::Inline),
+    };
     let mut errors = Errors::default();
+    let mut seen = Vec::new();
+    let (mut tip, mut root, mut convention) = (None, None, Convention::Standard);
     for entry in &args.entries {
-        match entry {
-            Entry::Setting(_, Setting::File(other)) if std::ptr::eq(other, lit) => {}
-            Entry::Setting(key, Setting::File(_)) => errors.at(key.span, "duplicate key `file`"),
-            Entry::Setting(_, Setting::Ik(_) | Setting::IkFree(_) | Setting::Listing(_)) => {}
-            Entry::Setting(key, _) => errors.at(
+        let (key, setting) = match entry {
+            Entry::Setting(key, setting) => (key, setting),
+            Entry::Row(row) => {
+                errors.at(row.span, format!("a row beside `{source}`; {holds}"));
+                continue;
+            }
+        };
+        // The generator options are `options`' business.
+        if matches!(setting, Setting::Ik(_) | Setting::IkFree(_) | Setting::Listing(_)) {
+            continue;
+        }
+        if seen.contains(&key.name) {
+            errors.at(key.span, format!("duplicate key `{}`", key.name));
+            continue;
+        }
+        seen.push(key.name);
+        match setting {
+            Setting::Urdf(_) => {}
+            Setting::File(_) if urdf.is_none() => {}
+            Setting::File(_) => errors.at(
                 key.span,
-                format!("`{}` beside `file`; the table file holds the whole robot", key.name),
+                "`file` beside `urdf`; the table comes from one of them, a table file (`file`) or a URDF (`urdf`)",
             ),
-            Entry::Row(row) => errors.at(row.span, "a row beside `file`; the table file holds the whole robot"),
+            Setting::Tip(lit) if urdf.is_some() => tip = Some(lit),
+            Setting::Root(lit) if urdf.is_some() => root = Some(lit),
+            Setting::Convention(c) if urdf.is_some() => convention = *c,
+            Setting::Tip(_) | Setting::Root(_) => errors.at(key.span, without_urdf(key.name)),
+            _ => errors.at(key.span, format!("`{}` beside `{source}`; {holds}", key.name)),
         }
     }
-    errors.finish(Some(lit))
+    let form = match (urdf, file) {
+        (Some(lit), _) => {
+            if tip.is_none() {
+                errors.at(
+                    lit.span(),
+                    "`urdf` without `tip`; expected `tip = \"LINK\"`, the URDF link at the chain's end, whose pose K(q) is (e.g. `tip = \"tool0\"`)",
+                );
+            }
+            let tip = tip.unwrap_or(lit);
+            Form::Urdf(urdf::Chain { lit, tip, root, convention })
+        }
+        (None, Some(lit)) => Form::File(lit),
+        (None, None) => Form::Inline,
+    };
+    errors.finish(form)
+}
+
+/// The error of `tip` or `root` where there is no `urdf`.
+pub(crate) fn without_urdf(key: &str) -> String {
+    format!("`{key}` without `urdf`; `{key}` names a link of the URDF the table is read from, as in `urdf = \"robot.urdf\", tip = \"tool0\"`")
 }
 
 #[cfg(test)]
 mod fuzz;
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod urdf_tests;

@@ -139,7 +139,7 @@ fn errors_of_one_table_are_reported_together() {
     assert_eq!(
         e,
         [
-            "unknown key `colour`; expected one of: `revolute`, `prismatic`, `name`, `convention`, `gravity`, `base`, `tool`, `source`, `ik`, `ik_free`, `listing`, `file`",
+            "unknown key `colour`; expected one of: `revolute`, `prismatic`, `name`, `convention`, `gravity`, `base`, `tool`, `source`, `ik`, `ik_free`, `listing`, `file`, `urdf`, `tip`, `root`",
             "unknown unit `cm`; expected one of `mm`, `m`, `deg`, `rad`",
             "missing the α cell; expected `revolute(θ, d, a, α)`",
             "joint variable `q3` in the θ cell of a prismatic joint; expected it in the d cell, or write `revolute(…)`",
