@@ -26,7 +26,7 @@ use denavit::nalgebra::SVector;
 use denavit::urdf::{self, UrdfChain};
 use denavit::{robot, Convention, Dynamics, Kinematics};
 
-#[robot(file = "../robots/urdf/ur5.toml")]
+#[robot(urdf = "../robots/urdf/ur5_robot.urdf", root = "base_link", tip = "tool0")]
 struct Ur5FromUrdf;
 
 #[robot(file = "../robots/ur5.toml")]

@@ -17,7 +17,7 @@ use denavit::nalgebra::SVector;
 use denavit::{robot, Dynamics, Kinematics};
 use std::hint::black_box;
 
-#[robot(file = "../robots/urdf/ur5.toml")]
+#[robot(urdf = "../robots/urdf/ur5_robot.urdf", root = "base_link", tip = "tool0")]
 struct Ur5FromUrdf;
 
 #[robot(file = "../robots/ur5.toml")]

@@ -66,12 +66,15 @@ pub(super) fn unfaithful(file: &Named<'_>, worst: f64, settings: &Settings) -> O
 
 /// The warning kind (a Rust identifier, shown as the deprecated constant's name) of a
 /// loader warning the macro passes on: the URDF's caveats. The table's own doubts (an
-/// inertia breaking the triangle inequality) are left out, as in the file form.
+/// inertia breaking the triangle inequality) are left out, as in the file form, and so
+/// is the reading of π/2 written with few digits as π/2, which nearly every ROS URDF
+/// would raise on every build (`denavit urdf` shows it).
 fn kind(w: &LoadWarning) -> Option<&'static str> {
     match w.warning {
         TableWarning::Urdf(UrdfWarning::HeldAtZero) => Some("held_joint"),
         TableWarning::Urdf(UrdfWarning::NearlyParallel) => Some("nearly_parallel_axes"),
         TableWarning::Urdf(UrdfWarning::AxisNormalised) => Some("normalised_axis"),
+        TableWarning::Urdf(UrdfWarning::RightAngles) => None,
         TableWarning::Urdf(_) => Some("urdf_caveat"),
         _ => None,
     }
