@@ -91,6 +91,9 @@ fn every_family_finds_q_and_equals_the_runtime() {
     completeness::<6, _>("puma560", &Puma560);
     completeness::<6, _>("stanford", &Stanford);
     completeness::<6, _>("ur5", &Ur5);
+    completeness::<6, _>("urdf/ur5", &Ur5Urdf);
+    completeness::<6, _>("urdf/kinova", &KinovaUrdf);
+    completeness::<2, _>("urdf/twodofs", &TwodofsUrdf);
 }
 
 /// The generated set at `q`, not empty (K(q) is reachable), equal to the runtime's

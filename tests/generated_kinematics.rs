@@ -91,6 +91,11 @@ fn runtime_twins_of_file_robots_are_the_loaded_tables() {
     assert_eq!(Iiwa7::chain(), chain::<7>("iiwa7"));
     assert_eq!(Planar2r::chain(), chain::<2>("planar2r"));
     assert_eq!(Planar3r::chain(), chain::<3>("planar3r"));
+    // The tables from the URDFs are those `denavit urdf` wrote beside them.
+    assert_eq!(Ur5Urdf::chain(), chain::<6>("urdf/ur5"));
+    assert_eq!(PandaUrdf::chain(), chain::<7>("urdf/panda"));
+    assert_eq!(KinovaUrdf::chain(), chain::<6>("urdf/kinova"));
+    assert_eq!(TwodofsUrdf::chain(), chain::<2>("urdf/twodofs"));
     assert_eq!((Scara::DOF, Snake8::DOF, Pendulum::DOF), (4, 8, 1));
     assert_eq!(ModifiedSlider::JOINT_NAMES, ["q1", "q2", "q3", "q4"]);
 }

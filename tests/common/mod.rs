@@ -101,7 +101,7 @@ impl Worst {
 }
 
 /// Declares, in the calling test crate, the `#[robot]`-generated twin of every robot in
-/// `robots/` and inline tables for the odd cases: Craig's convention with a prismatic
+/// `robots/` (those of `robots/urdf/` from their URDFs, by `urdf = …`) and inline tables for the odd cases: Craig's convention with a prismatic
 /// joint and offsets, odd twists with products of inertia, base and tool transforms,
 /// one joint, eight joints. Every table has inertial parameters (so `Dynamics` too).
 /// A macro, so that each test binary that uses it expands each robot once and the
@@ -133,6 +133,18 @@ macro_rules! generated_robots {
         #[denavit::robot(file = "robots/planar3r.toml")]
         #[derive(Clone, Copy, Debug)]
         pub struct Planar3r;
+        #[denavit::robot(urdf = "robots/urdf/ur5_robot.urdf", root = "base_link", tip = "tool0")]
+        #[derive(Clone, Copy, Debug)]
+        pub struct Ur5Urdf;
+        #[denavit::robot(urdf = "robots/urdf/panda.urdf", tip = "panda_hand_tcp")]
+        #[derive(Clone, Copy, Debug)]
+        pub struct PandaUrdf;
+        #[denavit::robot(urdf = "robots/urdf/kinova.urdf", tip = "j2s6s200_end_effector")]
+        #[derive(Clone, Copy, Debug)]
+        pub struct KinovaUrdf;
+        #[denavit::robot(urdf = "robots/urdf/twodofs.urdf", tip = "Tip")]
+        #[derive(Clone, Copy, Debug)]
+        pub struct TwodofsUrdf;
 
         /// Craig's modified convention: a prismatic joint, offsets, twists ±90°, base and tool.
         #[denavit::robot(
@@ -212,6 +224,10 @@ macro_rules! for_each_generated {
         $f::<7, Iiwa7>("iiwa7", &Iiwa7, &Iiwa7::chain());
         $f::<2, Planar2r>("planar2r", &Planar2r, &Planar2r::chain());
         $f::<3, Planar3r>("planar3r", &Planar3r, &Planar3r::chain());
+        $f::<6, Ur5Urdf>("urdf/ur5", &Ur5Urdf, &Ur5Urdf::chain());
+        $f::<7, PandaUrdf>("urdf/panda", &PandaUrdf, &PandaUrdf::chain());
+        $f::<6, KinovaUrdf>("urdf/kinova", &KinovaUrdf, &KinovaUrdf::chain());
+        $f::<2, TwodofsUrdf>("urdf/twodofs", &TwodofsUrdf, &TwodofsUrdf::chain());
         $f::<4, ModifiedSlider>("modified-slider", &ModifiedSlider, &ModifiedSlider::chain());
         $f::<5, OddTwists>("odd-twists", &OddTwists, &OddTwists::chain());
         $f::<1, Pendulum>("pendulum", &Pendulum, &Pendulum::chain());
