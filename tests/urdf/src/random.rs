@@ -366,7 +366,9 @@ fn perpendicular(d: &Vector3<f64>, hint: [f64; 3]) -> Unit<Vector3<f64>> {
     if n.norm() > 1e-6 {
         Unit::new_normalize(n)
     } else {
-        Unit::new_normalize(d.cross(&Vector3::new(d.y, d.z, d.x + 1.0)))
+        // The coordinate axis least aligned with d.
+        let k = d.iamin();
+        Unit::new_normalize(d.cross(&Vector3::ith(k, 1.0)))
     }
 }
 

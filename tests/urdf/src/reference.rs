@@ -309,6 +309,14 @@ impl Reference {
         Some(self.poses(q)[b].matrix())
     }
 
+    /// The movable chain joints' axes at q in the root frame, as (a point, unit direction).
+    #[must_use]
+    pub fn chain_axes(&self, q: &[f64]) -> Vec<(Vector3<f64>, Vector3<f64>)> {
+        let zero = vec![0.0; q.len()];
+        let states = self.states(&Inputs { q, qd: &zero, qdd: &zero, root_dv: Vector3::zeros() });
+        self.chain.iter().map(|&b| (states[b].pose.p, states[b].z)).collect()
+    }
+
     /// J(q) = [J_v; J_ω] (6×n) of the tip origin in the root frame: column i is
     /// [z_i × (p_tip − p_i); z_i] for a revolute joint, [z_i; 0] for a prismatic one.
     #[must_use]

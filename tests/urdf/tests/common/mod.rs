@@ -142,3 +142,163 @@ impl Scales {
         self.gravity + 2.0 * self.inertia
     }
 }
+
+/// A URDF of `robots/urdf/` and its chain, as `robots/urdf/README.md` names them.
+#[derive(Clone, Copy, Debug)]
+pub struct Robot {
+    /// The fixture's name: `<name>.pinocchio.json`.
+    pub name: &'static str,
+    /// The URDF file.
+    pub file: &'static str,
+    /// The chain root link.
+    pub root: &'static str,
+    /// The chain tip link.
+    pub tip: &'static str,
+    /// The chain's movable joints, in order.
+    pub joints: &'static [&'static str],
+}
+
+/// Every URDF of `robots/urdf/`.
+pub const ROBOTS: [Robot; 4] = [
+    Robot {
+        name: "ur5",
+        file: "ur5_robot.urdf",
+        root: "base_link",
+        tip: "tool0",
+        joints: &["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"],
+    },
+    Robot {
+        name: "panda",
+        file: "panda.urdf",
+        root: "panda_link0",
+        tip: "panda_hand_tcp",
+        joints: &["panda_joint1", "panda_joint2", "panda_joint3", "panda_joint4", "panda_joint5", "panda_joint6", "panda_joint7"],
+    },
+    Robot {
+        name: "kinova",
+        file: "kinova.urdf",
+        root: "base",
+        tip: "j2s6s200_end_effector",
+        joints: &[
+            "j2s6s200_joint_1",
+            "j2s6s200_joint_2",
+            "j2s6s200_joint_3",
+            "j2s6s200_joint_4",
+            "j2s6s200_joint_5",
+            "j2s6s200_joint_6",
+        ],
+    },
+    Robot { name: "twodofs", file: "twodofs.urdf", root: "world", tip: "Tip", joints: &["J1", "J2"] },
+];
+
+/// The folder `robots/urdf/` of the workspace.
+pub fn urdf_dir() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../robots/urdf")
+}
+
+impl Robot {
+    /// The URDF's path.
+    pub fn path(&self) -> std::path::PathBuf {
+        urdf_dir().join(self.file)
+    }
+
+    /// The URDF's text.
+    pub fn text(&self) -> String {
+        std::fs::read_to_string(self.path()).expect("the URDF is readable")
+    }
+
+    /// The reference evaluator of the chain.
+    pub fn reference(&self) -> Reference {
+        let r = Reference::from_urdf_str(&self.text(), Some(self.root), self.tip).expect("the reference reads the URDF");
+        assert_eq!(r.dof(), self.joints.len(), "{}: DoF", self.name);
+        r
+    }
+}
+
+/// The `.urdf` files of `robots/urdf/`, sorted.
+pub fn urdf_files() -> Vec<String> {
+    let mut files: Vec<String> = std::fs::read_dir(urdf_dir())
+        .expect("robots/urdf exists")
+        .map(|e| e.expect("a directory entry").file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".urdf"))
+        .collect();
+    files.sort();
+    files
+}
+
+/// One state of a Pinocchio fixture.
+#[derive(Clone, Debug)]
+pub struct State {
+    /// q.
+    pub q: Vec<f64>,
+    /// q̇.
+    pub qd: Vec<f64>,
+    /// q̈.
+    pub qdd: Vec<f64>,
+    /// The tip pose in the root frame.
+    pub tip_pose: Matrix4<f64>,
+    /// [J_v; J_ω], 6×N.
+    pub jacobian: DMatrix<f64>,
+    /// D(q).
+    pub mass_matrix: DMatrix<f64>,
+    /// G(q).
+    pub gravity_torque: nalgebra::DVector<f64>,
+    /// τ(q, q̇, q̈).
+    pub tau: nalgebra::DVector<f64>,
+    /// C(q, q̇) q̇ + G(q).
+    pub nle: nalgebra::DVector<f64>,
+}
+
+/// A Pinocchio fixture: its chain and states.
+#[derive(Clone, Debug)]
+pub struct Fixture {
+    /// The URDF file named in it.
+    pub urdf: String,
+    /// The root link.
+    pub root: String,
+    /// The tip link.
+    pub tip: String,
+    /// The movable joints.
+    pub joints: Vec<String>,
+    /// The states.
+    pub states: Vec<State>,
+}
+
+fn numbers(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array().expect("an array").iter().map(|x| x.as_f64().expect("a number")).collect()
+}
+
+fn matrix(v: &serde_json::Value) -> DMatrix<f64> {
+    let rows: Vec<Vec<f64>> = v.as_array().expect("rows").iter().map(numbers).collect();
+    DMatrix::from_fn(rows.len(), rows[0].len(), |i, j| rows[i][j])
+}
+
+fn strings(v: &serde_json::Value) -> Vec<String> {
+    v.as_array().expect("an array").iter().map(|x| x.as_str().expect("a string").to_owned()).collect()
+}
+
+impl Fixture {
+    /// The fixture of a robot, if `robots/urdf/<name>.pinocchio.json` exists.
+    pub fn of(robot: &Robot) -> Option<Fixture> {
+        let text = std::fs::read_to_string(urdf_dir().join(format!("{}.pinocchio.json", robot.name))).ok()?;
+        let v: serde_json::Value = serde_json::from_str(&text).expect("the fixture is JSON");
+        let state = |s: &serde_json::Value| State {
+            q: numbers(&s["q"]),
+            qd: numbers(&s["qd"]),
+            qdd: numbers(&s["qdd"]),
+            tip_pose: Matrix4::from_iterator(matrix(&s["tip_pose"]).iter().copied()),
+            jacobian: matrix(&s["jacobian"]),
+            mass_matrix: matrix(&s["mass_matrix"]),
+            gravity_torque: numbers(&s["gravity_torque"]).into(),
+            tau: numbers(&s["tau"]).into(),
+            nle: numbers(&s["nle"]).into(),
+        };
+        Some(Fixture {
+            urdf: v["urdf"].as_str().expect("urdf").to_owned(),
+            root: v["root"].as_str().expect("root").to_owned(),
+            tip: v["tip"].as_str().expect("tip").to_owned(),
+            joints: strings(&v["joints"]),
+            states: v["states"].as_array().expect("states").iter().map(state).collect(),
+        })
+    }
+}
