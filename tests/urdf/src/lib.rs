@@ -10,8 +10,13 @@
 //!   prismatic joints, fixed massive links, branches held at 0).
 //!
 //! The tests: `tests/reference.rs` checks the evaluator on its own (finite differences,
-//! energy, a pendulum's closed form); `tests/compare.rs` checks the loader's tables
-//! against it, for the URDFs of `robots/urdf/` and random chains in both conventions.
+//! the kinetic and potential energy, closed forms of a pendulum, a slider and a planar
+//! 2R arm), `tests/pinocchio.rs` against Pinocchio's fixtures of `robots/urdf/`, and
+//! `tests/random.rs` that the random chains have their special cases. Then the loader:
+//! `tests/compare.rs` checks its tables against the evaluator (the URDFs of
+//! `robots/urdf/` at 1000 q, Pinocchio's fixtures, random chains and each special case
+//! alone, in both conventions, and minimal URDFs of the defects found), and
+//! `tests/loader.rs` what it must refuse, warn about and lump.
 
 pub mod random;
 pub mod reference;

@@ -170,7 +170,20 @@ impl Reference {
     /// When urdf-rs rejects the text, a link is unknown, the tip is not below the root,
     /// or a chain joint is floating, planar, spherical or a mimic.
     pub fn from_urdf_str(urdf: &str, root: Option<&str>, tip: &str) -> Result<Self, ReferenceError> {
-        let robot = urdf_rs::read_from_string(urdf).map_err(|e| ReferenceError::Parse(e.to_string()))?;
+        Self::from_urdf_str_with(urdf, root, tip, 0.0)
+    }
+
+    /// [`Reference::from_urdf_str`], every `rpy` angle within `right_angle` rad of a
+    /// multiple of π/2 read as that multiple (0: as written). The loader reads ROS's
+    /// `1.57079632679` so; this isolates that reading from the rest of a comparison.
+    ///
+    /// # Errors
+    /// As [`Reference::from_urdf_str`].
+    pub fn from_urdf_str_with(urdf: &str, root: Option<&str>, tip: &str, right_angle: f64) -> Result<Self, ReferenceError> {
+        let mut robot = urdf_rs::read_from_string(urdf).map_err(|e| ReferenceError::Parse(e.to_string()))?;
+        if right_angle > 0.0 {
+            for_each_rpy(&mut robot, |a| *a = snapped(*a, right_angle).unwrap_or(*a));
+        }
         let root = match root {
             Some(r) => r.to_owned(),
             None => urdf_root(&robot)?,
@@ -249,10 +262,24 @@ impl Reference {
         self.bodies.len() - 1
     }
 
-    /// Whether any link below the root has inertial data (a nonzero mass or tensor).
+    /// Whether any link that moves with the chain (one below a movable chain joint) has
+    /// inertial data (a nonzero mass or tensor); links fixed to the root do not count.
     #[must_use]
     pub fn has_inertial_data(&self) -> bool {
-        self.bodies[1..].iter().any(|b| b.inertial.is_some())
+        (1..self.bodies.len()).any(|b| self.bodies[b].inertial.is_some() && self.moves(b))
+    }
+
+    /// Whether a body is below a movable chain joint.
+    fn moves(&self, mut b: usize) -> bool {
+        loop {
+            if self.bodies[b].q_index.is_some() {
+                return true;
+            }
+            match self.bodies[b].parent {
+                Some(p) => b = p,
+                None => return false,
+            }
+        }
     }
 
     /// Whether every link below the root has inertial data.
@@ -516,6 +543,39 @@ fn link_wrench(i: &LinkInertial, s: &State) -> (Vector3<f64>, Vector3<f64>) {
     let f = i.mass * a_com;
     let n = inertia * s.dw + s.w.cross(&(inertia * s.w));
     (f, n + c.cross(&f))
+}
+
+/// The multiple of π/2 within `tolerance` of `angle` (not `angle` itself), if any.
+fn snapped(angle: f64, tolerance: f64) -> Option<f64> {
+    let quarter = std::f64::consts::FRAC_PI_2;
+    let multiple = (angle / quarter).round() * quarter;
+    let off = (angle - multiple).abs();
+    (off > 0.0 && off <= tolerance).then_some(multiple)
+}
+
+/// Every `rpy` angle of the joint and inertial origins.
+fn for_each_rpy(robot: &mut urdf_rs::Robot, mut f: impl FnMut(&mut f64)) {
+    let joints = robot.joints.iter_mut().map(|j| &mut j.origin);
+    let inertials = robot.links.iter_mut().map(|l| &mut l.inertial.origin);
+    for origin in joints.chain(inertials) {
+        origin.rpy.0.iter_mut().for_each(&mut f);
+    }
+}
+
+/// The largest distance of an `rpy` angle of the URDF from the multiple of π/2 it is
+/// within `tolerance` of (0 when none is).
+///
+/// # Errors
+/// When urdf-rs rejects the text.
+pub fn right_angle_offset(urdf: &str, tolerance: f64) -> Result<f64, ReferenceError> {
+    let mut robot = urdf_rs::read_from_string(urdf).map_err(|e| ReferenceError::Parse(e.to_string()))?;
+    let mut worst = 0.0f64;
+    for_each_rpy(&mut robot, |a| {
+        if let Some(m) = snapped(*a, tolerance) {
+            worst = worst.max((*a - m).abs());
+        }
+    });
+    Ok(worst)
 }
 
 /// The URDF's root: the one link that is no joint's child.
