@@ -394,3 +394,22 @@ fn prismatic_then_revolute_parallel_to_rounding() {
 </robot>"#;
     assert_agrees(text, "l2");
 }
+
+/// Revolute, prismatic (its direction through the first axis), revolute, no special
+/// geometry and no warning (found by the random chains: K's rotation off by 2.5e-12;
+/// the loader's own `parse_checked` reports 3.1e-12 standard, 5.1e-12 modified; with
+/// the numbers rounded to two digits it is within 1e-14).
+#[test]
+fn revolute_prismatic_revolute_within_rounding() {
+    let text = r#"<robot name="rpr">
+  <link name="base"/> <link name="l1"/> <link name="l2"/> <link name="l3"/>
+  <joint name="j1" type="continuous"><origin xyz="0 0 -0.46406108322060896"/><parent link="base"/><child link="l1"/>
+    <axis xyz="-0.007996799922058501 -0.7249044952702725 -0.6984187432882841"/></joint>
+  <joint name="j2" type="prismatic">
+    <origin xyz="0.0032586163103386903 0.2953913608879541 0.2845986807857519" rpy="2.3829788453202503 -2.6950369900682807 2.028315351210042"/>
+    <parent link="l1"/><child link="l2"/><axis xyz="-0.5129656658846662 0.49911163334734165 0.5865962080728442"/>
+    <limit lower="-0.5" upper="0.5" effort="1" velocity="1"/></joint>
+  <joint name="j3" type="continuous"><origin xyz="0 0 -0.46812585976251864"/><parent link="l2"/><child link="l3"/><axis xyz="1 0 0"/></joint>
+</robot>"#;
+    assert_agrees(text, "l3");
+}
