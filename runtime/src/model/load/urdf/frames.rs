@@ -145,16 +145,21 @@ fn normal(on_a: Point3<f64>, a: &Axis, b: &Axis, prev_x: &Vector3<f64>, scale: f
     let sine = cross.norm();
     let exact = (sine > 0.0).then(|| closest(on_a, a.dir, b));
     let distance = exact.map_or(f64::INFINITY, |(fa, fb)| (fa - on_a).norm().max((fb - b.point).norm()));
-    let parallel = sine * scale <= 4.0 * f64::EPSILON * distance;
+    // Parallel to rounding (no direction of their cross product means anything), or
+    // nearly so where the exact normal would lose more than the angle moves the chain.
+    let parallel = sine <= ROUNDING || !distance.is_finite() || sine * scale <= 4.0 * f64::EPSILON * distance;
     let far = (distance > 10.0 * scale && sine > ROUNDING).then_some(FarNormal { axis: 0, angle: sine.asin(), distance, parallel });
     let turned = Axis { dir: a.dir * a.dir.dot(&b.dir).signum(), ..*b };
     let (foot_a, foot_b) = match exact {
         Some(feet) if !parallel => feet,
         _ => (on_a, foot(&on_a, &turned)),
     };
+    // The normal's part across A; the feet's rounding grows with how far out they lie.
     let gap = foot_b - foot_a;
-    let x = if gap.norm() > ROUNDING * scale {
-        (gap - a.dir * gap.dot(&a.dir)).normalize()
+    let across = gap - a.dir * gap.dot(&a.dir);
+    let reach = scale.max(foot_a.coords.norm()).max(foot_b.coords.norm());
+    let x = if across.norm() > ROUNDING * reach {
+        across.normalize()
     } else if !parallel {
         cross / sine
     } else {
@@ -164,13 +169,15 @@ fn normal(on_a: Point3<f64>, a: &Axis, b: &Axis, prev_x: &Vector3<f64>, scale: f
     Normal { foot_a, foot_b, x, far }
 }
 
-/// The closest points of the skew or intersecting lines (p, u) and b.
+/// The closest points p + s u and q + t v of the skew or intersecting lines (p, u) and
+/// b = (q, v): with n = u × v, s = ((q − p) × v)·n / |n|² and t = ((q − p) × u)·n / |n|².
+/// In this form the rounding of nearly parallel lines grows like 1/|n|, not 1/|n|² as
+/// in the form with 1 − (u·v)².
 fn closest(p: Point3<f64>, u: Vector3<f64>, b: &Axis) -> (Point3<f64>, Point3<f64>) {
-    let w = p - b.point;
-    let (c, d, e) = (u.dot(&b.dir), u.dot(&w), b.dir.dot(&w));
-    // 1 − c² as |u × v|², which keeps its digits for nearly parallel lines.
-    let det = u.cross(&b.dir).norm_squared();
-    let (s, t) = ((c * e - d) / det, (e - c * d) / det);
+    let n = u.cross(&b.dir);
+    let w = b.point - p;
+    let det = n.norm_squared();
+    let (s, t) = (w.cross(&b.dir).dot(&n) / det, w.cross(&u).dot(&n) / det);
     (p + u * s, b.point + b.dir * t)
 }
 
@@ -211,9 +218,11 @@ fn last_frame(last: &Axis, tip: &Isometry3<f64>, convention: Convention) -> Fram
     }
 }
 
-/// The axes with each prismatic joint's line put through the next axis (coincident
-/// with it where parallel), the last one's through the previous axis, so that a
-/// common normal of length 0 is available. A single prismatic joint keeps its line.
+/// The axes with each prismatic joint's line moved to meet the next axis (the last
+/// one's: the previous axis) at the foot of the joint's own origin on it, so that the
+/// pair's common normal has length 0 near the joint rather than wherever two skew lines
+/// come closest (far away for nearly parallel ones). A single prismatic joint, or one
+/// between prismatic joints at the end, keeps its line.
 fn prismatic_lines(axes: &[Axis]) -> Vec<Axis> {
     let mut out = axes.to_vec();
     let n = out.len();
@@ -223,7 +232,7 @@ fn prismatic_lines(axes: &[Axis]) -> Vec<Axis> {
         }
         let other = if i + 1 < n { Some(out[i + 1]) } else if i > 0 && !out[i - 1].prismatic { Some(out[i - 1]) } else { None };
         if let Some(o) = other {
-            out[i].point = if out[i].dir.cross(&o.dir).norm() > ROUNDING { closest(o.point, o.dir, &out[i]).0 } else { o.point };
+            out[i].point = foot(&out[i].point, &o);
         }
     }
     out
