@@ -2060,7 +2060,7 @@ impl<
 impl<
     T: ::denavit::__private::nalgebra::RealField + Copy,
 > ::denavit::__private::denavit_runtime::closed_form::ClosedFormIk<T, 6> for Puma560 {
-    /// Every solution q of K(q) = `target` in closed form (6-DoF with a spherical wrist (task: the full pose)), within the joint limits (revolute angles in (−π, π], or ± 2π to fit the limits), duplicates merged, each reproducing the target's task to 1e4 ε; empty when the pose is out of reach or `target` is no rigid transform.
+    /// Every solution q of K(q) = `target` in closed form (6-DoF with a spherical wrist (task: the full pose)), within the joint limits (each revolute angle in (−π, π] where that fits its limits, else its turn q + 2π k within them nearest 0; `IkSolutions::turns` lists every turn within the limits, `ik_nearest` takes the one nearest `q_ref`), duplicates merged, each reproducing the target's task to 1e4 ε; empty when the pose is out of reach or `target` is no rigid transform.
     ///
     /// Straight-line code of the 8 candidates with their joints' cosines and sines: 452 mul, 246 add, 78 neg, 24 div, 35 sqrt, 8 sin_cos, 30 atan2; then K(q) of each candidate that exists, from those cosines and sines.
     fn ik_all(

@@ -937,7 +937,7 @@ impl<
 impl<
     T: ::denavit::__private::nalgebra::RealField + Copy,
 > ::denavit::__private::denavit_runtime::closed_form::ClosedFormIk<T, 4> for Scara {
-    /// Every solution q of K(q) = `target` in closed form (SCARA (task: x, y, z and the angle about the axes)), within the joint limits (revolute angles in (−π, π], or ± 2π to fit the limits), duplicates merged, each reproducing the target's task to 1e4 ε; empty when the pose is out of reach or `target` is no rigid transform.
+    /// Every solution q of K(q) = `target` in closed form (SCARA (task: x, y, z and the angle about the axes)), within the joint limits (each revolute angle in (−π, π] where that fits its limits, else its turn q + 2π k within them nearest 0; `IkSolutions::turns` lists every turn within the limits, `ik_nearest` takes the one nearest `q_ref`), duplicates merged, each reproducing the target's task to 1e4 ε; empty when the pose is out of reach or `target` is no rigid transform.
     ///
     /// Straight-line code of the 2 candidates with their joints' cosines and sines: 51 mul, 33 add, 2 neg, 3 div, 4 sqrt, 0 sin_cos, 5 atan2; then K(q) of each candidate that exists, from those cosines and sines.
     fn ik_all(

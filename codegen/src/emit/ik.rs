@@ -18,7 +18,7 @@ fn doc(model: &IkModel) -> TokenStream {
     let c = model.function().count(&model.dag);
     let held = model.free.map_or(String::new(), |f| format!(" with q{} = `q_free` held", f + 1));
     let purpose = format!(
-        " Every solution q of K(q) = `target`{held} in closed form ({}), within the joint limits (revolute angles in (−π, π], or ± 2π to fit the limits), duplicates merged, each reproducing the target's task to 1e4 ε; empty when the pose is out of reach or `target` is no rigid transform.",
+        " Every solution q of K(q) = `target`{held} in closed form ({}), within the joint limits (each revolute angle in (−π, π] where that fits its limits, else its turn q + 2π k within them nearest 0; `IkSolutions::turns` lists every turn within the limits, `ik_nearest` takes the one nearest `q_ref`), duplicates merged, each reproducing the target's task to 1e4 ε; empty when the pose is out of reach or `target` is no rigid transform.",
         model.family
     );
     let counts = format!(

@@ -2,14 +2,15 @@
 //! same for the runtime twin ([`DhChain::ik_all`](crate::DhChain::ik_all)) and the
 //! generated solver: K(q) reproduces the target's task (after at most 4 damped
 //! Gauss–Newton steps for a candidate whose square root lost digits), the joints fit
-//! their limits (after trying q ± 2π), and it is not a duplicate.
+//! their limits (the representative of `turns.rs`: (−π, π], else the turn nearest 0
+//! within them), and it is not a duplicate.
 
 use nalgebra::{Matrix3, Matrix4, RealField, SMatrix, SVector, Vector3, Vector6};
 
-use super::solutions::{wrap_angle, IkSolutions};
+use super::solutions::IkSolutions;
+use super::turns::within_limits;
 use crate::kinematics::task::pose_error;
 use crate::kinematics::Kinematics;
-use crate::model::table::JointKind;
 
 /// atan2(y, x), or 0 when `a` ≤ 0 or `b` ≤ 0: the angle of subproblem 1 when one of
 /// its vectors is (within rounding) on the axis, where every angle fits and 0 is taken.
@@ -158,23 +159,4 @@ impl<T: RealField + Copy> Acceptance<T> {
         }
         within(&e, accept).then_some(q)
     }
-}
-
-/// Revolute angles wrapped into (−π, π]; with limits the first of q, q + 2π, q − 2π
-/// within them (slack 100 ε (1 + |limit|)); `None` when a joint fits in none.
-pub(crate) fn within_limits<T: RealField + Copy, const N: usize>(
-    limits: &[Option<[T; 2]>; N],
-    kinds: &[JointKind; N],
-    mut q: SVector<T, N>,
-) -> Option<SVector<T, N>> {
-    let slack = |x: T| T::default_epsilon() * nalgebra::convert::<f64, T>(100.0) * (T::one() + x.abs());
-    for i in 0..N {
-        let revolute = kinds[i] == JointKind::Revolute;
-        let x = if revolute { wrap_angle(q[i]) } else { q[i] };
-        let inside = |v: T| limits[i].map_or(true, |[lo, hi]| v >= lo - slack(lo) && v <= hi + slack(hi));
-        let two_pi = T::two_pi();
-        let tries = if revolute { [x, x + two_pi, x - two_pi] } else { [x, x, x] };
-        q[i] = tries.into_iter().find(|&v| inside(v))?;
-    }
-    Some(q)
 }

@@ -78,8 +78,9 @@ impl<T: RealField + Copy> DhChain<T, 7> {
 
     /// Every solution q of K(q) = `target` with q_free = `q_free` at joint `free` (from
     /// 0): the six other joints by the closed form of their family, each solution
-    /// reproducing the target to min(1e4 ε, 1e-5) with q_free kept (wrapped into
-    /// (−π, π] or moved by ± 2π to fit the limits like every revolute angle); empty
+    /// reproducing the target to min(1e4 ε, 1e-5) with q_free kept (as the representative
+    /// of every revolute angle, [`DhChain::ik_all`]: wrapped into (−π, π] where that fits
+    /// the limits, else the turn within them nearest 0); empty
     /// when unreachable or when q_free is outside its limits.
     ///
     /// # Errors
@@ -114,7 +115,9 @@ impl<T: RealField + Copy> DhChain<T, 7> {
         T::one() / j.svd(false, false).singular_values.min()
     }
 
-    /// The solution of [`DhChain::ik_all_free`] nearest to `q_ref`; `Ok(None)` when
+    /// The solution of [`DhChain::ik_all_free`] nearest to `q_ref`, each joint's
+    /// representative nearest `q_ref` within the limits as [`DhChain::ik_nearest`], the
+    /// held joint `q_free` as given where it is within its limits; `Ok(None)` when
     /// there is none.
     ///
     /// # Errors
@@ -127,6 +130,7 @@ impl<T: RealField + Copy> DhChain<T, 7> {
         q_ref: &SVector<T, 7>,
     ) -> Result<Option<SVector<T, 7>>, ClosedFormIkError> {
         let all = self.ik_all_free(target, free, q_free)?;
+        let q_ref = &nearest::holding(q_ref, free, q_free);
         let solve = |t: &Matrix4<T>| self.ik_all_free(t, free, q_free).unwrap_or_else(|_| IkSolutions::new(self.joints.map(|j| j.kind)));
         Ok(nearest::with_first_from(self, target, q_ref, Some(free), all, solve).nearest_of(self, q_ref, Some(free)))
     }

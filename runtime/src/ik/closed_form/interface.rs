@@ -31,11 +31,24 @@ use crate::kinematics::Kinematics;
 )]
 pub trait ClosedFormIk<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
     /// Every solution of `target`, within the joint limits; empty when unreachable.
+    /// Each solution is listed once, as one representative: each revolute angle in
+    /// (−π, π] where that is within its limits, else the angle + 2π k within them
+    /// nearest 0 (q − 2π for 1 rad on an ABB-like −200°..+70° joint). A joint whose
+    /// limits span more than 2π reaches the pose with other representatives too:
+    /// [`IkSolutions::turns`] lists them all, and [`ClosedFormIk::ik_nearest`] takes the
+    /// one nearest a reference.
     fn ik_all(&self, target: &Matrix4<T>) -> IkSolutions<T, N>;
 
     /// The solution nearest to `q_ref` ([`IkSolutions::nearest_of`]: the free angle of
     /// a singularity with two coaxial joints, as q4 of the wrist at q5 = 0, from `q_ref`;
-    /// a free q1, the wrist centre on axis 1, from `q_ref` too).
+    /// a free q1, the wrist centre on axis 1, from `q_ref` too), as its representative
+    /// nearest `q_ref` within the joint limits: each revolute angle q_i + 2π k nearest
+    /// q_ref_i ([`nearest_turns`]), so a UR arm (±2π) at q6 = 5.0 stays at 5.0, not a
+    /// turn away at −1.28. Without limits a revolute joint turns freely (a continuous
+    /// joint: the angle nearest q_ref_i). The nearest is then the least Euclidean joint
+    /// distance ‖q − q_ref‖.
+    ///
+    /// [`nearest_turns`]: super::nearest_turns
     fn ik_nearest(&self, target: &Matrix4<T>, q_ref: &SVector<T, N>) -> Option<SVector<T, N>> {
         let all = nearest::with_first_from(self, target, q_ref, None, self.ik_all(target), |t| self.ik_all(t));
         all.nearest_of(self, q_ref, None)
@@ -63,9 +76,13 @@ pub trait ClosedFormIkFree<T: RealField + Copy, const N: usize>: Kinematics<T, N
     /// no rigid transform.
     fn ik_all_free(&self, target: &Matrix4<T>, q_free: T) -> IkSolutions<T, N>;
 
-    /// The solution nearest to `q_ref` ([`IkSolutions::nearest_of`]) with `q[FREE]` = `q_free`.
+    /// The solution nearest to `q_ref` ([`IkSolutions::nearest_of`], each joint's
+    /// representative nearest `q_ref` within the limits as [`ClosedFormIk::ik_nearest`])
+    /// with `q[FREE]` = `q_free`: `q_free` as given where it is within its limits (else
+    /// its representative within them nearest `q_free`).
     fn ik_nearest_free(&self, target: &Matrix4<T>, q_free: T, q_ref: &SVector<T, N>) -> Option<SVector<T, N>> {
         let (all, held) = (self.ik_all_free(target, q_free), Some(Self::FREE));
-        nearest::with_first_from(self, target, q_ref, held, all, |t| self.ik_all_free(t, q_free)).nearest_of(self, q_ref, held)
+        let q_ref = nearest::holding(q_ref, Self::FREE, q_free);
+        nearest::with_first_from(self, target, &q_ref, held, all, |t| self.ik_all_free(t, q_free)).nearest_of(self, &q_ref, held)
     }
 }

@@ -20,9 +20,17 @@
 //! 100 ε (relative to the arm's size) is polished by up to 4 damped Gauss–Newton steps
 //! (near double roots and near the wrist singularity, where the square root loses half
 //! the digits) and dropped if it still misses; so every returned solution reproduces the
-//! target's task to min(1e4 ε, 1e-5) (2.2e-12 in f64, 1e-5 in f32). Revolute angles are wrapped into (−π, π]; with limits, q, then
-//! q + 2π, then q − 2π is taken, the first within the limits, else the solution is
-//! dropped. Solutions closer than 10 √ε (2π-aware, per joint) are merged.
+//! target's task to min(1e4 ε, 1e-5) (2.2e-12 in f64, 1e-5 in f32). Revolute angles are wrapped into (−π, π]; where that is outside
+//! the limits the angle + 2π k within them nearest 0 is taken (q + 2π or q − 2π for
+//! limits within ±3π), and where none is within them the solution is dropped.
+//! Solutions closer than 10 √ε (2π-aware, per joint) are merged.
+//!
+//! Turns: a joint whose limits span more than 2π (UR arms ±2π, KUKA ±350°) reaches a
+//! pose at several angles q_i + 2π k. `ik_all` lists each solution once, as the
+//! representative above; [`IkSolutions::turns`] (or [`representatives`] of one q) lists
+//! every representative within the limits; `ik_nearest` returns each solution's
+//! representative nearest `q_ref` within the limits ([`nearest_turns`]), so a
+//! trajectory warm-started from the previous q never jumps a turn.
 //!
 //! The `#[robot]` macro generates the same solver as straight-line code for a table in
 //! a family (`ClosedFormIk`), and is checked against this one.
@@ -39,8 +47,8 @@
 //! axes' geometry (`family.rs`), the subproblems ([`subproblems`]), one solver a family
 //! (`planar.rs`, `wrist.rs`, `parallel.rs`), the runtime twin that picks and runs them
 //! (`solver.rs`) and its held-joint variant (`held.rs`), the check every candidate
-//! passes (`accept.rs`, on `rigid.rs`), the list of solutions (`solutions.rs`) and the
-//! nearest of them (`nearest.rs`).
+//! passes (`accept.rs`, on `rigid.rs`), the list of solutions (`solutions.rs`), the
+//! turns of a revolute joint (`turns.rs`) and the nearest solution (`nearest.rs`).
 //!
 //! [`DhChain::ik_all`]: crate::DhChain::ik_all
 //! [`DhChain::ik_family`]: crate::DhChain::ik_family
@@ -57,6 +65,7 @@ mod rigid;
 mod solutions;
 mod solver;
 pub mod subproblems;
+mod turns;
 mod wrist;
 
 pub use accept::{atan2_or_zero, Acceptance};
@@ -64,3 +73,4 @@ pub use family::{ClosedFormIkError, Geometry, IkFamily, Plan, Shoulder};
 pub use interface::{ClosedFormIk, ClosedFormIkFree};
 pub use rigid::is_rigid;
 pub use solutions::{wrap_angle, IkSolutions, MAX_SOLUTIONS};
+pub use turns::{nearest_turns, representatives, Representatives};

@@ -3,11 +3,12 @@
 //! 6), only a combination of their angles is determined, and `ik_all` gives the other
 //! as 0; `ik_nearest` moves along that exact null motion toward `q_ref`. Where joint 1
 //! is free (the wrist centre on its axis), `ik_nearest` also solves the target turned
-//! back by q_ref's q1, so that q1 comes from `q_ref`.
+//! back by q_ref's q1, so that q1 comes from `q_ref`. Each solution is then turned to
+//! its representative nearest `q_ref` within the limits (`turns.rs`).
 
 use nalgebra::{Matrix4, RealField, SVector};
 
-use super::accept::within_limits;
+use super::turns::within_limits;
 use super::solutions::{wrap_angle, IkSolutions};
 use crate::kinematics::Kinematics;
 use crate::model::table::JointKind;
@@ -54,9 +55,12 @@ pub(crate) fn toward<K: Kinematics<T, N> + ?Sized, T: RealField + Copy, const N:
 }
 
 impl<T: RealField + Copy, const N: usize> IkSolutions<T, N> {
-    /// The solution nearest to `q_ref` ([`IkSolutions::nearest`]) after each is moved
-    /// toward it along the exact null motions of `robot` at it (`toward`: the free
-    /// angle of two coaxial joints from `q_ref`), joint `held` kept.
+    /// The solution nearest to `q_ref` after each is moved toward it along the exact
+    /// null motions of `robot` at it (`toward`: the free angle of two coaxial joints
+    /// from `q_ref`), joint `held` kept there, and turned to its representative nearest
+    /// `q_ref` within `robot`'s joint limits ([`IkSolutions::nearest_within`]: each
+    /// revolute joint by a multiple of 2π, so a joint with limits wider than 2π never
+    /// jumps a turn away from `q_ref`).
     #[must_use]
     pub fn nearest_of<K: Kinematics<T, N> + ?Sized>(&self, robot: &K, q_ref: &SVector<T, N>, held: Option<usize>) -> Option<SVector<T, N>> {
         let mut moved = IkSolutions::new(*self.kinds());
@@ -64,7 +68,7 @@ impl<T: RealField + Copy, const N: usize> IkSolutions<T, N> {
             moved.items[moved.len] = toward(robot, self.kinds(), *s, q_ref, held);
             moved.len += 1;
         }
-        moved.nearest(q_ref)
+        moved.nearest_within(q_ref, &robot.joint_limits())
     }
 }
 
@@ -97,4 +101,14 @@ pub(crate) fn with_first_from<K: Kinematics<T, N> + ?Sized, T: RealField + Copy,
         }
     }
     all
+}
+
+/// `q_ref` with joint `held` (if < N) at `q_free`: the reference of a held-joint
+/// `ik_nearest_free`, whose held joint takes the representative nearest `q_free`.
+pub(crate) fn holding<T: RealField + Copy, const N: usize>(q_ref: &SVector<T, N>, held: usize, q_free: T) -> SVector<T, N> {
+    let mut r = *q_ref;
+    if held < N {
+        r[held] = q_free;
+    }
+    r
 }

@@ -109,7 +109,9 @@ impl<T: RealField + Copy, const N: usize> IkSolutions<T, N> {
     }
 
     /// The solution nearest to `q_ref` by the 2π-aware joint distance (Euclidean norm of
-    /// the wrapped differences); `None` for an empty list.
+    /// the wrapped differences), as stored (so possibly a turn away from `q_ref`:
+    /// [`IkSolutions::nearest_within`] returns the representative within the limits
+    /// nearest it); `None` for an empty list.
     #[must_use]
     pub fn nearest(&self, q_ref: &SVector<T, N>) -> Option<SVector<T, N>> {
         let dist = |s: &SVector<T, N>| {

@@ -78,7 +78,11 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
     /// within the joint limits, duplicates merged, each reproducing the target's task to
     /// min(1e4 ε, 1e-5) relative to the arm's size; empty when unreachable. Degenerate poses give
     /// finite solutions: at the wrist singularity q_4 = 0, with the wrist centre on
-    /// axis 1 q_1 = 0, a stretched elbow once.
+    /// axis 1 q_1 = 0, a stretched elbow once. Each solution is one representative:
+    /// every revolute angle in (−π, π] where that is within its limits, else the
+    /// angle + 2π k within them nearest 0; [`IkSolutions::turns`] lists every
+    /// representative within limits wider than 2π, [`DhChain::ik_nearest`] takes the one
+    /// nearest a reference.
     ///
     /// ```
     /// use denavit_runtime::{Convention, DhChain, DhTable, Joint, Kinematics};
@@ -113,9 +117,27 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
         Ok(out)
     }
 
-    /// The solution of [`DhChain::ik_all`] nearest to `q_ref` (2π-aware joint
-    /// distance, the free angle of coaxial joints from `q_ref`:
-    /// [`IkSolutions::nearest_of`]); `Ok(None)` when unreachable.
+    /// The solution of [`DhChain::ik_all`] nearest to `q_ref` (the free angle of coaxial
+    /// joints from `q_ref`: [`IkSolutions::nearest_of`]), as its representative nearest
+    /// `q_ref` within the joint limits: each revolute angle q_i + 2π k nearest q_ref_i
+    /// ([`nearest_turns`](super::nearest_turns); without limits, the nearest of all),
+    /// so a joint with limits wider than 2π never jumps a turn; the nearest by the
+    /// Euclidean joint distance ‖q − q_ref‖. `Ok(None)` when unreachable.
+    ///
+    /// ```
+    /// use denavit_runtime::{Convention, DhChain, DhTable, Joint, Kinematics};
+    /// use denavit_runtime::nalgebra::Vector2;
+    /// use std::f64::consts::TAU;
+    /// let table = DhTable::new("2R", Convention::Standard).with_joints([
+    ///     Joint::revolute(0.0, 0.0, 1.0, 0.0).with_limits(-TAU, TAU),
+    ///     Joint::revolute(0.0, 0.0, 0.8, 0.0).with_limits(-TAU, TAU),
+    /// ])?;
+    /// let arm = DhChain::<f64, 2>::from_table(&table)?;
+    /// let q = Vector2::new(5.0, -0.4); // q1 past π: ik_all has 5.0 − 2π
+    /// let near = arm.ik_nearest(&arm.fk(&q), &Vector2::new(4.9, -0.3)).unwrap().unwrap();
+    /// assert!((near - q).amax() < 1e-9);
+    /// # Ok::<(), denavit_runtime::TableError>(())
+    /// ```
     ///
     /// # Errors
     /// As [`DhChain::ik_all`].
