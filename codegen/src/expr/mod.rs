@@ -217,9 +217,21 @@ impl Dag {
         self.memo.get(&node).copied()
     }
 
-    /// The constant x, snapped (see [`snap`]).
+    /// The constant x, within [`SNAP`] of ±1 made ±1 (and −0.0 made 0.0). Not snapped
+    /// to 0: a constant is a product of a table's lengths as often as not, and the
+    /// products of a 1-mm arm (the PUMA's a2 d3 a3 d4 ≈ 6e-17 m⁴) are not zero. A sum
+    /// that cancels to rounding is made 0 where it is folded ([`Dag::add`]); the
+    /// generator's leaves are snapped where they are made ([`snap`], [`sin_cos_exact`]).
     pub fn constant(&mut self, x: f64) -> Id {
-        self.intern(Node::Const(snap(x).to_bits()))
+        let x = [1.0, -1.0].into_iter().find(|v| (x - v).abs() <= SNAP).unwrap_or(x);
+        self.intern(Node::Const((x + 0.0).to_bits()))
+    }
+
+    /// The folded sum x + y: 0 where it cancels to within [`SNAP`] of its terms.
+    fn folded_sum(&mut self, x: f64, y: f64) -> Id {
+        let sum = x + y;
+        let zero = sum.abs() <= SNAP * x.abs().max(y.abs());
+        self.constant(if zero { 0.0 } else { sum })
     }
 
     /// Records that the table cell `cell` (`a1`, `d3`) holds the value x, so that the
@@ -293,7 +305,7 @@ impl Dag {
     pub fn add(&mut self, a: Id, b: Id) -> Id {
         if let (Some(x), Some(y)) = (self.as_const(a), self.as_const(b)) {
             self.rule("fold-add");
-            return self.constant(x + y);
+            return self.folded_sum(x, y);
         }
         if self.is(a, 0.0) || self.is(b, 0.0) {
             self.rule("add-zero");
@@ -335,7 +347,7 @@ impl Dag {
     pub fn sub(&mut self, a: Id, b: Id) -> Id {
         if let (Some(x), Some(y)) = (self.as_const(a), self.as_const(b)) {
             self.rule("fold-sub");
-            return self.constant(x - y);
+            return self.folded_sum(x, -y);
         }
         if a == b {
             self.rule("sub-self");

@@ -2,7 +2,7 @@
 //! Constant vectors (the axes at q = 0) fold into the arithmetic, so an axis along z
 //! costs no multiplication.
 
-use crate::expr::{Dag, Id};
+use crate::expr::{snap, Dag, Id};
 
 /// A 3-vector of nodes.
 pub(crate) type V3 = [Id; 3];
@@ -26,12 +26,18 @@ pub(crate) struct Sym<'a> {
 }
 
 impl Sym<'_> {
+    /// A constant scalar of the solver (an entry of a rotation, a length or its square),
+    /// within 1e-15 of 0 or ±1 made exact ([`snap`]).
     pub(crate) fn k(&mut self, x: f64) -> Id {
-        self.dag.constant(x)
+        self.dag.constant(snap(x))
     }
 
+    /// A constant vector, its entries within rounding (1e-15) of its length made 0: the
+    /// 6e-17 that cos(π/2) leaves in an axis, and in a point as much relative to its
+    /// distance, so that a 1-mm arm folds the same zeros as one in metres.
     pub(crate) fn vec(&mut self, v: [f64; 3]) -> V3 {
-        v.map(|x| self.dag.constant(x))
+        let size = v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        v.map(|x| self.dag.constant(if x.abs() <= crate::settings::Settings::DEFAULT.snap * size { 0.0 } else { x }))
     }
 
     pub(crate) fn add(&mut self, a: &V3, b: &V3) -> V3 {
