@@ -16,13 +16,14 @@ macro_rules! robot_file {
 }
 
 /// Every file of the zoo with its number of joints.
-const ZOO: [(&str, usize); 8] = [
+const ZOO: [(&str, usize); 9] = [
     (robot_file!("iiwa7.toml"), 7),
     (robot_file!("panda.toml"), 7),
     (robot_file!("planar2r.toml"), 2),
     (robot_file!("planar3r.toml"), 3),
     (robot_file!("puma560.toml"), 6),
     (robot_file!("scara.toml"), 4),
+    (robot_file!("so100.toml"), 5),
     (robot_file!("stanford.toml"), 6),
     (robot_file!("ur5.toml"), 6),
 ];
@@ -126,6 +127,7 @@ fn only_corkes_classic_models_break_the_triangle_inequality_or_have_massless_ine
         robot_file!("iiwa7.toml"),
         robot_file!("planar2r.toml"),
         robot_file!("planar3r.toml"),
+        robot_file!("so100.toml"),
     ] {
         assert_eq!(warnings(path), vec![], "{path}");
     }
@@ -185,6 +187,39 @@ fn degree_twists_and_the_panda_flange_are_loaded_as_si() {
     assert_close_all(&tool.xyz, &[0.0, 0.0, 0.107], 0.0, "Panda flange");
     assert_close_all(&tool.rpy, &[0.0; 3], 0.0, "Panda flange");
     assert_eq!(panda.base, None);
+}
+
+// --- SO-ARM100 (TheRobotStudio, Simulation/SO100/so100.urdf) -----------------------------
+
+/// K(q) of the SO-100 URDF's chain base → gripper multiplied out from its joints'
+/// `origin` (xyz, rpy: R = Rz(yaw) Ry(pitch) Rx(roll)) and `axis`, with its 1.57079 read
+/// as π/2, as `robots/so100.toml` says.
+fn so100_urdf_k(q: [f64; 5]) -> Matrix4<f64> {
+    use denavit::nalgebra::{Rotation3, Translation3, Unit, Vector3};
+    let joints: [([f64; 3], [f64; 3], [f64; 3]); 5] = [
+        ([0.0, -0.0452, 0.0165], [FRAC_PI_2, 0.0, 0.0], [0.0, 1.0, 0.0]),
+        ([0.0, 0.1025, 0.0306], [-1.8, 0.0, 0.0], [1.0, 0.0, 0.0]),
+        ([0.0, 0.11257, 0.028], [FRAC_PI_2, 0.0, 0.0], [1.0, 0.0, 0.0]),
+        ([0.0, 0.0052, 0.1349], [-1.0, 0.0, 0.0], [1.0, 0.0, 0.0]),
+        ([0.0, -0.0601, 0.0], [0.0, FRAC_PI_2, 0.0], [0.0, 1.0, 0.0]),
+    ];
+    let mut k = Matrix4::identity();
+    for ((xyz, [r, p, y], axis), qi) in joints.into_iter().zip(q) {
+        let origin = Translation3::from(Vector3::from(xyz)).to_homogeneous() * Rotation3::from_euler_angles(r, p, y).to_homogeneous();
+        k = k * origin * Rotation3::from_axis_angle(&Unit::new_normalize(Vector3::from(axis)), qi).to_homogeneous();
+    }
+    k
+}
+
+#[test]
+fn so100_is_its_urdf_chain_multiplied_out() {
+    let robot = chain::<5>(&load(robot_file!("so100.toml")));
+    for q in [[0.0; 5], [0.5, 1.2, -1.0, 0.3, -0.7], [-1.9, 3.4, -3.1, -2.4, 3.0], [FRAC_PI_4, FRAC_PI_2, -FRAC_PI_2, 1.1, PI]] {
+        assert_pose(&robot, q, &so100_urdf_k(q), 1e-12);
+    }
+    // At q = 0 the gripper's origin (on the roll axis) is 0.1466 m in front of the base
+    // (−y) and 0.1363 m up.
+    assert_position(&robot, [0.0; 5], [0.0, -0.146_630, 0.136_272], 1e-6);
 }
 
 // --- PUMA 560 (Corke, mdl_puma560) ----------------------------------------------------

@@ -18,6 +18,7 @@ fn describe(family: IkFamily) -> (&'static str, &'static [&'static str]) {
         IkFamily::Scara => ("scara", &["x", "y", "z", "yaw"]),
         IkFamily::SphericalWrist => ("spherical_wrist", POSE),
         IkFamily::ThreeParallel => ("three_parallel", POSE),
+        IkFamily::PanPitchRoll => ("pan_pitch_roll", &["x", "y", "z", "pitch", "roll"]),
         _ => ("other", POSE),
     }
 }

@@ -299,13 +299,14 @@ fn a_table_without_units_expands_with_two_warning_lines() {
 #[test]
 fn ik_names_the_family_or_the_reason() {
     let pose = ["x", "y", "z", "roll", "pitch", "yaw"];
-    let cases: [(&str, &str, &[&str]); 6] = [
+    let cases: [(&str, &str, &[&str]); 7] = [
         ("scara", "scara", &["x", "y", "z", "yaw"]),
         ("planar2r", "planar_2r", &["x", "y"]),
         ("planar3r", "planar_3r", &["x", "y", "angle"]),
         ("puma560", "spherical_wrist", &pose),
         ("stanford", "spherical_wrist", &pose),
         ("ur5", "three_parallel", &pose),
+        ("so100", "pan_pitch_roll", &["x", "y", "z", "pitch", "roll"]),
     ];
     for (robot, family, task) in cases {
         let v = json(&["ik", &format!("robots/{robot}.toml"), "--json"]);
@@ -314,11 +315,14 @@ fn ik_names_the_family_or_the_reason() {
     }
     let v = json(&["ik", "robots/puma560.toml", "--json"]);
     assert_eq!(v["candidates"], 8);
+    assert_eq!(json(&["ik", "robots/so100.toml", "--json"])["candidates"], 4);
+    let (ok, stdout, _) = denavit(&["ik", "robots/so100.toml"]);
+    assert!(ok && stdout.starts_with("SO-ARM100 (SO-100): 5R pan, three parallel pitch axes and roll (task: "), "{stdout}");
     assert!(v["ik_all"]["mul"].as_u64().is_some_and(|m| m > 0) && v["ik_all"]["atan2"].as_u64().is_some_and(|a| a >= 6));
     let (ok, stdout, _) = denavit(&["ik", "robots/scara.toml"]);
     assert!(ok);
     assert!(stdout.starts_with("KUKA SCARA (lecture II): SCARA (task: x, y, z and the angle about the axes)\nik_all: 2 candidates; "), "{stdout}");
-    let reason = "no closed-form family has 7 joints: planar arms have 2 to 4, a spherical wrist arm 6";
+    let reason = "no closed-form family has 7 joints: planar arms have 2 to 4, a pan–pitch–roll arm 5, a spherical wrist arm 6";
     let v = json(&["ik", "robots/panda.toml", "--json"]);
     assert_eq!((v["family"].is_null(), v["reason"].as_str()), (true, Some(reason)));
     let (ok, stdout, _) = denavit(&["ik", "robots/panda.toml"]);

@@ -20,6 +20,7 @@ fn every_family_agrees_with_the_runtime_twin() {
         ("puma560", IkFamily::SphericalWrist),
         ("stanford", IkFamily::SphericalWrist),
         ("ur5", IkFamily::ThreeParallel),
+        ("so100", IkFamily::PanPitchRoll),
     ];
     for (name, family) in families {
         let table = robot(name);
@@ -33,8 +34,25 @@ fn every_family_agrees_with_the_runtime_twin() {
 fn seven_joints_have_no_closed_form() {
     for name in ["iiwa7", "panda"] {
         let e = ik::model(&robot(name)).unwrap_err();
-        assert_eq!(e.to_string(), "no closed-form family has 7 joints: planar arms have 2 to 4, a spherical wrist arm 6");
+        assert_eq!(e.to_string(), "no closed-form family has 7 joints: planar arms have 2 to 4, a pan–pitch–roll arm 5, a spherical wrist arm 6");
     }
+}
+
+/// A 5-joint table outside the family names the cells that decide it.
+#[test]
+fn five_joints_outside_the_family_name_their_cells() {
+    let mut table = robot("so100");
+    table.joints[2].alpha = 0.01;
+    let e = ik::model(&table).unwrap_err();
+    assert_eq!(ik::explain(&table, &e), "a 5-joint arm needs axes 2, 3, 4 parallel: axes 2 and 4 are 0.01 rad apart (alpha2 = 0 rad, alpha3 = 0.01 rad)");
+    let mut table = robot("so100");
+    table.joints[3].alpha += 0.01;
+    let e = ik::model(&table).unwrap_err();
+    assert_eq!(ik::explain(&table, &e), "a 5-joint arm needs axis 5 normal to axes 2, 3, 4: it is 0.01 rad off (alpha4 = 1.580796 rad)");
+    let mut table = robot("so100");
+    table.joints[0].alpha = 0.0;
+    let e = ik::model(&table).unwrap_err();
+    assert_eq!(ik::explain(&table, &e), "axes 2, 3, 4 are parallel, but so are axes 1 and 2 (alpha1 = 0 rad)");
 }
 
 #[test]
@@ -68,7 +86,7 @@ fn held_joints_the_generator_does_not_solve_say_why() {
 mod family_tables;
 
 use denavit_runtime::Convention;
-use family_tables::{held_table, planar_table, three_parallel_table, wrist_table};
+use family_tables::{held_table, pan_pitch_roll_table, planar_table, three_parallel_table, wrist_table};
 use proptest::prelude::*;
 
 fn convention(modified: bool) -> Convention {
@@ -97,6 +115,13 @@ proptest! {
     #[test]
     fn random_three_parallel_tables(v in proptest::collection::vec(-1.0f64..1.0, 32), modified: bool) {
         agrees(&three_parallel_table(convention(modified), &v), IkFamily::ThreeParallel)?;
+    }
+
+    /// 5R pan–pitch–roll tables (the SO-100 class), the arm's plane through axis 1 or
+    /// beside it, the tool point off the roll axis, both conventions, base and tool.
+    #[test]
+    fn random_pan_pitch_roll_tables(v in proptest::collection::vec(-1.0f64..1.0, 32), modified: bool, through_axis_1: bool) {
+        agrees(&pan_pitch_roll_table(convention(modified), &v, through_axis_1), IkFamily::PanPitchRoll)?;
     }
 
     #[test]

@@ -18,6 +18,7 @@ macro_rules! for_each_robot {
         $f::<7>("iiwa7");
         $f::<2>("planar2r");
         $f::<3>("planar3r");
+        $f::<5>("so100");
         $f::<6>("urdf/ur5");
         $f::<7>("urdf/panda");
         $f::<6>("urdf/kinova");
@@ -26,7 +27,8 @@ macro_rules! for_each_robot {
 }
 
 /// The task a robot of `robots/` solves: the SCARA x, y, z and yaw; planar arms their
-/// plane.
+/// plane. The SO-100's pitch–roll task is no world-frame selection; on targets K(q),
+/// which it reproduces in full, it is the full pose.
 pub fn task(name: &str) -> denavit::Task {
     use denavit::Task;
     match name {
@@ -133,6 +135,9 @@ macro_rules! generated_robots {
         #[denavit::robot(file = "robots/planar3r.toml")]
         #[derive(Clone, Copy, Debug)]
         pub struct Planar3r;
+        #[denavit::robot(file = "robots/so100.toml")]
+        #[derive(Clone, Copy, Debug)]
+        pub struct So100;
         #[denavit::robot(urdf = "robots/urdf/ur5_robot.urdf", root = "base_link", tip = "tool0")]
         #[derive(Clone, Copy, Debug)]
         pub struct Ur5Urdf;
@@ -224,6 +229,7 @@ macro_rules! for_each_generated {
         $f::<7, Iiwa7>("iiwa7", &Iiwa7, &Iiwa7::chain());
         $f::<2, Planar2r>("planar2r", &Planar2r, &Planar2r::chain());
         $f::<3, Planar3r>("planar3r", &Planar3r, &Planar3r::chain());
+        $f::<5, So100>("so100", &So100, &So100::chain());
         $f::<6, Ur5Urdf>("urdf/ur5", &Ur5Urdf, &Ur5Urdf::chain());
         $f::<7, PandaUrdf>("urdf/panda", &PandaUrdf, &PandaUrdf::chain());
         $f::<6, KinovaUrdf>("urdf/kinova", &KinovaUrdf, &KinovaUrdf::chain());

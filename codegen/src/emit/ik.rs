@@ -92,9 +92,25 @@ fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
                 (None, JointKind::Revolute) => None,
             })
             .collect();
-        let push = match cs {
-            Some(cs) => quote!(accept.push_with(self, target, #q, |q| Self::__fk_cos_sin(q, &[#(#cs),*]), &mut out);),
-            None => quote!(accept.push(self, target, #q, &mut out);),
+        let push = |target: TokenStream| match &cs {
+            Some(cs) => quote!(accept.push_with(self, #target, #q, |q| Self::__fk_cos_sin(q, &[#(#cs),*]), &mut out)),
+            None => quote!(accept.push(self, #target, #q, &mut out)),
+        };
+        // A candidate with a target of its own (a pan–pitch–roll arm's target turned into
+        // its reach): the target itself where the candidate reproduces it, else its own.
+        let push = match c.target {
+            Some(t) => {
+                let t = t.map(|x| body.operand(x));
+                let (first, second) = (push(quote!(target)), push(quote!(&own)));
+                quote!(if !#first {
+                    let own = Matrix4::new(#(#t,)* T::zero(), T::zero(), T::zero(), T::one());
+                    #second;
+                })
+            }
+            None => {
+                let push = push(quote!(target));
+                quote!(#push;)
+            }
         };
         if valid.is_empty() {
             push

@@ -51,7 +51,20 @@ impl IkModel {
         for c in &self.candidates {
             if c.valid.iter().all(|v| values[v.index()] >= 0.0) {
                 let q = SVector::<f64, N>::from_iterator(c.q.iter().map(|x| values[x.index()]));
-                accept.push(robot, target, q, &mut out);
+                let own = c.target.map(|t| {
+                    let mut m = Matrix4::identity();
+                    for (i, x) in t.iter().enumerate() {
+                        m[(i / 4, i % 4)] = values[x.index()];
+                    }
+                    m
+                });
+                // A candidate with a target of its own: the target itself where it
+                // reproduces it, else its own (as the emitted code and the runtime).
+                if !accept.push(robot, target, q, &mut out) {
+                    if let Some(own) = own {
+                        accept.push(robot, &own, q, &mut out);
+                    }
+                }
             }
         }
         out

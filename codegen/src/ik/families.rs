@@ -74,7 +74,7 @@ impl Pose {
 }
 
 fn candidate(q: Vec<Id>, valid: Vec<Id>, cs: Vec<Option<[Id; 2]>>) -> Candidate {
-    Candidate { q, valid, cs }
+    Candidate { q, valid, cs, target: None }
 }
 
 /// (cos, sin) of a revolute joint's angle.
@@ -318,6 +318,43 @@ fn prismatic_elbow(sym: &mut Sym<'_>, h: &[f64; 3], v: &[f64; 3], delta2: Id) ->
         .collect()
 }
 
+/// One elbow of three parallel axes 2 ∥ 3 ∥ 4: q3's root, q2, and q4 with its cosine
+/// and sine.
+struct Elbow {
+    r3: Root,
+    q2: Angle,
+    q4: Id,
+    cs4: [Id; 2],
+}
+
+/// Axes 2 ∥ 3 ∥ 4 (along h_2) turning c_4 to F c_4 = `f_c4` with R_2 R_3 R_4 = R(h_2, θ):
+/// |Δ_3 c_4 − c_2| = |F c_4 − c_2| gives q3 (subproblem 3, the two elbows), q2 follows
+/// (subproblem 1) and q4 = s_4 (θ − s_2 q2 − s_3 q3).
+fn parallel_elbow(sym: &mut Sym<'_>, axes: &Axes, theta: Angle, f_c4: &V3) -> Vec<Elbow> {
+    let (h, c) = (&axes.h, &axes.c);
+    let axis = h[1];
+    let (c2, c3, c4) = (sym.vec(c[1]), sym.vec(c[2]), sym.vec(c[3]));
+    let to_f = sym.sub(f_c4, &c2);
+    let delta2 = sym.dot(&to_f, &to_f);
+    let (p, q) = (sym.vec(sub3(&c[3], &c[2])), sym.vec(sub3(&c[1], &c[2])));
+    let (s2, s3, s4) = (sign(&axis, &h[1]), sign(&axis, &h[2]), sign(&axis, &h[3]));
+    let mut out = Vec::new();
+    for r3 in sym.sp3(&h[2], &p, &q, delta2) {
+        let q3 = r3.angle;
+        let moved = sym.turn_point(&h[2], &q3, &c4, &c3);
+        let from2 = sym.sub(&moved, &c2);
+        let q2 = sym.sp1(&h[1], &from2, &to_f);
+        let (k2, k3, k4) = (sym.k(s2), sym.k(s3), sym.k(s4));
+        let (a, b) = (sym.dag.mul(k2, q2.theta), sym.dag.mul(k3, q3.theta));
+        let rest = sym.dag.sub(theta.theta, a);
+        let rest = sym.dag.sub(rest, b);
+        let q4 = sym.dag.mul(k4, rest);
+        let cs4 = sym.signed_sum(s4, &[(1.0, theta), (-s2, q2), (-s3, q3)]);
+        out.push(Elbow { r3, q2, q4, cs4 });
+    }
+    out
+}
+
 /// 6R with axes 2 ∥ 3 ∥ 4 and axes 5, 6 meeting in p_56 (the UR family).
 pub(crate) fn three_parallel(sym: &mut Sym<'_>, axes: &Axes, p56: &[f64; 3]) -> Vec<Candidate> {
     let (h, c) = (&axes.h, &axes.c);
@@ -354,25 +391,116 @@ pub(crate) fn three_parallel(sym: &mut Sym<'_>, axes: &Axes, p56: &[f64; 3]) -> 
             let d56_inv = sym.unturn_point(&h[5], &q6, &d5_inv, &cv[5]);
             let e_c4 = pose.point_of(sym, &d56_inv);
             let f_c4 = sym.unturn_point(&h[0], &q1, &e_c4, &cv[0]);
-            let to_f = sym.sub(&f_c4, &cv[1]);
-            let delta2 = sym.dot(&to_f, &to_f);
-            let (p, q) = (sym.vec(sub3(&c[3], &c[2])), sym.vec(sub3(&c[1], &c[2])));
-            for r3 in sym.sp3(&h[2], &p, &q, delta2) {
+            for Elbow { r3, q2, q4, cs4 } in parallel_elbow(sym, axes, theta, &f_c4) {
                 let q3 = r3.angle;
-                let moved = sym.turn_point(&h[2], &q3, &cv[3], &cv[2]);
-                let from2 = sym.sub(&moved, &cv[1]);
-                let q2 = sym.sp1(&h[1], &from2, &to_f);
-                let (s2, s3, s4) = (sign(&axis, &h[1]), sign(&axis, &h[2]), sign(&axis, &h[3]));
-                let (k2, k3, k4) = (sym.k(s2), sym.k(s3), sym.k(s4));
-                let (a, b) = (sym.dag.mul(k2, q2.theta), sym.dag.mul(k3, q3.theta));
-                let rest = sym.dag.sub(theta.theta, a);
-                let rest = sym.dag.sub(rest, b);
-                let q4 = sym.dag.mul(k4, rest);
-                let cs4 = sym.signed_sum(s4, &[(1.0, theta), (-s2, q2), (-s3, q3)]);
                 let valid = [r1.valid.clone(), r5.valid.clone(), r3.valid].concat();
                 let cos_sin = vec![cs(&q1), cs(&q2), cs(&q3), Some(cs4), cs(&q5), cs(&q6)];
                 out.push(candidate(vec![q1.theta, q2.theta, q3.theta, q4, q5.theta, q6.theta], valid, cos_sin));
             }
+        }
+    }
+    out
+}
+
+/// 5R pan, pitch axes 2 ∥ 3 ∥ 4, roll axis 5 normal to them (the SO-100 class), as the
+/// runtime's `pan_pitch_roll.rs`: q1 from the foot w of the tool point on axis 5 (from the
+/// roll axis with w on axis 1), the target turned into the arm's reach about w (T_c, each
+/// candidate's own target), the pitch θ and q5 by subproblem 1, the elbow by subproblem 3.
+pub(crate) fn pan_pitch_roll(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], through_axis_1: bool) -> Vec<Candidate> {
+    let (h, c) = (&axes.h, &axes.c);
+    let axis = h[1];
+    let dot = |x: &[f64; 3], y: &[f64; 3]| x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+    let (r_t, p_t) = target(sym, axes);
+    let pose = Pose::new(sym, axes);
+    let r_e = pose.r_e;
+    let w_t = pose.point(sym, w);
+    let (h1, av, h5) = (sym.vec(h[0]), sym.vec(axis), sym.vec(h[4]));
+    let a_t = sym.mat_vec(&r_e, &h5);
+    let cv = c.iter().map(|ci| sym.vec(*ci)).collect::<Vec<_>>();
+    let from1 = sym.sub(&w_t, &cv[0]);
+    // w_T on axis 1 (within min(1000 ε, 1e-6) of the arm's size): the roll axis instead.
+    let off = {
+        let n = sym.normal_part(&h1, &from1);
+        let nn = sym.dot(&n, &n);
+        let eps = sym.dag.var(Var::AxisEps);
+        let size = sym.k(axes.scale);
+        let e = sym.dag.mul(eps, size);
+        let ee = sym.dag.mul(e, e);
+        sym.dag.sub(nn, ee)
+    };
+    let x = [0, 1, 2].map(|i| sym.dag.select(off, from1[i], a_t[i]));
+    let (d_point, d_axis) = (sym.k(dot(&axis, &sub3(w, &c[0]))), sym.k(dot(&axis, &h[4])));
+    let d = sym.dag.select(off, d_point, d_axis);
+    let one = sym.k(1.0);
+    let mut out = Vec::new();
+    // With the plane beside axis 1, the pan whose plane needs the least rotation to hold
+    // a_T: each root's condition, that its (a_T · n)² is at most the other's.
+    let roots = sym.sp4(&h[0], &av, &x, d);
+    let pans = roots.map(|r1| {
+        let rot1 = sym.rotation(&h[0], &r1.angle);
+        let n = sym.mat_vec(&rot1, &av);
+        let an = sym.dot(&a_t, &n);
+        (r1, rot1, n, sym.dag.mul(an, an))
+    });
+    let tilts = [pans[0].3, pans[1].3];
+    for (i, (mut r1, rot1, n, tilt)) in pans.into_iter().enumerate() {
+        if !through_axis_1 {
+            r1.valid.push(sym.dag.sub(tilts[1 - i], tilt));
+        }
+        let q1 = r1.angle;
+        // a_c: the unit part of a_T in the arm's plane, R_1 h_5 when a_T ∥ n.
+        let a_in = sym.normal_part(&n, &a_t);
+        let len2 = sym.dot(&a_in, &a_in);
+        let flat = {
+            let eps = sym.dag.var(Var::AxisEps);
+            let ee = sym.dag.mul(eps, eps);
+            sym.dag.sub(len2, ee)
+        };
+        let len = sym.dag.sqrt(len2);
+        let inv = sym.dag.div(one, len);
+        let unit = sym.scale(&a_in, inv);
+        let r1h5 = sym.mat_vec(&rot1, &h5);
+        let a_c = [0, 1, 2].map(|i| sym.dag.select(flat, unit[i], r1h5[i]));
+        // C x = x + v × x + v × (v × x) / (1 + a_T · a_c), v = a_T × a_c.
+        let v = sym.cross(&a_t, &a_c);
+        let cos = sym.dot(&a_t, &a_c);
+        let den = sym.dag.add(one, cos);
+        let k = sym.dag.div(one, den);
+        let turn = |sym: &mut Sym<'_>, x: &V3| {
+            let vx = sym.cross(&v, x);
+            let vvx = sym.cross(&v, &vx);
+            let vvx = sym.scale(&vvx, k);
+            let moved = sym.add(x, &vx);
+            sym.add(&moved, &vvx)
+        };
+        let cols = [0, 1, 2].map(|j| {
+            let col = [r_t[0][j], r_t[1][j], r_t[2][j]];
+            turn(sym, &col)
+        });
+        let arm = sym.sub(&p_t, &w_t);
+        let arm = turn(sym, &arm);
+        let p_c = sym.add(&w_t, &arm);
+        let t_c = [0, 1, 2].map(|r| [cols[0][r], cols[1][r], cols[2][r], p_c[r]]);
+        let back = sym.tr_vec(&rot1, &a_c);
+        let theta = sym.sp1(&axis, &h5, &back);
+        let r_theta = sym.rotation(&axis, &theta);
+        let e_h = sym.mat_vec(&r_e, &av);
+        let e_h = turn(sym, &e_h);
+        let e_h = sym.tr_vec(&rot1, &e_h);
+        let e_h = sym.tr_vec(&r_theta, &e_h);
+        let q5 = sym.sp1(&h[4], &av, &e_h);
+        // F c_4 = Δ_1⁻¹ w_T − R(h, θ) (w − c_4).
+        let p1 = sym.unturn_point(&h[0], &q1, &w_t, &cv[0]);
+        let wc4 = sym.vec(sub3(w, &c[3]));
+        let turned = sym.mat_vec(&r_theta, &wc4);
+        let f_c4 = sym.sub(&p1, &turned);
+        for Elbow { r3, q2, q4, cs4 } in parallel_elbow(sym, axes, theta, &f_c4) {
+            let q3 = r3.angle;
+            let valid = [r1.valid.clone(), r3.valid].concat();
+            let cos_sin = vec![cs(&q1), cs(&q2), cs(&q3), Some(cs4), cs(&q5)];
+            let mut cand = candidate(vec![q1.theta, q2.theta, q3.theta, q4, q5.theta], valid, cos_sin);
+            cand.target = Some(core::array::from_fn(|i| t_c[i / 4][i % 4]));
+            out.push(cand);
         }
     }
     out

@@ -53,6 +53,10 @@ pub struct Candidate {
     /// (cos q_i, sin q_i) of each revolute joint as the solver computed them (`None`
     /// for a prismatic joint); with every one known, K(q) is taken from them.
     pub cs: Vec<Option<[Id; 2]>>,
+    /// The pose the candidate must reproduce, rows 0 to 2 of a 4 × 4 transform
+    /// (row-major), when it is not the target itself: a pan–pitch–roll arm's target
+    /// turned into its reach (the runtime's `pan_pitch_roll.rs`).
+    pub target: Option<[Id; 12]>,
 }
 
 /// How the generated solver accepts a candidate (the runtime's `Acceptance`).
@@ -97,7 +101,8 @@ impl IkModel {
     #[must_use]
     pub fn function(&self) -> Function {
         let cs = |c: &Candidate| c.cs.iter().flatten().flatten().copied().collect::<Vec<_>>();
-        let roots: Vec<Id> = self.candidates.iter().flat_map(|c| c.valid.iter().chain(&c.q).copied().chain(cs(c))).collect();
+        let target = |c: &Candidate| c.target.into_iter().flatten();
+        let roots: Vec<Id> = self.candidates.iter().flat_map(|c| c.valid.iter().chain(&c.q).copied().chain(cs(c)).chain(target(c))).collect();
         let label = format!("every candidate of the {} solver", self.family);
         let name = if self.free.is_some() { "ik_all_free" } else { "ik_all" };
         Function { name, parts: vec![Part { label, roots }], named: Vec::new() }
@@ -128,6 +133,7 @@ fn solver(sym: &mut Sym<'_>, axes: &Axes, plan: &Plan<f64>) -> (Vec<Candidate>, 
         }
         Plan::Wrist { w, shoulder } => (families::spherical_wrist(sym, axes, &v(w), shoulder), Task::Full),
         Plan::Parallel { p56 } => (families::three_parallel(sym, axes, &v(p56)), Task::Full),
+        Plan::PanPitchRoll { w, through_axis_1 } => (families::pan_pitch_roll(sym, axes, &v(w), *through_axis_1), Task::Full),
     }
 }
 

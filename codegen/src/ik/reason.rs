@@ -44,6 +44,9 @@ fn cells(table: &DhTable, e: &ClosedFormIkError) -> Vec<String> {
         ClosedFormIkError::Shoulder { .. } => [length(table, 1), twist(table, 2)].into_iter().flatten().collect(),
         ClosedFormIkError::NotParallel { axes: [_, j], .. } => (1..j).filter_map(|i| twist(table, i)).collect(),
         ClosedFormIkError::AxesApart { axes: [i, j], .. } if j == i + 1 => length(table, i).into_iter().collect(),
+        ClosedFormIkError::PitchAxes { axes: [i, j], .. } => (i..j).filter_map(|k| twist(table, k)).collect(),
+        ClosedFormIkError::RollAxis { .. } => twist(table, 4).into_iter().collect(),
+        ClosedFormIkError::ParallelAxes { axes: [1, 2] } if table.dof() == 5 => twist(table, 1).into_iter().collect(),
         _ => Vec::new(),
     }
 }

@@ -50,6 +50,16 @@ pub fn wrist_table(c: Convention, v: &[f64], prismatic: bool, parallel: bool) ->
     table
 }
 
+/// The (a, α) of row `i` (from 0) of an N-joint table whose axes i and i + 1 (from 1) are
+/// `link[i − 1]` apart: standard DH row i holds link i (the last row the free `end`),
+/// modified row i link i − 1 (the first row `end`, before axis 1).
+fn row(c: Convention, link: &[(f64, f64)], end: (f64, f64), i: usize) -> (f64, f64) {
+    match c {
+        Convention::Standard => link.get(i).copied().unwrap_or(end),
+        Convention::Modified => i.checked_sub(1).map_or(end, |k| link[k]),
+    }
+}
+
 /// A random table of the UR family: axes 2 ∥ 3 ∥ 4, axes 5 and 6 meeting, the rest
 /// random, either convention, with base and tool.
 pub fn three_parallel_table(c: Convention, v: &[f64]) -> DhTable {
@@ -64,16 +74,7 @@ pub fn three_parallel_table(c: Convention, v: &[f64]) -> DhTable {
     ];
     let ds = [0.3 * v[7], 0.2 * v[8], 0.2 * v[9], 0.2 * v[10], 0.2 * v[11], 0.2 * v[12]];
     let joints = (0..6).map(|i| {
-        let (a, alpha) = match c {
-            Convention::Standard => link.get(i).copied().unwrap_or((0.1 * v[13], twist(v[14]))),
-            Convention::Modified => {
-                if i == 0 {
-                    (0.1 * v[13], twist(v[14]))
-                } else {
-                    link[i - 1]
-                }
-            }
-        };
+        let (a, alpha) = row(c, &link, (0.1 * v[13], twist(v[14])), i);
         Joint::revolute(0.3 * v[15 + i], ds[i], a, alpha)
     });
     let mut table = DhTable::new("random UR", c).with_joints(joints).unwrap();
@@ -113,5 +114,34 @@ pub fn held_table(c: Convention, v: &[f64], at: usize, extra: [f64; 4]) -> DhTab
     let mut table = DhTable::new("random held", c).with_joints(joints).unwrap();
     table.base = six.base;
     table.tool = six.tool;
+    table
+}
+
+/// A random 5R pan–pitch–roll table (the SO-100 class): axes 2 ∥ 3 ∥ 4 (twists 0 or
+/// π), axis 1 at 30°–150° to them, axis 5 normal to them (twist ±90°), every offset
+/// random (so the arm's plane passes beside axis 1 and the tool point lies off the roll
+/// axis), either convention, with base and tool. With `through_axis_1` the arm's plane
+/// holds axis 1, as the SO-100's: axis 1 normal to axes 2–4 (twist ±90°) and no offset
+/// along them (d2 = d3 = d4 = 0).
+pub fn pan_pitch_roll_table(c: Convention, v: &[f64], through_axis_1: bool) -> DhTable {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let twist = |x: f64| (30.0 + 120.0 * x.abs()).to_radians() * x.signum();
+    let flip = |x: f64| if x < 0.0 { PI } else { 0.0 };
+    // (a, α) between axes i and i+1
+    let link: [(f64, f64); 4] = [
+        (0.3 * v[0], if through_axis_1 { FRAC_PI_2.copysign(v[1]) } else { twist(v[1]) }),
+        (0.2 + 0.3 * v[2].abs(), flip(v[3])),
+        (0.15 + 0.3 * v[4].abs(), flip(v[5])),
+        (0.1 * v[6], FRAC_PI_2.copysign(v[7])),
+    ];
+    let lateral = if through_axis_1 { 0.0 } else { 0.1 };
+    let ds = [0.3 * v[8], lateral * v[9], lateral * v[10], lateral * v[11], 0.2 * v[12]];
+    let joints = (0..5).map(|i| {
+        let (a, alpha) = row(c, &link, (0.1 * v[13], twist(v[14])), i);
+        Joint::revolute(0.3 * v[15 + i], ds[i], a, alpha)
+    });
+    let mut table = DhTable::new("random pan-pitch-roll", c).with_joints(joints).unwrap();
+    table.base = Some(Transform { xyz: [v[20], v[21], v[22]], rpy: [v[23], v[24], v[25]] });
+    table.tool = Some(Transform { xyz: [0.1 * v[26], 0.1 * v[27], 0.1 * v[28]], rpy: [v[29], v[30], v[31]] });
     table
 }

@@ -36,6 +36,17 @@ pub enum IkFamily {
     /// Six revolute joints, axes 2, 3, 4 parallel and axes 5, 6 meeting in a point (UR5
     /// and its family); task: the full pose.
     ThreeParallel,
+    /// Five revolute joints: a pan (axis 1), three parallel pitch axes 2 ∥ 3 ∥ 4 not
+    /// parallel to axis 1, and a roll axis 5 normal to them (the SO-100/SO-101 class;
+    /// any offsets, so the arm's plane may pass beside axis 1). The arm's plane is the
+    /// plane normal to the pitch axes; axis 5 stays parallel to it. Task: the pitch–roll
+    /// task — the position of the tool point w (its foot on axis 5: the tool point itself
+    /// when it lies on the roll axis), the direction of the roll axis within the arm's
+    /// plane (its pitch, q2 + q3 + q4 for parallel pitch axes) and the roll about it.
+    /// Of a target T that no K(q) equals, a solution reproduces T turned about w by the
+    /// least rotation that brings T's roll axis into that solution's arm's plane (the
+    /// nearest pose the arm reaches with w in place); a target K(q) is reproduced exactly.
+    PanPitchRoll,
 }
 
 impl fmt::Display for IkFamily {
@@ -46,6 +57,9 @@ impl fmt::Display for IkFamily {
             IkFamily::Scara => "SCARA (task: x, y, z and the angle about the axes)",
             IkFamily::SphericalWrist => "6-DoF with a spherical wrist (task: the full pose)",
             IkFamily::ThreeParallel => "6R with three parallel axes 2, 3, 4 (task: the full pose)",
+            IkFamily::PanPitchRoll => {
+                "5R pan, three parallel pitch axes and roll (task: x, y, z, the roll axis' pitch in the arm's plane and the roll)"
+            }
         })
     }
 }
@@ -55,7 +69,7 @@ impl fmt::Display for IkFamily {
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum ClosedFormIkError {
-    /// No family has this many joints (planar 2–4, spherical wrist 6).
+    /// No family has this many joints (planar 2–4, pan–pitch–roll 5, six-joint 6).
     JointCount {
         /// The table's joint count.
         dof: usize,
@@ -120,6 +134,18 @@ pub enum ClosedFormIkError {
         /// Their distance, m.
         distance: f64,
     },
+    /// A 5-joint arm (pan, pitch, pitch, pitch, roll) whose axes 2, 3, 4 are not parallel.
+    PitchAxes {
+        /// The axes, from 1.
+        axes: [usize; 2],
+        /// The angle between them, rad.
+        angle: f64,
+    },
+    /// A 5-joint arm whose roll axis 5 is not normal to its parallel axes 2, 3, 4.
+    RollAxis {
+        /// How far axis 5 is from normal to them, rad.
+        angle: f64,
+    },
     /// `ik_all_free` was asked to hold a joint the arm does not have.
     NoSuchJoint {
         /// The joint, from 1.
@@ -162,7 +188,7 @@ impl fmt::Display for ClosedFormIkError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             Self::JointCount { dof } => {
-                write!(f, "no closed-form family has {dof} joints: planar arms have 2 to 4, a spherical wrist arm 6")
+                write!(f, "no closed-form family has {dof} joints: planar arms have 2 to 4, a pan–pitch–roll arm 5, a spherical wrist arm 6")
             }
             Self::JointType { joint, expected } => {
                 let kind = if expected == JointKind::Revolute { "revolute" } else { "prismatic" };
@@ -201,6 +227,12 @@ impl fmt::Display for ClosedFormIkError {
             }
             Self::AxesApart { axes: [i, j], distance } => {
                 write!(f, "axes 2, 3, 4 are parallel, but axes {i} and {j} do not meet: {} m apart", Num(distance))
+            }
+            Self::PitchAxes { axes: [i, j], angle } => {
+                write!(f, "a 5-joint arm needs axes 2, 3, 4 parallel: axes {i} and {j} are {} rad apart", Num(angle))
+            }
+            Self::RollAxis { angle } => {
+                write!(f, "a 5-joint arm needs axis 5 normal to axes 2, 3, 4: it is {} rad off", Num(angle))
             }
             Self::NoSuchJoint { joint } => write!(f, "the arm has no joint {joint} to hold"),
             Self::HeldJointPlacement { joint } => write!(
@@ -250,6 +282,15 @@ pub enum Plan<T> {
         /// The point where axes 5 and 6 meet, at q = 0.
         p56: Vector3<T>,
     },
+    /// Five joints: pan, pitch axes 2 ∥ 3 ∥ 4, roll axis 5 normal to them.
+    PanPitchRoll {
+        /// The foot of the tool point on axis 5, at q = 0: the point the task places.
+        w: Vector3<T>,
+        /// Whether the arm's plane (normal to axes 2–4, through w) holds axis 1: axis 1
+        /// normal to axes 2–4 and w off axis 1 by nothing along them (within the
+        /// classification's tolerance). Then the pans q1 and q1 + π share one plane.
+        through_axis_1: bool,
+    },
 }
 
 impl<T: RealField + Copy> Plan<T> {
@@ -262,6 +303,7 @@ impl<T: RealField + Copy> Plan<T> {
             Plan::Planar { .. } => IkFamily::Planar3R,
             Plan::Wrist { .. } => IkFamily::SphericalWrist,
             Plan::Parallel { .. } => IkFamily::ThreeParallel,
+            Plan::PanPitchRoll { .. } => IkFamily::PanPitchRoll,
         }
     }
 }
@@ -347,6 +389,7 @@ impl<T: RealField + Copy, const N: usize> Geometry<T, N> {
     pub fn classify(&self) -> Result<Plan<T>, ClosedFormIkError> {
         match N {
             2..=4 => self.planar(),
+            5 => self.pan_pitch_roll(),
             6 => self.six(),
             dof => Err(ClosedFormIkError::JointCount { dof }),
         }
@@ -377,6 +420,32 @@ impl<T: RealField + Copy, const N: usize> Geometry<T, N> {
             return Err(ClosedFormIkError::JointType { joint: 4, expected: JointKind::Prismatic });
         }
         Ok(Plan::Planar { h, revolute, count, prismatic })
+    }
+
+    /// Five revolute joints: axes 2 ∥ 3 ∥ 4 (along h), axis 1 not along h, axis 5 normal
+    /// to h; the plan keeps the foot of the tool point on axis 5.
+    fn pan_pitch_roll(&self) -> Result<Plan<T>, ClosedFormIkError> {
+        if let Some(joint) = (1..=5).find(|&j| self.kind[j - 1] != JointKind::Revolute) {
+            return Err(ClosedFormIkError::JointType { joint, expected: JointKind::Revolute });
+        }
+        let h = self.h[1];
+        for i in [3, 4] {
+            let angle = self.h[i - 1].cross(&h).norm();
+            if angle > self.tol {
+                return Err(ClosedFormIkError::PitchAxes { axes: [2, i], angle: to_f64(angle.asin()) });
+            }
+        }
+        if self.h[0].cross(&h).norm() <= self.tol {
+            return Err(ClosedFormIkError::ParallelAxes { axes: [1, 2] });
+        }
+        let off = self.h[4].dot(&h).abs();
+        if off > self.tol {
+            return Err(ClosedFormIkError::RollAxis { angle: to_f64(off.min(T::one()).asin()) });
+        }
+        let p0: Vector3<T> = self.m.fixed_view::<3, 1>(0, 3).into_owned();
+        let w = self.c[4] + self.h[4] * self.h[4].dot(&(p0 - self.c[4]));
+        let through_axis_1 = self.h[0].dot(&h).abs() <= self.tol && h.dot(&(w - self.c[0])).abs() <= self.tol * self.scale;
+        Ok(Plan::PanPitchRoll { w, through_axis_1 })
     }
 
     fn axis(&self, i: usize) -> (&Vector3<T>, &Vector3<T>) {

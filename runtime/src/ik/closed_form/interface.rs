@@ -26,7 +26,7 @@ use crate::kinematics::Kinematics;
 #[diagnostic::on_unimplemented(
     message = "`{Self}` has no closed-form inverse kinematics: its table is in no closed-form family",
     label = "no `denavit::closed_form::ClosedFormIk<{T}, {N}>` for this robot",
-    note = "the families: planar 2R/3R, SCARA, 6 joints with a spherical wrist, 6R with axes 2 ∥ 3 ∥ 4 (UR); `denavit ik FILE` or `DhChain::ik_family` says which condition fails",
+    note = "the families: planar 2R/3R, SCARA, 5R pan–pitch–roll (SO-100), 6 joints with a spherical wrist, 6R with axes 2 ∥ 3 ∥ 4 (UR); `denavit ik FILE` or `DhChain::ik_family` says which condition fails",
     note = "`Kinematics::ik` (numeric) solves any table"
 )]
 pub trait ClosedFormIk<T: RealField + Copy, const N: usize>: Kinematics<T, N> {

@@ -12,10 +12,23 @@
 //! | SCARA (3R + 1P, all along one direction) | x, y, z and the angle about the axes | ≤ 2 |
 //! | 6 joints with a spherical wrist | the full pose | ≤ 8 |
 //! | 6R with axes 2 ∥ 3 ∥ 4 and 5 ∩ 6 (UR5) | the full pose | ≤ 8 |
+//! | 5R pan, pitch axes 2 ∥ 3 ∥ 4, roll axis 5 ⊥ them (SO-100) | the pitch–roll task: the point w, the roll axis' pitch in the arm's plane, the roll | ≤ 4 |
+//!
+//! The pitch–roll task ([`IkFamily::PanPitchRoll`]): w is the tool point's foot on the
+//! roll axis (the tool point when it lies on that axis). A 5-joint arm reaches a 5-dimensional
+//! set of poses: at a given w only roll axes parallel to the arm's plane (normal to the
+//! pitch axes). Of a target outside that set, each solution reproduces the target turned
+//! about w by the least rotation that brings its roll axis into the solution's arm's plane
+//! (the nearest pose in reach with w in place): w exactly, and of the rotation error the
+//! components about the pitch axes and about the roll axis are 0. A target K(q) is in
+//! the set, so its solutions reproduce it in full. (No world-frame [`Task`] selects
+//! this: the component left free, about the axis normal to the roll axis in the arm's
+//! plane, turns with q.)
 //!
 //! Method: the axes at q = 0 as lines in the world frame ([`DhChain::ik_family`]), the Paden–Kahan
 //! subproblems ([`subproblems`]): the geometric method for parallel axes, kinematic
-//! decoupling for the spherical wrist, IK-Geo's decomposition for three parallel axes.
+//! decoupling for the spherical wrist, IK-Geo's decomposition for three parallel axes,
+//! the geometric method in the arm's plane for the pan–pitch–roll arm.
 //! Every candidate is then checked with K(q): one that misses the target by more than
 //! 100 ε (relative to the arm's size) is polished by up to 4 damped Gauss–Newton steps
 //! (near double roots and near the wrist singularity, where the square root loses half
@@ -37,7 +50,7 @@
 //!
 //! The pieces: the traits the macro implements (`interface.rs`), the families and the
 //! axes' geometry (`family.rs`), the subproblems ([`subproblems`]), one solver a family
-//! (`planar.rs`, `wrist.rs`, `parallel.rs`), the runtime twin that picks and runs them
+//! (`planar.rs`, `wrist.rs`, `parallel.rs`, `pan_pitch_roll.rs`), the runtime twin that picks and runs them
 //! (`solver.rs`) and its held-joint variant (`held.rs`), the check every candidate
 //! passes (`accept.rs`, on `rigid.rs`), the list of solutions (`solutions.rs`) and the
 //! nearest of them (`nearest.rs`).
@@ -45,12 +58,14 @@
 //! [`DhChain::ik_all`]: crate::DhChain::ik_all
 //! [`DhChain::ik_family`]: crate::DhChain::ik_family
 //! [`DhChain::ik_all_free`]: crate::DhChain::ik_all_free
+//! [`Task`]: crate::Task
 
 mod accept;
 mod family;
 mod held;
 mod interface;
 mod nearest;
+mod pan_pitch_roll;
 mod parallel;
 mod planar;
 mod rigid;

@@ -23,6 +23,21 @@ use super::solutions::Candidates;
 use super::subproblems::{rotation, sp1, sp3, sp4};
 use super::wrist::turns_to_angle;
 
+/// (q_2, q_3, q_4) of axes 2 ∥ 3 ∥ 4 (along h_2) turning c_4 to F c_4 = `f_c4` with
+/// R_2 R_3 R_4 = R(h_2, θ): |Δ_3 c_4 − c_2| = |F c_4 − c_2| gives q_3 ([`sp3`], the
+/// elbows), q_2 follows ([`sp1`]), q_4 = s_4 (θ − s_2 q_2 − s_3 q_3). Up to 2.
+pub(crate) fn elbow<T: RealField + Copy, const N: usize>(g: &Geometry<T, N>, theta: T, f_c4: &Vector3<T>, eps: T) -> heapless::Vec<[T; 3], 2> {
+    let (h, c) = (&g.h, &g.c);
+    let sign = |i: usize| if h[i].dot(&h[1]) < T::zero() { -T::one() } else { T::one() };
+    let mut out = heapless::Vec::new();
+    for &q3 in &sp3(&h[2], &(c[3] - c[2]), &(c[1] - c[2]), (f_c4 - c[1]).norm(), eps) {
+        let moved = rotation(&h[2], q3) * (c[3] - c[2]) + c[2];
+        let q2 = sp1(&h[1], &(moved - c[1]), &(f_c4 - c[1]), eps);
+        let _ = out.push([q2, q3, sign(3) * (theta - sign(1) * q2 - sign(2) * q3)]);
+    }
+    out
+}
+
 /// Every candidate for the pose (R_E, t_E) = T K(0)⁻¹.
 pub(crate) fn solve<T: RealField + Copy, const N: usize>(
     g: &Geometry<T, N>,
@@ -34,7 +49,6 @@ pub(crate) fn solve<T: RealField + Copy, const N: usize>(
 ) {
     let (h, c) = (&g.h, &g.c);
     let axis = h[1];
-    let sign = |i: usize| if h[i].dot(&axis) < T::zero() { -T::one() } else { T::one() };
     let t = r_e * p56 + t_e;
     let x = normal_to(&axis);
     for &q1 in &sp4(&h[0], &axis, &(t - c[0]), axis.dot(&(p56 - c[0])), eps) {
@@ -50,10 +64,7 @@ pub(crate) fn solve<T: RealField + Copy, const N: usize>(
             let d56_inv = rotation(&h[5], q6).transpose() * (d5_inv - c[5]) + c[5];
             let e_c4 = r_e * d56_inv + t_e;
             let f_c4 = r1.transpose() * (e_c4 - c[0]) + c[0];
-            for &q3 in &sp3(&h[2], &(c[3] - c[2]), &(c[1] - c[2]), (f_c4 - c[1]).norm(), eps) {
-                let moved = rotation(&h[2], q3) * (c[3] - c[2]) + c[2];
-                let q2 = sp1(&h[1], &(moved - c[1]), &(f_c4 - c[1]), eps);
-                let q4 = sign(3) * (theta - sign(1) * q2 - sign(2) * q3);
+            for [q2, q3, q4] in elbow(g, theta, &f_c4, eps) {
                 let mut q = SVector::<T, N>::zeros();
                 for (k, v) in [q1, q2, q3, q4, q5, q6].into_iter().enumerate() {
                     if let Some(slot) = q.get_mut(k) {

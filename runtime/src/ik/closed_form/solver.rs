@@ -1,7 +1,8 @@
 //! The runtime twin of the generated solver: [`DhChain::ik_family`], [`DhChain::ik_all`]
 //! and [`DhChain::ik_nearest`]. The table's family ([`Geometry::classify`]), the raw
-//! candidates of its solver (planar, wrist or parallel), each passed through the family's
-//! [`Acceptance`].
+//! candidates of its solver (planar, wrist, parallel or pan–pitch–roll), each passed
+//! through the family's [`Acceptance`] (a pan–pitch–roll candidate against the target
+//! it reproduces, see `pan_pitch_roll.rs`).
 
 use nalgebra::{Matrix3, Matrix4, RealField, SVector, Vector3};
 
@@ -9,7 +10,7 @@ use super::accept::Acceptance;
 use super::family::{ClosedFormIkError, Geometry, IkFamily, Plan};
 use super::rigid::is_rigid;
 use super::solutions::{Candidates, IkSolutions};
-use super::{nearest, parallel, planar, wrist};
+use super::{nearest, pan_pitch_roll, parallel, planar, wrist};
 use crate::model::chain::DhChain;
 
 /// E = T K(0)⁻¹ as (R_E, t_E), for T = (r_t, p_t) and K(0) = `m`.
@@ -30,9 +31,15 @@ fn acceptance<T: RealField + Copy>(plan: &Plan<T>, scale: T) -> Acceptance<T> {
     }
 }
 
-/// The raw candidates of the solver of `plan` for `target` (a rigid transform).
+/// The subproblems' tolerance: 1000 ε.
+fn solver_eps<T: RealField + Copy>() -> T {
+    T::default_epsilon() * nalgebra::convert(1e3)
+}
+
+/// The raw candidates of the solver of `plan` for `target` (a rigid transform); those of
+/// a pan–pitch–roll arm without the targets they reproduce.
 pub(super) fn candidates<T: RealField + Copy, const N: usize>(g: &Geometry<T, N>, plan: &Plan<T>, target: &Matrix4<T>) -> Candidates<T, N> {
-    let eps = T::default_epsilon() * nalgebra::convert(1e3);
+    let eps = solver_eps();
     let r_t: Matrix3<T> = target.fixed_view::<3, 3>(0, 0).into_owned();
     let p_t: Vector3<T> = target.fixed_view::<3, 1>(0, 3).into_owned();
     let mut raw = Candidates::new();
@@ -47,6 +54,11 @@ pub(super) fn candidates<T: RealField + Copy, const N: usize>(g: &Geometry<T, N>
         Plan::Parallel { p56 } => {
             let (r_e, t_e) = pose_over_home(&g.m, &r_t, &p_t);
             parallel::solve(g, p56, &r_e, &t_e, eps, &mut raw);
+        }
+        Plan::PanPitchRoll { w, through_axis_1 } => {
+            for (q, _) in pan_pitch_roll::solve(g, w, *through_axis_1, target, eps) {
+                let _ = raw.push(q);
+            }
         }
     }
     raw
@@ -104,10 +116,20 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
         if !is_rigid(target) {
             return Err(ClosedFormIkError::InvalidTarget);
         }
-        let raw = candidates(&g, &plan, target);
         let accept = acceptance(&plan, g.scale);
         let mut out = IkSolutions::new(g.kind);
-        for q in raw {
+        if let Plan::PanPitchRoll { w, through_axis_1 } = &plan {
+            // The target itself where the candidate reproduces it (after the polish: in
+            // f32 the pan near axis 1 is only good to ε / distance, and so T_c's plane),
+            // else the target turned into the arm's reach.
+            for (q, t_c) in pan_pitch_roll::solve(&g, w, *through_axis_1, target, solver_eps()) {
+                if !accept.push(self, target, q, &mut out) {
+                    accept.push(self, &t_c, q, &mut out);
+                }
+            }
+            return Ok(out);
+        }
+        for q in candidates(&g, &plan, target) {
             accept.push(self, target, q, &mut out);
         }
         Ok(out)

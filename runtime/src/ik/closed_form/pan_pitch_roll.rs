@@ -1,0 +1,98 @@
+//! 5R arms with a pan, three parallel pitch axes and a roll (the SO-100 class): axes
+//! 2 ∥ 3 ∥ 4 along h, axis 1 not along h, axis 5 normal to h. The arm's plane is normal
+//! to h; it turns with q_1 (its normal n = R_1 h), and the roll axis stays parallel to it.
+//!
+//! With E = Δ_1 ⋯ Δ_5 and w the foot of the tool point on axis 5 at q = 0 (Δ_5 fixes w),
+//! the target T gives w_T = T K(0)⁻¹ w and the roll axis a_T = R_E h_5 (R_E = R_T R_0ᵀ):
+//! - Δ_2 Δ_3 Δ_4 keep the component along h, so h · Δ_1⁻¹ w_T = h · w gives q_1
+//!   ([`sp4`], up to 2: with the arm's plane through axis 1 these are q_1 and q_1 + π,
+//!   the arm reaching over the base). With w_T on axis 1 (within [`on_axis`]`(eps)` of
+//!   the arm's size) the position leaves q_1 free, and the plane must hold a_T instead:
+//!   h · R_1ᵀ a_T = h · h_5. When the arm's plane holds axis 1 (axis 1 normal to h, no
+//!   offset along h: the SO-100) both pans share that plane (n and −n), and both are
+//!   taken; beside axis 1 the pans' planes differ, and the one whose plane needs the
+//!   least rotation to hold a_T ((a_T · n)² least) is taken (both on a tie): the other
+//!   pan's plane cannot hold a roll axis the first reaches, so a target K(q) keeps q's.
+//! - The arm reaches only roll axes a ⊥ n. The target is replaced by T_c, T turned about
+//!   w_T by the least rotation C that takes a_T to a_c, its unit projection onto the
+//!   plane (R_1 h_5 if a_T ∥ n: the pitch is then free and θ = 0 taken):
+//!   C x = x + v × x + v × (v × x) / (1 + a_T · a_c), v = a_T × a_c. So T_c = T when T is
+//!   in reach, and each candidate is checked against its own T_c: the task is the
+//!   position of w, the pitch of the roll axis in the plane and the roll.
+//! - R_2 R_3 R_4 = R(h, θ) with θ = Σ s_i q_i (s_i = h_i · h = ±1): R(h, θ) h_5 =
+//!   R_1ᵀ a_c gives θ ([`sp1`]), and R_5 h = (R_1 R(h, θ))ᵀ C R_E h gives q_5 ([`sp1`]).
+//! - F = Δ_2 Δ_3 Δ_4 takes w to Δ_1⁻¹ w_T, so F c_4 = Δ_1⁻¹ w_T − R(h, θ) (w − c_4):
+//!   |Δ_3 c_4 − c_2| = |F c_4 − c_2| gives q_3 (subproblem 3, up to 2: the elbow), q_2
+//!   follows ([`sp1`]) and q_4 = s_4 (θ − s_2 q_2 − s_3 q_3), as for the UR family.
+//!
+//! Up to 2 × 2 = 4 solutions.
+use nalgebra::{Matrix3, Matrix4, RealField, SVector, Vector3};
+
+use super::family::Geometry;
+use super::parallel::elbow;
+use super::subproblems::{normal_part, on_axis, rotation, sp1, sp4};
+
+/// The candidates, each with the target T_c it must reproduce (at most 4).
+pub(crate) type Candidates<T, const N: usize> = heapless::Vec<(SVector<T, N>, Matrix4<T>), 4>;
+
+/// Every candidate for `target`, with its T_c; `w` the foot of the tool point on axis 5,
+/// `through_axis_1` whether the arm's plane holds axis 1.
+pub(crate) fn solve<T: RealField + Copy, const N: usize>(
+    g: &Geometry<T, N>,
+    w: &Vector3<T>,
+    through_axis_1: bool,
+    target: &Matrix4<T>,
+    eps: T,
+) -> Candidates<T, N> {
+    let mut out = Candidates::new();
+    let (h, c) = (&g.h, &g.c);
+    let axis = h[1];
+    let r_t: Matrix3<T> = target.fixed_view::<3, 3>(0, 0).into_owned();
+    let p_t: Vector3<T> = target.fixed_view::<3, 1>(0, 3).into_owned();
+    let r_0: Matrix3<T> = g.m.fixed_view::<3, 3>(0, 0).into_owned();
+    let p_0: Vector3<T> = g.m.fixed_view::<3, 1>(0, 3).into_owned();
+    let r_e = r_t * r_0.transpose();
+    let w_t = p_t + r_e * (w - p_0);
+    let a_t = r_e * h[4];
+    let from1 = w_t - c[0];
+    let (x, d) = if normal_part(&h[0], &from1).norm() > on_axis(eps) * g.scale {
+        (from1, axis.dot(&(w - c[0])))
+    } else {
+        (a_t, axis.dot(&h[4]))
+    };
+    let q1s = sp4(&h[0], &axis, &x, d, eps);
+    // With the plane beside axis 1, the pan whose plane needs the least rotation to hold
+    // a_T (sin² of it, (a_T · n)², least); through axis 1 both pans share one plane.
+    let tilt = |q1: T| {
+        let n = rotation(&h[0], q1) * axis;
+        n.dot(&a_t) * n.dot(&a_t)
+    };
+    let least = q1s.iter().map(|&q1| tilt(q1)).fold(T::one(), |a, b| a.min(b));
+    for &q1 in q1s.iter().filter(|&&q1| through_axis_1 || tilt(q1) <= least) {
+        let r1 = rotation(&h[0], q1);
+        let n = r1 * axis;
+        let a_in = a_t - n * n.dot(&a_t);
+        let len = a_in.norm();
+        let a_c = if len > on_axis(eps) { a_in / len } else { r1 * h[4] };
+        let v = a_t.cross(&a_c);
+        let k = T::one() / (T::one() + a_t.dot(&a_c));
+        let turn = |x: Vector3<T>| x + v.cross(&x) + v.cross(&v.cross(&x)) * k;
+        let r_c = Matrix3::from_columns(&[turn(r_t.column(0).into_owned()), turn(r_t.column(1).into_owned()), turn(r_t.column(2).into_owned())]);
+        let p_c = w_t + turn(p_t - w_t);
+        let mut t_c = Matrix4::identity();
+        t_c.fixed_view_mut::<3, 3>(0, 0).copy_from(&r_c);
+        t_c.fixed_view_mut::<3, 1>(0, 3).copy_from(&p_c);
+        let theta = sp1(&axis, &h[4], &(r1.transpose() * a_c), eps);
+        let r_theta = rotation(&axis, theta);
+        let q5 = sp1(&h[4], &axis, &(r_theta.transpose() * (r1.transpose() * turn(r_e * axis))), eps);
+        let f_c4 = r1.transpose() * (w_t - c[0]) + c[0] - r_theta * (w - c[3]);
+        for [q2, q3, q4] in elbow(g, theta, &f_c4, eps) {
+            let mut q = SVector::<T, N>::zeros();
+            for (slot, value) in q.iter_mut().zip([q1, q2, q3, q4, q5]) {
+                *slot = value;
+            }
+            let _ = out.push((q, t_c));
+        }
+    }
+    out
+}
