@@ -48,6 +48,8 @@ struct Puma560;
 struct Ur5;
 #[robot(file = "../robots/scara.toml", ik = "closed_form")]
 struct Scara;
+#[robot(file = "../robots/so100.toml", ik = "closed_form")]
+struct So100;
 #[robot(file = "../robots/iiwa7.toml", ik_free = "A3")]
 struct IiwaA3;
 
@@ -149,6 +151,12 @@ fn robots(c: &mut Criterion) {
     let mut group = c.benchmark_group(scara.name);
     scara.time_generated(&mut group, &Scara);
     scara.time_runtime(&mut group);
+    group.finish();
+
+    let so100 = Arm::<5>::from_file("so100");
+    let mut group = c.benchmark_group(so100.name);
+    so100.time_generated(&mut group, &So100);
+    so100.time_runtime(&mut group);
     group.finish();
 
     let iiwa = Arm::<7>::from_file("iiwa7");

@@ -96,14 +96,18 @@ fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
             Some(cs) => quote!(accept.push_with(self, #target, #q, |q| Self::__fk_cos_sin(q, &[#(#cs),*]), &mut out)),
             None => quote!(accept.push(self, #target, #q, &mut out)),
         };
-        // A candidate with a target of its own (a pan–pitch–roll arm's target turned into
-        // its reach): the target itself where the candidate reproduces it, else its own.
-        let push = match c.target {
-            Some(t) => {
-                let t = t.map(|x| body.operand(x));
+        // A pan–pitch–roll candidate: the target itself where the candidate reproduces
+        // it, else the target turned into the arm's reach (computed only then).
+        let push = match c.turned {
+            Some((t, sin2)) => {
+                let [w, a_t, a_c] = [0, 1, 2].map(|k| {
+                    let [x, y, z] = [0, 1, 2].map(|i| body.operand(t[3 * k + i]));
+                    quote!(&Vector3::new(#x, #y, #z))
+                });
+                let sin2 = body.operand(sin2);
                 let (first, second) = (push(quote!(target)), push(quote!(&own)));
-                quote!(if !#first {
-                    let own = Matrix4::new(#(#t,)* T::zero(), T::zero(), T::zero(), T::one());
+                quote!(if !#first && worth_turning(#sin2) {
+                    let own = turned_into_reach(target, #w, #a_t, #a_c);
                     #second;
                 })
             }

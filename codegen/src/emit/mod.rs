@@ -46,7 +46,7 @@ fn method(function: &Function) -> &'static str {
 
 /// The short names that generated bodies write, each with the module of `::denavit::__private` it
 /// is imported from by [`uses`].
-const IMPORTS: [(&str, &str); 23] = [
+const IMPORTS: [(&str, &str); 25] = [
     ("nalgebra", "convert"),
     ("nalgebra", "Matrix4"),
     ("nalgebra", "SMatrix"),
@@ -66,6 +66,8 @@ const IMPORTS: [(&str, &str); 23] = [
     ("denavit_runtime::closed_form", "is_rigid"),
     ("denavit_runtime::closed_form", "Acceptance"),
     ("denavit_runtime::closed_form", "IkSolutions"),
+    ("denavit_runtime::closed_form", "turned_into_reach"),
+    ("denavit_runtime::closed_form", "worth_turning"),
     ("denavit_runtime::dynamics", "pivot_is_positive"),
     ("denavit_runtime::table", "truncated"),
     ("denavit_runtime::trig", "atan2_or_zero_all"),

@@ -6,7 +6,7 @@
 //! a_2 = 0, a joint is free and 0 is taken for it.)
 
 use denavit_runtime::closed_form::subproblems::on_axis;
-use denavit_runtime::closed_form::{Acceptance, ClosedFormIkError, IkSolutions};
+use denavit_runtime::closed_form::{turned_into_reach, worth_turning, Acceptance, ClosedFormIkError, IkSolutions};
 use denavit_runtime::nalgebra::{Matrix4, SVector, Vector3};
 use denavit_runtime::sample::{self, Ranges, SplitMix64};
 use denavit_runtime::{with_dof, DhChain, DhTable, JointKind, Kinematics, TableError};
@@ -51,18 +51,13 @@ impl IkModel {
         for c in &self.candidates {
             if c.valid.iter().all(|v| values[v.index()] >= 0.0) {
                 let q = SVector::<f64, N>::from_iterator(c.q.iter().map(|x| values[x.index()]));
-                let own = c.target.map(|t| {
-                    let mut m = Matrix4::identity();
-                    for (i, x) in t.iter().enumerate() {
-                        m[(i / 4, i % 4)] = values[x.index()];
-                    }
-                    m
-                });
-                // A candidate with a target of its own: the target itself where it
-                // reproduces it, else its own (as the emitted code and the runtime).
+                // A pan–pitch–roll candidate: the target itself where it reproduces it,
+                // else the target turned into the arm's reach (as the emitted code and
+                // the runtime).
                 if !accept.push(robot, target, q, &mut out) {
-                    if let Some(own) = own {
-                        accept.push(robot, &own, q, &mut out);
+                    if let Some((t, _)) = c.turned.filter(|(_, sin2)| worth_turning(values[sin2.index()])) {
+                        let v = |k: usize| Vector3::from_fn(|i, _| values[t[3 * k + i].index()]);
+                        accept.push(robot, &turned_into_reach(target, &v(0), &v(1), &v(2)), q, &mut out);
                     }
                 }
             }

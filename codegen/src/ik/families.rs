@@ -74,7 +74,7 @@ impl Pose {
 }
 
 fn candidate(q: Vec<Id>, valid: Vec<Id>, cs: Vec<Option<[Id; 2]>>) -> Candidate {
-    Candidate { q, valid, cs, target: None }
+    Candidate { q, valid, cs, turned: None }
 }
 
 /// (cos, sin) of a revolute joint's angle.
@@ -98,6 +98,10 @@ fn normal_to(h: &[f64; 3]) -> [f64; 3] {
     let v = [x[0] - d * h[0], x[1] - d * h[1], x[2] - d * h[2]];
     let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     v.map(|x| x / n)
+}
+
+fn cross3(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 
 fn sub3(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
@@ -410,7 +414,6 @@ pub(crate) fn pan_pitch_roll(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], throu
     let (h, c) = (&axes.h, &axes.c);
     let axis = h[1];
     let dot = |x: &[f64; 3], y: &[f64; 3]| x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
-    let (r_t, p_t) = target(sym, axes);
     let pose = Pose::new(sym, axes);
     let r_e = pose.r_e;
     let w_t = pose.point(sym, w);
@@ -431,7 +434,6 @@ pub(crate) fn pan_pitch_roll(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], throu
     let x = [0, 1, 2].map(|i| sym.dag.select(off, from1[i], a_t[i]));
     let (d_point, d_axis) = (sym.k(dot(&axis, &sub3(w, &c[0]))), sym.k(dot(&axis, &h[4])));
     let d = sym.dag.select(off, d_point, d_axis);
-    let one = sym.k(1.0);
     let mut out = Vec::new();
     // With the plane beside axis 1, the pan whose plane needs the least rotation to hold
     // a_T: each root's condition, that its (a_T · n)² is at most the other's.
@@ -443,52 +445,50 @@ pub(crate) fn pan_pitch_roll(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], throu
         (r1, rot1, n, sym.dag.mul(an, an))
     });
     let tilts = [pans[0].3, pans[1].3];
+    // (q1 with its conditions, θ, q5, a_c) of the first pan, by subproblems.
+    let mut first: Option<(Root, Angle, Angle, V3)> = None;
     for (i, (mut r1, rot1, n, tilt)) in pans.into_iter().enumerate() {
         if !through_axis_1 {
             r1.valid.push(sym.dag.sub(tilts[1 - i], tilt));
         }
+        // One plane through axis 1: one tilt.
+        let tilt = if through_axis_1 { tilts[0] } else { tilt };
+        let (r1, theta, q5, a_c) = match &first {
+            // Through axis 1 the second pan is the first turned by π: R(h_1, π) reflects
+            // R_1ᵀ a_c across h_1 in the plane normal to h, so θ' = 2γ − θ (γ the angle
+            // from h_5 to h_1 about h), and R_1' R(h, θ') = R_1 R(h, θ) R(h_5, π), so
+            // q5' = q5 + π (the same a_c and C).
+            Some((r1, theta, q5, a_c)) if through_axis_1 => {
+                let gamma = {
+                    let (x, y) = (dot(&h[4], &h[0]), dot(&axis, &cross3(&h[4], &h[0])));
+                    2.0 * y.atan2(x)
+                };
+                let (cg, sg) = (sym.k(gamma.cos()), sym.k(gamma.sin()));
+                let (a, b) = (sym.dag.mul(cg, theta.c), sym.dag.mul(sg, theta.s));
+                let c = sym.dag.add(a, b);
+                let (a, b) = (sym.dag.mul(sg, theta.c), sym.dag.mul(cg, theta.s));
+                let s = sym.dag.sub(a, b);
+                let g = sym.k(gamma);
+                let theta2 = Angle { theta: sym.dag.sub(g, theta.theta), c, s };
+                let pi = sym.k(std::f64::consts::PI);
+                let half_turn = |sym: &mut Sym<'_>, x: &Angle| Angle { theta: sym.dag.add(x.theta, pi), c: sym.dag.neg(x.c), s: sym.dag.neg(x.s) };
+                let q1 = half_turn(sym, &r1.angle);
+                (Root { angle: q1, valid: r1.valid.clone() }, theta2, half_turn(sym, q5), *a_c)
+            }
+            _ => {
+                let (a_c, e_h) = corrected_roll_axis(sym, &a_t, &n, &rot1, &h5, &r_e, &av);
+                let back = sym.tr_vec(&rot1, &a_c);
+                let theta = sym.sp1(&axis, &h5, &back);
+                let r_theta = sym.rotation(&axis, &theta);
+                let e_h = sym.tr_vec(&rot1, &e_h);
+                let e_h = sym.tr_vec(&r_theta, &e_h);
+                let q5 = sym.sp1(&h[4], &av, &e_h);
+                first = Some((r1.clone(), theta, q5, a_c));
+                (r1, theta, q5, a_c)
+            }
+        };
         let q1 = r1.angle;
-        // a_c: the unit part of a_T in the arm's plane, R_1 h_5 when a_T ∥ n.
-        let a_in = sym.normal_part(&n, &a_t);
-        let len2 = sym.dot(&a_in, &a_in);
-        let flat = {
-            let eps = sym.dag.var(Var::AxisEps);
-            let ee = sym.dag.mul(eps, eps);
-            sym.dag.sub(len2, ee)
-        };
-        let len = sym.dag.sqrt(len2);
-        let inv = sym.dag.div(one, len);
-        let unit = sym.scale(&a_in, inv);
-        let r1h5 = sym.mat_vec(&rot1, &h5);
-        let a_c = [0, 1, 2].map(|i| sym.dag.select(flat, unit[i], r1h5[i]));
-        // C x = x + v × x + v × (v × x) / (1 + a_T · a_c), v = a_T × a_c.
-        let v = sym.cross(&a_t, &a_c);
-        let cos = sym.dot(&a_t, &a_c);
-        let den = sym.dag.add(one, cos);
-        let k = sym.dag.div(one, den);
-        let turn = |sym: &mut Sym<'_>, x: &V3| {
-            let vx = sym.cross(&v, x);
-            let vvx = sym.cross(&v, &vx);
-            let vvx = sym.scale(&vvx, k);
-            let moved = sym.add(x, &vx);
-            sym.add(&moved, &vvx)
-        };
-        let cols = [0, 1, 2].map(|j| {
-            let col = [r_t[0][j], r_t[1][j], r_t[2][j]];
-            turn(sym, &col)
-        });
-        let arm = sym.sub(&p_t, &w_t);
-        let arm = turn(sym, &arm);
-        let p_c = sym.add(&w_t, &arm);
-        let t_c = [0, 1, 2].map(|r| [cols[0][r], cols[1][r], cols[2][r], p_c[r]]);
-        let back = sym.tr_vec(&rot1, &a_c);
-        let theta = sym.sp1(&axis, &h5, &back);
         let r_theta = sym.rotation(&axis, &theta);
-        let e_h = sym.mat_vec(&r_e, &av);
-        let e_h = turn(sym, &e_h);
-        let e_h = sym.tr_vec(&rot1, &e_h);
-        let e_h = sym.tr_vec(&r_theta, &e_h);
-        let q5 = sym.sp1(&h[4], &av, &e_h);
         // F c_4 = Δ_1⁻¹ w_T − R(h, θ) (w − c_4).
         let p1 = sym.unturn_point(&h[0], &q1, &w_t, &cv[0]);
         let wc4 = sym.vec(sub3(w, &c[3]));
@@ -499,9 +499,39 @@ pub(crate) fn pan_pitch_roll(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], throu
             let valid = [r1.valid.clone(), r3.valid].concat();
             let cos_sin = vec![cs(&q1), cs(&q2), cs(&q3), Some(cs4), cs(&q5)];
             let mut cand = candidate(vec![q1.theta, q2.theta, q3.theta, q4, q5.theta], valid, cos_sin);
-            cand.target = Some(core::array::from_fn(|i| t_c[i / 4][i % 4]));
+            let turned = [w_t, a_t, a_c];
+            cand.turned = Some((core::array::from_fn(|i| turned[i / 3][i % 3]), tilt));
             out.push(cand);
         }
     }
     out
+}
+
+/// a_c, the unit part of a_T in the arm's plane (normal to n; R_1 h_5 when a_T ∥ n), and
+/// C R_E h with C the least rotation taking a_T to a_c: C x = x + v × x + v × (v × x) /
+/// (1 + a_T · a_c), v = a_T × a_c (the runtime's `turned_into_reach`).
+fn corrected_roll_axis(sym: &mut Sym<'_>, a_t: &V3, n: &V3, rot1: &M3, h5: &V3, r_e: &M3, h: &V3) -> (V3, V3) {
+    let one = sym.k(1.0);
+    let a_in = sym.normal_part(n, a_t);
+    let len2 = sym.dot(&a_in, &a_in);
+    let flat = {
+        let eps = sym.dag.var(Var::AxisEps);
+        let ee = sym.dag.mul(eps, eps);
+        sym.dag.sub(len2, ee)
+    };
+    let len = sym.dag.sqrt(len2);
+    let inv = sym.dag.div(one, len);
+    let unit = sym.scale(&a_in, inv);
+    let r1h5 = sym.mat_vec(rot1, h5);
+    let a_c = [0, 1, 2].map(|i| sym.dag.select(flat, unit[i], r1h5[i]));
+    let v = sym.cross(a_t, &a_c);
+    let cos = sym.dot(a_t, &a_c);
+    let den = sym.dag.add(one, cos);
+    let k = sym.dag.div(one, den);
+    let x = sym.mat_vec(r_e, h);
+    let vx = sym.cross(&v, &x);
+    let vvx = sym.cross(&v, &vx);
+    let vvx = sym.scale(&vvx, k);
+    let moved = sym.add(&x, &vx);
+    (a_c, sym.add(&moved, &vvx))
 }

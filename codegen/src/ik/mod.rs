@@ -53,10 +53,11 @@ pub struct Candidate {
     /// (cos q_i, sin q_i) of each revolute joint as the solver computed them (`None`
     /// for a prismatic joint); with every one known, K(q) is taken from them.
     pub cs: Vec<Option<[Id; 2]>>,
-    /// The pose the candidate must reproduce, rows 0 to 2 of a 4 × 4 transform
-    /// (row-major), when it is not the target itself: a pan–pitch–roll arm's target
-    /// turned into its reach (the runtime's `pan_pitch_roll.rs`).
-    pub target: Option<[Id; 12]>,
+    /// (w_T, a_T, a_c) of a pan–pitch–roll candidate and sin² of the angle from a_T to
+    /// a_c: where it misses the target it must reproduce the target turned about w_T
+    /// taking a_T to a_c (the runtime's `closed_form::turned_into_reach`), computed only
+    /// then and when that turn is one the acceptance sees (`closed_form::worth_turning`).
+    pub turned: Option<([Id; 9], Id)>,
 }
 
 /// How the generated solver accepts a candidate (the runtime's `Acceptance`).
@@ -101,8 +102,8 @@ impl IkModel {
     #[must_use]
     pub fn function(&self) -> Function {
         let cs = |c: &Candidate| c.cs.iter().flatten().flatten().copied().collect::<Vec<_>>();
-        let target = |c: &Candidate| c.target.into_iter().flatten();
-        let roots: Vec<Id> = self.candidates.iter().flat_map(|c| c.valid.iter().chain(&c.q).copied().chain(cs(c)).chain(target(c))).collect();
+        let turned = |c: &Candidate| c.turned.into_iter().flat_map(|(t, sin2)| t.into_iter().chain([sin2]));
+        let roots: Vec<Id> = self.candidates.iter().flat_map(|c| c.valid.iter().chain(&c.q).copied().chain(cs(c)).chain(turned(c))).collect();
         let label = format!("every candidate of the {} solver", self.family);
         let name = if self.free.is_some() { "ik_all_free" } else { "ik_all" };
         Function { name, parts: vec![Part { label, roots }], named: Vec::new() }

@@ -17,6 +17,11 @@ pub struct Scara;
 #[robot(file = "../../robots/puma560.toml")]
 pub struct Puma560;
 
+/// TheRobotStudio's SO-ARM100 (5 DoF), generated from its table: its closed-form IK is
+/// the pan–pitch–roll family's.
+#[robot(file = "../../robots/so100.toml")]
+pub struct So100;
+
 /// The KUKA iiwa 7 with A3 held: its closed-form IK only (`ik_free`).
 #[robot(file = "../../robots/iiwa7.toml", ik_free = "A3")]
 pub struct Iiwa;
@@ -76,6 +81,7 @@ macro_rules! exports {
 
 exports!(Scara, 4, scara_fk, scara_jacobian, scara_inverse_dynamics, scara_ik_all);
 exports!(Puma560, 6, puma560_fk, puma560_jacobian, puma560_inverse_dynamics, puma560_ik_all);
+exports!(So100, 5, so100_fk, so100_jacobian, so100_inverse_dynamics, so100_ik_all);
 
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo<'_>) -> ! {

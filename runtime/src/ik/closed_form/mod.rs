@@ -77,5 +77,6 @@ mod wrist;
 pub use accept::{atan2_or_zero, Acceptance};
 pub use family::{ClosedFormIkError, Geometry, IkFamily, Plan, Shoulder};
 pub use interface::{ClosedFormIk, ClosedFormIkFree};
+pub use pan_pitch_roll::{turned_into_reach, worth_turning};
 pub use rigid::is_rigid;
 pub use solutions::{wrap_angle, IkSolutions, MAX_SOLUTIONS};

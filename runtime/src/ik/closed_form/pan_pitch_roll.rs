@@ -15,10 +15,10 @@
 //!   pan's plane cannot hold a roll axis the first reaches, so a target K(q) keeps q's.
 //! - The arm reaches only roll axes a ⊥ n. The target is replaced by T_c, T turned about
 //!   w_T by the least rotation C that takes a_T to a_c, its unit projection onto the
-//!   plane (R_1 h_5 if a_T ∥ n: the pitch is then free and θ = 0 taken):
-//!   C x = x + v × x + v × (v × x) / (1 + a_T · a_c), v = a_T × a_c. So T_c = T when T is
-//!   in reach, and each candidate is checked against its own T_c: the task is the
-//!   position of w, the pitch of the roll axis in the plane and the roll.
+//!   plane (R_1 h_5 if a_T ∥ n: the pitch is then free and θ = 0 taken; through axis 1
+//!   both pans take the first's a_c): [`turned_into_reach`]. So T_c = T when T is in
+//!   reach; a candidate is checked against T, and where it misses T against its T_c:
+//!   the task is the position of w, the pitch of the roll axis in the plane and the roll.
 //! - R_2 R_3 R_4 = R(h, θ) with θ = Σ s_i q_i (s_i = h_i · h = ±1): R(h, θ) h_5 =
 //!   R_1ᵀ a_c gives θ ([`sp1`]), and R_5 h = (R_1 R(h, θ))ᵀ C R_E h gives q_5 ([`sp1`]).
 //! - F = Δ_2 Δ_3 Δ_4 takes w to Δ_1⁻¹ w_T, so F c_4 = Δ_1⁻¹ w_T − R(h, θ) (w − c_4):
@@ -32,11 +32,71 @@ use super::family::Geometry;
 use super::parallel::elbow;
 use super::subproblems::{normal_part, on_axis, rotation, sp1, sp4};
 
-/// The candidates, each with the target T_c it must reproduce (at most 4).
-pub(crate) type Candidates<T, const N: usize> = heapless::Vec<(SVector<T, N>, Matrix4<T>), 4>;
+/// The candidates, each with (w_T, a_T, a_c) and sin² of the angle from a_T to a_c: T
+/// turned about w_T taking a_T to a_c ([`turned_into_reach`]) is what it reproduces where
+/// it misses T itself (at most 4).
+pub(crate) type Candidates<T, const N: usize> = heapless::Vec<(SVector<T, N>, [Vector3<T>; 3], T), 4>;
 
-/// Every candidate for `target`, with its T_c; `w` the foot of the tool point on axis 5,
-/// `through_axis_1` whether the arm's plane holds axis 1.
+/// Whether a candidate that misses the target itself is checked against the target
+/// turned into reach: when that turn's angle β is beyond what the acceptance keeps,
+/// sin² β > min(1e4 ε, 1e-5)² (a smaller turn changes nothing the acceptance sees).
+#[inline]
+#[must_use]
+pub fn worth_turning<T: RealField + Copy>(sin2: T) -> bool {
+    let keep = (T::default_epsilon() * nalgebra::convert(1e4)).min(nalgebra::convert(1e-5));
+    sin2 > keep * keep
+}
+
+/// The least rotation C taking the unit vector a to the unit vector b (a · b > −1):
+/// C x = x + v × x + v × (v × x) / (1 + a · b), v = a × b.
+struct LeastTurn<T: RealField + Copy> {
+    v: Vector3<T>,
+    k: T,
+}
+
+impl<T: RealField + Copy> LeastTurn<T> {
+    fn new(a: &Vector3<T>, b: &Vector3<T>) -> Self {
+        Self { v: a.cross(b), k: T::one() / (T::one() + a.dot(b)) }
+    }
+
+    fn apply(&self, x: &Vector3<T>) -> Vector3<T> {
+        let vx = self.v.cross(x);
+        x + vx + self.v.cross(&vx) * self.k
+    }
+}
+
+/// `target` turned about the point `w` by the least rotation C that takes the unit
+/// vector `a_t` to the unit vector `a_c` (a_t · a_c > −1): C x = x + v × x + v × (v × x)
+/// / (1 + a_t · a_c), v = a_t × a_c; the rotation C R_T, the position w + C (p_T − w).
+/// What a pan–pitch–roll candidate reproduces of a target out of reach (w_T the tool
+/// point's foot on the roll axis, a_T the roll axis, a_c its unit projection onto the
+/// arm's plane: [`IkFamily::PanPitchRoll`]); the generated solver calls it too.
+///
+/// ```
+/// use denavit_runtime::closed_form::turned_into_reach;
+/// use denavit_runtime::nalgebra::{Matrix4, Vector3};
+/// // x turned onto y about the point (1, 0, 0): a quarter turn about z.
+/// let t = turned_into_reach(&Matrix4::identity(), &Vector3::x(), &Vector3::x(), &Vector3::y());
+/// let want = Matrix4::new(0.0, -1.0, 0.0, 1.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0);
+/// assert!((t - want).amax() < 1e-15);
+/// ```
+///
+/// [`IkFamily::PanPitchRoll`]: super::IkFamily::PanPitchRoll
+#[must_use]
+pub fn turned_into_reach<T: RealField + Copy>(target: &Matrix4<T>, w: &Vector3<T>, a_t: &Vector3<T>, a_c: &Vector3<T>) -> Matrix4<T> {
+    let c = LeastTurn::new(a_t, a_c);
+    let mut out = Matrix4::identity();
+    for j in 0..3 {
+        let column: Vector3<T> = target.fixed_view::<3, 1>(0, j).into_owned();
+        out.fixed_view_mut::<3, 1>(0, j).copy_from(&c.apply(&column));
+    }
+    let p: Vector3<T> = target.fixed_view::<3, 1>(0, 3).into_owned();
+    out.fixed_view_mut::<3, 1>(0, 3).copy_from(&(w + c.apply(&(p - w))));
+    out
+}
+
+/// Every candidate for `target`, with (w_T, a_T, a_c); `w` the foot of the tool point on
+/// axis 5, `through_axis_1` whether the arm's plane holds axis 1.
 pub(crate) fn solve<T: RealField + Copy, const N: usize>(
     g: &Geometry<T, N>,
     w: &Vector3<T>,
@@ -62,36 +122,41 @@ pub(crate) fn solve<T: RealField + Copy, const N: usize>(
     };
     let q1s = sp4(&h[0], &axis, &x, d, eps);
     // With the plane beside axis 1, the pan whose plane needs the least rotation to hold
-    // a_T (sin² of it, (a_T · n)², least); through axis 1 both pans share one plane.
+    // a_T (sin² of it, (a_T · n)², least); through axis 1 both pans share one plane, and
+    // the first pan's a_c.
     let tilt = |q1: T| {
         let n = rotation(&h[0], q1) * axis;
         n.dot(&a_t) * n.dot(&a_t)
     };
     let least = q1s.iter().map(|&q1| tilt(q1)).fold(T::one(), |a, b| a.min(b));
+    let mut shared = None;
     for &q1 in q1s.iter().filter(|&&q1| through_axis_1 || tilt(q1) <= least) {
+        let sin2 = tilt(q1);
         let r1 = rotation(&h[0], q1);
-        let n = r1 * axis;
-        let a_in = a_t - n * n.dot(&a_t);
-        let len = a_in.norm();
-        let a_c = if len > on_axis(eps) { a_in / len } else { r1 * h[4] };
-        let v = a_t.cross(&a_c);
-        let k = T::one() / (T::one() + a_t.dot(&a_c));
-        let turn = |x: Vector3<T>| x + v.cross(&x) + v.cross(&v.cross(&x)) * k;
-        let r_c = Matrix3::from_columns(&[turn(r_t.column(0).into_owned()), turn(r_t.column(1).into_owned()), turn(r_t.column(2).into_owned())]);
-        let p_c = w_t + turn(p_t - w_t);
-        let mut t_c = Matrix4::identity();
-        t_c.fixed_view_mut::<3, 3>(0, 0).copy_from(&r_c);
-        t_c.fixed_view_mut::<3, 1>(0, 3).copy_from(&p_c);
+        let a_c = shared.unwrap_or_else(|| {
+            let n = r1 * axis;
+            let a_in = a_t - n * n.dot(&a_t);
+            let len = a_in.norm();
+            if len > on_axis(eps) {
+                a_in / len
+            } else {
+                r1 * h[4]
+            }
+        });
+        if through_axis_1 {
+            shared = Some(a_c);
+        }
+        let turn = LeastTurn::new(&a_t, &a_c);
         let theta = sp1(&axis, &h[4], &(r1.transpose() * a_c), eps);
         let r_theta = rotation(&axis, theta);
-        let q5 = sp1(&h[4], &axis, &(r_theta.transpose() * (r1.transpose() * turn(r_e * axis))), eps);
+        let q5 = sp1(&h[4], &axis, &(r_theta.transpose() * (r1.transpose() * turn.apply(&(r_e * axis)))), eps);
         let f_c4 = r1.transpose() * (w_t - c[0]) + c[0] - r_theta * (w - c[3]);
         for [q2, q3, q4] in elbow(g, theta, &f_c4, eps) {
             let mut q = SVector::<T, N>::zeros();
             for (slot, value) in q.iter_mut().zip([q1, q2, q3, q4, q5]) {
                 *slot = value;
             }
-            let _ = out.push((q, t_c));
+            let _ = out.push((q, [w_t, a_t, a_c], sin2));
         }
     }
     out

@@ -56,7 +56,7 @@ pub(super) fn candidates<T: RealField + Copy, const N: usize>(g: &Geometry<T, N>
             parallel::solve(g, p56, &r_e, &t_e, eps, &mut raw);
         }
         Plan::PanPitchRoll { w, through_axis_1 } => {
-            for (q, _) in pan_pitch_roll::solve(g, w, *through_axis_1, target, eps) {
+            for (q, _, _) in pan_pitch_roll::solve(g, w, *through_axis_1, target, eps) {
                 let _ = raw.push(q);
             }
         }
@@ -121,10 +121,11 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
         if let Plan::PanPitchRoll { w, through_axis_1 } = &plan {
             // The target itself where the candidate reproduces it (after the polish: in
             // f32 the pan near axis 1 is only good to ε / distance, and so T_c's plane),
-            // else the target turned into the arm's reach.
-            for (q, t_c) in pan_pitch_roll::solve(&g, w, *through_axis_1, target, solver_eps()) {
-                if !accept.push(self, target, q, &mut out) {
-                    accept.push(self, &t_c, q, &mut out);
+            // else the target turned into the arm's reach, if that turn is one the
+            // acceptance sees.
+            for (q, [w_t, a_t, a_c], sin2) in pan_pitch_roll::solve(&g, w, *through_axis_1, target, solver_eps()) {
+                if !accept.push(self, target, q, &mut out) && pan_pitch_roll::worth_turning(sin2) {
+                    accept.push(self, &pan_pitch_roll::turned_into_reach(target, &w_t, &a_t, &a_c), q, &mut out);
                 }
             }
             return Ok(out);
