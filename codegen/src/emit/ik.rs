@@ -92,9 +92,29 @@ fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
                 (None, JointKind::Revolute) => None,
             })
             .collect();
-        let push = match cs {
-            Some(cs) => quote!(accept.push_with(self, target, #q, |q| Self::__fk_cos_sin(q, &[#(#cs),*]), &mut out);),
-            None => quote!(accept.push(self, target, #q, &mut out);),
+        let push = |target: TokenStream| match &cs {
+            Some(cs) => quote!(accept.push_with(self, #target, #q, |q| Self::__fk_cos_sin(q, &[#(#cs),*]), &mut out)),
+            None => quote!(accept.push(self, #target, #q, &mut out)),
+        };
+        // A pan–pitch–roll candidate: the target itself where the candidate reproduces
+        // it, else the target turned into the arm's reach (computed only then).
+        let push = match c.turned {
+            Some((t, sin2)) => {
+                let [w, a_t, a_c] = [0, 1, 2].map(|k| {
+                    let [x, y, z] = [0, 1, 2].map(|i| body.operand(t[3 * k + i]));
+                    quote!(&Vector3::new(#x, #y, #z))
+                });
+                let sin2 = body.operand(sin2);
+                let (first, second) = (push(quote!(target)), push(quote!(&own)));
+                quote!(if !#first && worth_turning(#sin2) {
+                    let own = turned_into_reach(target, #w, #a_t, #a_c);
+                    #second;
+                })
+            }
+            None => {
+                let push = push(quote!(target));
+                quote!(#push;)
+            }
         };
         if valid.is_empty() {
             push
