@@ -5,6 +5,8 @@
 //!
 //! - `generated`: the `#[robot]`-generated `ClosedFormIk::ik_all`, every solution
 //!   within the limits (the same set as `closed_form`);
+//! - `generated_nearest`: its `ik_nearest` to q + 10⁻³ (each joint), the solution at the
+//!   turn nearest that reference (the "solutions" printed: 1 where one is found);
 //! - `closed_form`: the runtime's `DhChain::ik_all`, every solution within the limits;
 //! - `numeric`: the runtime's `Kinematics::ik` (default options, no restarts) from a
 //!   fixed home, one solution or none;
@@ -83,6 +85,10 @@ impl<const N: usize> Arm<N> {
     /// Times the generated solver of `robot` (this arm's table) in `group`.
     fn time_generated<R: ClosedFormIk<f64, N>>(&self, group: &mut BenchmarkGroup<'_, WallTime>, robot: &R) {
         time_solver(group, self.name, "generated", &self.targets, |t| robot.ik_all(t).len());
+        // The nearest solution to the configuration itself, 1e-3 rad off: ik_all, each
+        // solution's turn nearest q_ref within the limits, the least distance.
+        let near: Vec<(Matrix4<f64>, SVector<f64, N>)> = self.targets.iter().zip(&self.qs).map(|(t, q)| (*t, q.add_scalar(1e-3))).collect();
+        time_solver(group, self.name, "generated_nearest", &near, |(t, q_ref)| usize::from(robot.ik_nearest(t, q_ref).is_some()));
     }
 
     /// Times the runtime's two solvers, `closed_form` and `numeric`, in `group`.
