@@ -10,8 +10,12 @@ use denavit_runtime::{
 };
 use proptest::prelude::*;
 
+#[path = "support/closed_form_common.rs"]
+mod closed_form_common;
 #[path = "support/family_tables.rs"]
 mod family_tables;
+
+use closed_form_common::{fixed, samples};
 use family_tables::{planar_table, three_parallel_table, wrist_table};
 
 fn zoo(name: &str) -> DhTable {
@@ -99,12 +103,6 @@ fn completeness<const N: usize>(
     }
     eprintln!("{}: {stats:?}", table.name);
     stats
-}
-
-/// Random poses per zoo robot: 2000, or `DENAVIT_IK_SAMPLES` (the proof asks
-/// for 10 000: `DENAVIT_IK_SAMPLES=10000 cargo test --release --test closed_form`).
-fn samples() -> usize {
-    std::env::var("DENAVIT_IK_SAMPLES").ok().and_then(|s| s.parse().ok()).unwrap_or(2000)
 }
 
 #[test]
@@ -426,16 +424,14 @@ fn f32_near_wrist_singularity_keeps_every_branch() {
     }
 }
 
-/// `cases` random tables from a fixed seed, so that a CI run is reproducible. Known
-/// limit (not fixed): near a double root (an elbow within ~1e-4 rad of stretched) the
-/// closed form recovers q only to ~2e-8 although K(q) matches to 1e-16; 1 table in
-/// ~1500 random ones hits that against the 1e-8 of `random_spherical_wrist_tables`.
-fn fixed(cases: u32) -> ProptestConfig {
-    ProptestConfig { cases, rng_seed: proptest::test_runner::RngSeed::Fixed(0x5eed_1c_f0), ..ProptestConfig::default() }
-}
+/// The seed of the random tables. Known limit (not fixed): near a double root (an elbow
+/// within ~1e-4 rad of stretched) the closed form recovers q only to ~2e-8 although K(q)
+/// matches to 1e-16; 1 table in ~1500 random ones hits that against the 1e-8 of
+/// `random_spherical_wrist_tables`.
+const SEED: u64 = 0x5eed_1c_f0;
 
 proptest! {
-    #![proptest_config(fixed(64))]
+    #![proptest_config(fixed(64, SEED))]
     #[test]
     fn random_spherical_wrist_tables(
         v in proptest::collection::vec(-1.0f64..1.0, 32),
@@ -504,7 +500,7 @@ fn numeric_ik_finds_nothing_outside_the_closed_form_set() {
 }
 
 proptest! {
-    #![proptest_config(fixed(256))]
+    #![proptest_config(fixed(256, SEED))]
     /// Arbitrary rigid targets, reachable or not: never a panic, never a wrong solution.
     #[test]
     fn arbitrary_targets_give_exact_solutions_or_none(
@@ -524,7 +520,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(fixed(64))]
+    #![proptest_config(fixed(64, SEED))]
     #[test]
     fn random_three_parallel_tables(v in proptest::collection::vec(-1.0f64..1.0, 32), modified: bool, seed: u64) {
         let c = if modified { Convention::Modified } else { Convention::Standard };
@@ -567,7 +563,7 @@ fn planar_case<const N: usize>(table: &DhTable, task: Task, seed: u64) -> Result
 }
 
 proptest! {
-    #![proptest_config(fixed(64))]
+    #![proptest_config(fixed(64, SEED))]
     #[test]
     fn random_planar_and_scara_tables(
         v in proptest::collection::vec(-1.0f64..1.0, 26),

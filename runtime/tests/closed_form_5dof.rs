@@ -13,8 +13,12 @@ use denavit_runtime::task::pose_error;
 use denavit_runtime::{ClosedFormIkError, Convention, DhChain, DhTable, IkFamily, Kinematics, Transform};
 use proptest::prelude::*;
 
+#[path = "support/closed_form_common.rs"]
+mod closed_form_common;
 #[path = "support/family_tables.rs"]
 mod family_tables;
+
+use closed_form_common::{fixed, samples};
 use family_tables::pan_pitch_roll_table;
 
 fn so100() -> DhTable {
@@ -106,10 +110,6 @@ fn completeness(table: &DhTable, samples: usize, seed: u64, found: f64) -> Stats
     stats
 }
 
-fn samples() -> usize {
-    std::env::var("DENAVIT_IK_SAMPLES").ok().and_then(|s| s.parse().ok()).unwrap_or(2000)
-}
-
 fn without_limits(mut table: DhTable) -> DhTable {
     for j in &mut table.joints {
         j.limits = None;
@@ -152,13 +152,11 @@ fn so100_without_limits_has_both_pans_and_both_elbows() {
     assert!(s.solutions == 2 * s.poses + 2 * over);
 }
 
-/// `cases` random tables from a fixed seed, so that a CI run is reproducible.
-fn fixed(cases: u32) -> ProptestConfig {
-    ProptestConfig { cases, rng_seed: proptest::test_runner::RngSeed::Fixed(0x5eed_5d0f), ..ProptestConfig::default() }
-}
+/// The seed of the random tables.
+const SEED: u64 = 0x5eed_5d0f;
 
 proptest! {
-    #![proptest_config(fixed(64))]
+    #![proptest_config(fixed(64, SEED))]
     /// 64 random tables × 32 random q = 2048 poses: q among the solutions (1e-9), each
     /// solution K(q) to 1e-10 (with a lateral offset the other pan's plane cannot hold
     /// q's roll axis, so it gives no solution of K(q)).
@@ -193,7 +191,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(fixed(256))]
+    #![proptest_config(fixed(256, SEED))]
     /// Arbitrary rigid targets, mostly outside the arm's 5-dimensional reach: every
     /// solution reproduces the pitch–roll task (w exactly, no rotation error about the
     /// pitch axes or the roll axis) and its rotation error is the least one, β.

@@ -73,6 +73,18 @@ pub enum Relation {
     NearParallel,
 }
 
+impl Relation {
+    /// Every relation but [`Relation::Free`]: the special cases the converter must get right.
+    pub const SPECIAL: [Relation; 6] = [
+        Relation::Parallel,
+        Relation::AntiParallel,
+        Relation::Intersecting,
+        Relation::Coincident,
+        Relation::CoincidentAnti,
+        Relation::NearParallel,
+    ];
+}
+
 /// A massive link hung off the chain by a movable joint, optionally with a fixed child.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BranchSpec {

@@ -289,14 +289,7 @@ fn random_chains_agree_with_the_reference() {
 /// Each special relation alone, on every joint of 2–4-joint chains.
 #[test]
 fn each_special_case_agrees_with_the_reference() {
-    for relation in [
-        Relation::Parallel,
-        Relation::AntiParallel,
-        Relation::Intersecting,
-        Relation::Coincident,
-        Relation::CoincidentAnti,
-        Relation::NearParallel,
-    ] {
+    for relation in Relation::SPECIAL {
         let only = chain_of(2..=4).prop_map(move |mut spec| {
             for step in &mut spec.steps {
                 step.relation = relation;

@@ -68,15 +68,7 @@ fn random_chains_have_their_special_cases() {
         })
         .unwrap();
     let seen = seen.borrow();
-    for relation in [
-        Relation::Free,
-        Relation::Parallel,
-        Relation::AntiParallel,
-        Relation::Intersecting,
-        Relation::Coincident,
-        Relation::CoincidentAnti,
-        Relation::NearParallel,
-    ] {
+    for relation in core::iter::once(Relation::Free).chain(Relation::SPECIAL) {
         assert!(seen.iter().filter(|&&r| r == relation).count() >= 10, "{relation:?} occurs");
     }
     for kind in [Kind::Revolute, Kind::Continuous, Kind::Prismatic] {
