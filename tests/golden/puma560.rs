@@ -2918,6 +2918,36 @@ impl<
         }
         out
     }
+    /// What the configurations (shoulder, elbow, wrist) of the family are made of.
+    fn labelling(
+        &self,
+    ) -> ::denavit::__private::denavit_runtime::closed_form::Labelling<T> {
+        use ::denavit::__private::nalgebra::{convert, Vector3};
+        use ::denavit::__private::denavit_runtime::closed_form::{
+            Corner, ElbowAxes, Labelling,
+        };
+        Labelling {
+            reach: Vector3::new(
+                convert::<f64, T>(0.0),
+                convert::<f64, T>(0.0),
+                convert::<f64, T>(0.0),
+            ),
+            shoulder: true,
+            elbow: ::core::option::Option::Some(ElbowAxes {
+                a: Corner::Fixed(
+                    Vector3::new(
+                        convert::<f64, T>(0.0),
+                        convert::<f64, T>(0.0),
+                        convert::<f64, T>(0.0),
+                    ),
+                ),
+                b: 2,
+                e: Corner::Reach,
+            }),
+            wrist: true,
+            scale: convert::<f64, T>(1.03395),
+        }
+    }
 }
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
 impl Puma560 {

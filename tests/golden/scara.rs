@@ -1091,6 +1091,30 @@ impl<
         }
         out
     }
+    /// What the configurations (shoulder, elbow, wrist) of the family are made of.
+    fn labelling(
+        &self,
+    ) -> ::denavit::__private::denavit_runtime::closed_form::Labelling<T> {
+        use ::denavit::__private::nalgebra::{convert, Vector3};
+        use ::denavit::__private::denavit_runtime::closed_form::{
+            Corner, ElbowAxes, Labelling,
+        };
+        Labelling {
+            reach: Vector3::new(
+                convert::<f64, T>(0.0),
+                convert::<f64, T>(0.0),
+                convert::<f64, T>(0.0),
+            ),
+            shoulder: false,
+            elbow: ::core::option::Option::Some(ElbowAxes {
+                a: Corner::Axis(0),
+                b: 1,
+                e: Corner::Axis(3),
+            }),
+            wrist: false,
+            scale: convert::<f64, T>(0.796),
+        }
+    }
 }
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
 impl Scara {

@@ -4,6 +4,8 @@
 //! reproduces the target, duplicates merged), K(q) by the generated `fk`'s arithmetic
 //! from the cosines and sines the solver has computed (`__fk_cos_sin`).
 
+use denavit_runtime::closed_form::{Corner, Labelling};
+use denavit_runtime::nalgebra::Vector3;
 use denavit_runtime::JointKind;
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::quote;
@@ -140,6 +142,35 @@ fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
     })
 }
 
+/// `fn labelling`: the runtime's `Labelling` of the family, as literals.
+fn labelling(labelling: &Labelling<f64>) -> TokenStream {
+    let vector = |v: &Vector3<f64>| {
+        let [x, y, z] = [v.x, v.y, v.z].map(convert);
+        quote!(Vector3::new(#x, #y, #z))
+    };
+    let corner = |c: &Corner<f64>| match c {
+        Corner::Axis(i) => {
+            let i = Literal::usize_unsuffixed(*i);
+            quote!(Corner::Axis(#i))
+        }
+        Corner::Fixed(o) => {
+            let o = vector(o);
+            quote!(Corner::Fixed(#o))
+        }
+        Corner::Reach => quote!(Corner::Reach),
+    };
+    let elbow = match &labelling.elbow {
+        Some(t) => {
+            let (a, e, b) = (corner(&t.a), corner(&t.e), Literal::usize_unsuffixed(t.b));
+            quote!(::core::option::Option::Some(ElbowAxes { a: #a, b: #b, e: #e }))
+        }
+        None => quote!(::core::option::Option::None),
+    };
+    let (reach, scale) = (vector(&labelling.reach), convert(labelling.scale));
+    let (shoulder, wrist) = (labelling.shoulder, labelling.wrist);
+    uses(quote!(Labelling { reach: #reach, shoulder: #shoulder, elbow: #elbow, wrist: #wrist, scale: #scale }))
+}
+
 /// `impl #ident { fn __fk_cos_sin(q, cs) }`: K(q) of the kinematics model `kin` from the
 /// joints' cosines and sines `cs[i] = [cos q_i, sin q_i]` (q read for prismatic joints),
 /// what the closed-form IK checks each candidate with: no `sin_cos` of angles it has.
@@ -178,6 +209,15 @@ pub fn ik_impl(model: &IkModel, kin: &KinematicsModel, ident: &Ident) -> Emitted
     let code = solver_body(model, &body);
     let doc = doc(model);
     let check = fk_cos_sin(kin, ident, &n);
+    let labelling = model.labelling.as_ref().map(|l| {
+        let body = labelling(l);
+        quote! {
+            /// What the configurations (shoulder, elbow, wrist) of the family are made of.
+            fn labelling(&self) -> #rt::closed_form::Labelling<T> {
+                #body
+            }
+        }
+    });
     let (bound, method, free) = match model.free {
         None => (quote!(ClosedFormIk), quote!(fn ik_all(&self, target: &#na::Matrix4<T>)), None),
         Some(free) => {
@@ -193,6 +233,7 @@ pub fn ik_impl(model: &IkModel, kin: &KinematicsModel, ident: &Ident) -> Emitted
             #method -> #rt::closed_form::IkSolutions<T, #n> {
                 #code
             }
+            #labelling
         }
     };
     Emitted { items: quote!(#items #check), sections: body.sections().to_vec() }

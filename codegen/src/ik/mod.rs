@@ -13,7 +13,7 @@ mod reason;
 mod subproblems;
 mod sym;
 
-use denavit_runtime::closed_form::{ClosedFormIkError, Geometry, IkFamily, Plan};
+use denavit_runtime::closed_form::{ClosedFormIkError, Geometry, IkFamily, Labelling, Plan};
 use denavit_runtime::nalgebra::Matrix4;
 use denavit_runtime::{with_dof, DhChain, DhTable, JointKind};
 
@@ -94,6 +94,8 @@ pub struct IkModel {
     pub kinds: Vec<JointKind>,
     /// The joint held at q_free (from 0), for `ik_all_free` of a 7-joint arm.
     pub free: Option<usize>,
+    /// What the configurations of the family are made of (`None` with a held joint).
+    pub labelling: Option<Labelling<f64>>,
 }
 
 impl IkModel {
@@ -148,7 +150,8 @@ fn model_n<const N: usize>(table: &DhTable) -> Result<IkModel, ClosedFormIkError
     dag.name_quantity(g.scale, "scale");
     let mut sym = Sym { dag: &mut dag, scale: g.scale };
     let (candidates, task) = solver(&mut sym, &axes, &plan);
-    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: g.scale, kinds: axes.kind, free: None })
+    let labelling = Some(Labelling::of(&g, &plan));
+    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: g.scale, kinds: axes.kind, free: None, labelling })
 }
 
 /// The closed-form solver of `table`, or why its table is in no family.
@@ -195,5 +198,5 @@ pub fn model_free(table: &DhTable, free: usize) -> Result<IkModel, ClosedFormIkE
         c.q.insert(free, q_free);
         c.cs.insert(free, held_cs);
     }
-    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: six.scale, kinds: g.kind.to_vec(), free: Some(free) })
+    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: six.scale, kinds: g.kind.to_vec(), free: Some(free), labelling: None })
 }

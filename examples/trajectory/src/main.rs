@@ -7,8 +7,13 @@
 //! q5 = 0 (the boundary of the wrist flip). On the UR5's turn q1 and q6 go past π, where
 //! `ik_all` lists the angle a turn down (in (−π, π]); `ik_nearest` returns the turn
 //! nearest the previous q within the limits, so q(t) goes on without a 2π jump.
+//! The third method, `ik_configured` in the start's configuration (shoulder, elbow,
+//! wrist), keeps that configuration: on the circle and on the UR5's turn (a line down
+//! while turning) its q(t) is ik_nearest's; on the line, where ik_nearest's wrist goes
+//! through q5 = 0 and so flips, the unflipped wrist would need q4 ± π, outside the
+//! PUMA's limits, and ik_configured says so (no solution from that sample on).
 //! Prints the largest joint step between samples and the largest pose error of each
-//! method, and plots q(t) to an SVG (`target/trajectory.svg`, or the path given as the
+//! method, the configurations each passes through, and plots q(t) to an SVG (`target/trajectory.svg`, or the path given as the
 //! first argument). `cargo test -p denavit-example-trajectory` checks every path.
 //!
 //!     cargo run --release -p denavit-example-trajectory [out.svg]
@@ -16,9 +21,9 @@
 use std::f64::consts::PI;
 use std::process::ExitCode;
 
-use denavit::closed_form::ClosedFormIk;
+use denavit::closed_form::{nearest_turns, ClosedFormIk, Configuration};
 use denavit::nalgebra::{Matrix4, SVector, Vector3};
-use denavit::{robot, IkOptions, Kinematics};
+use denavit::{robot, IkOptions, JointKind, Kinematics};
 use plotters::prelude::*;
 
 type Q = SVector<f64, 6>;
@@ -50,11 +55,23 @@ struct Path {
     tool_turn: f64,
 }
 
-/// q(t) of one method along one path, with its largest step and error.
+/// q(t) of one method along one path, with its largest step and error, and the
+/// configurations it passes through, in order.
 struct Track {
     q: Vec<Q>,
     max_step: f64,
     max_error: f64,
+    configurations: Vec<Configuration>,
+}
+
+/// One path: its name, q(t) by ik_nearest and by numeric IK, and by ik_configured in
+/// the start's configuration, or the first sample where that configuration has no
+/// solution within the limits.
+struct Tracks {
+    path: &'static str,
+    nearest: Track,
+    numeric: Track,
+    configured: Result<Track, usize>,
 }
 
 /// A rotation by `angle` about z as a 4 × 4 transform.
@@ -78,39 +95,49 @@ fn targets<R: Kinematics<f64, 6>>(robot: &R, path: &Path) -> Vec<Matrix4<f64>> {
 }
 
 /// Solves each target from the previous q (the start first) with `solve`.
-fn track<R: Kinematics<f64, 6>>(
+fn track<R: ClosedFormIk<f64, 6>>(
     robot: &R,
     path: &Path,
     targets: &[Matrix4<f64>],
     solve: impl Fn(&Matrix4<f64>, &Q) -> Result<Q, String>,
-) -> Result<Track, String> {
+) -> Result<Track, (usize, String)> {
     let mut q = Vec::with_capacity(targets.len());
     let (mut prev, mut max_step, mut max_error) = (path.start, 0.0_f64, 0.0_f64);
+    let mut configurations: Vec<Configuration> = Vec::new();
     for (i, target) in targets.iter().enumerate() {
-        let next = solve(target, &prev).map_err(|e| format!("{}, sample {i}: {e}", path.name))?;
+        let next = solve(target, &prev).map_err(|e| (i, format!("{}, sample {i}: {e}", path.name)))?;
         max_step = max_step.max((next - prev).amax());
         max_error = max_error.max((robot.fk(&next) - target).amax());
+        let c = robot.configuration(&next);
+        if configurations.last() != Some(&c) {
+            configurations.push(c);
+        }
         q.push(next);
         prev = next;
     }
-    Ok(Track { q, max_step, max_error })
+    Ok(Track { q, max_step, max_error, configurations })
 }
 
-/// Both methods along each of `paths` for `robot`: (path, ik_nearest, numeric ik).
-fn track_all<R: ClosedFormIk<f64, 6>>(robot: &R, paths: &[Path]) -> Result<Vec<(&'static str, Track, Track)>, String> {
+/// Every method along each of `paths` for `robot`.
+fn track_all<R: ClosedFormIk<f64, 6>>(robot: &R, paths: &[Path]) -> Result<Vec<Tracks>, String> {
     let options = IkOptions::default();
     let mut tracks = Vec::new();
     for path in paths {
         let targets = targets(robot, path);
-        let closed = track(robot, path, &targets, |t, q| robot.ik_nearest(t, q).ok_or_else(|| "unreachable".to_owned()))?;
-        let numeric = track(robot, path, &targets, |t, q| robot.ik(t, q, &options).map(|s| s.q).map_err(|e| format!("{e:?}")))?;
-        tracks.push((path.name, closed, numeric));
+        let kept = robot.configuration(&path.start);
+        let nearest = track(robot, path, &targets, |t, q| robot.ik_nearest(t, q).ok_or_else(|| "unreachable".to_owned())).map_err(|e| e.1)?;
+        let numeric = track(robot, path, &targets, |t, q| robot.ik(t, q, &options).map(|s| s.q).map_err(|e| format!("{e:?}"))).map_err(|e| e.1)?;
+        // ik_all's representative, turned to the one nearest the previous q.
+        let (kinds, limits) = ([JointKind::Revolute; 6], robot.joint_limits());
+        let in_kept = |t: &Matrix4<f64>, q: &Q| robot.ik_configured(t, &kept).and_then(|s| nearest_turns(&s, &kinds, &limits, q)).ok_or_else(String::new);
+        let configured = track(robot, path, &targets, in_kept).map_err(|e| e.0);
+        tracks.push(Tracks { path: path.name, nearest, numeric, configured });
     }
     Ok(tracks)
 }
 
-/// The PUMA's line and circle, the UR5's turn: every (path, ik_nearest, numeric ik).
-fn all_tracks() -> Result<Vec<(&'static str, Track, Track)>, String> {
+/// The PUMA's line and circle, the UR5's turn, by every method.
+fn all_tracks() -> Result<Vec<Tracks>, String> {
     let puma = [
         // In the arm's plane (x–z at q1 = 0): q2 + q3 changes, q4 = q6 = 0 stay, and q5
         // goes through 0.
@@ -194,18 +221,25 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         .nth(1)
         .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../../target/trajectory.svg").to_owned());
     let tracks = all_tracks()?;
-    for (path, closed, numeric) in &tracks {
-        let range = |j: usize| closed.q.iter().map(|q| q[j]).fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| (l.min(x), h.max(x)));
+    for Tracks { path, nearest, numeric, configured } in &tracks {
+        let range = |j: usize| nearest.q.iter().map(|q| q[j]).fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| (l.min(x), h.max(x)));
         let ((q1_lo, q1_hi), (q5_lo, q5_hi), (q6_lo, q6_hi)) = (range(0), range(4), range(5));
         println!("{path}: q1 from {q1_lo:.3} to {q1_hi:.3}, q5 from {q5_lo:.3} to {q5_hi:.3}, q6 from {q6_lo:.3} to {q6_hi:.3} rad");
-        for (method, t) in [("ik_nearest", closed), ("numeric ik", numeric)] {
-            println!("  {method:<11} max joint step {:.4} rad, max error {:.1e}", t.max_step, t.max_error);
+        let methods = [("ik_nearest", Ok(nearest)), ("numeric ik", Ok(numeric)), ("ik_configured", configured.as_ref())];
+        for (method, t) in methods {
+            let Ok(t) = t else {
+                let i = configured.as_ref().err().copied().unwrap_or_default();
+                println!("  {method:<13} the start's configuration has no solution within the limits from sample {i} on");
+                continue;
+            };
+            let through: Vec<String> = t.configurations.iter().map(ToString::to_string).collect();
+            println!("  {method:<13} max joint step {:.4} rad, max error {:.1e}; {}", t.max_step, t.max_error, through.join(" → "));
             if t.max_step >= MAX_STEP || t.max_error >= MAX_ERROR {
                 return Err(format!("{path} by {method}: step {} rad or error {} too large", t.max_step, t.max_error).into());
             }
         }
     }
-    let grid: Vec<_> = tracks.iter().flat_map(|(p, c, n)| [(*p, "ik_nearest", c), (*p, "numeric ik", n)]).collect();
+    let grid: Vec<_> = tracks.iter().flat_map(|t| [(t.path, "ik_nearest", &t.nearest), (t.path, "numeric ik", &t.numeric)]).collect();
     plot(&out, &grid)?;
     println!("q(t) plotted to {out}");
     Ok(())
@@ -222,14 +256,31 @@ mod tests {
     fn every_path_is_continuous_and_the_ur5_turns_through_pi() {
         let tracks = all_tracks().unwrap();
         assert_eq!(tracks.len(), 3);
-        for (path, closed, numeric) in &tracks {
-            assert_eq!(closed.q.len(), SAMPLES);
-            for (method, t) in [("ik_nearest", closed), ("numeric ik", numeric)] {
+        for Tracks { path, nearest, numeric, .. } in &tracks {
+            assert_eq!(nearest.q.len(), SAMPLES);
+            for (method, t) in [("ik_nearest", nearest), ("numeric ik", numeric)] {
                 assert!(t.max_step < MAX_STEP, "{path} by {method}: step {}", t.max_step);
                 assert!(t.max_error < MAX_ERROR, "{path} by {method}: error {}", t.max_error);
             }
         }
-        let (_, closed, _) = &tracks[2];
+        // On the circle and the turn (a line down while turning) ik_nearest keeps one
+        // configuration, and ik_configured in it is its q(t).
+        for Tracks { path, nearest, configured, .. } in &tracks[1..] {
+            let configured = configured.as_ref().unwrap_or_else(|i| panic!("{path}: none at sample {i}"));
+            assert_eq!(nearest.configurations.len(), 1, "{path}: {:?}", nearest.configurations);
+            assert_eq!(configured.configurations, nearest.configurations, "{path}");
+            let apart = nearest.q.iter().zip(&configured.q).map(|(a, b)| (a - b).amax()).fold(0.0, f64::max);
+            assert!(apart < 1e-9, "{path}: {apart}");
+        }
+        // On the line the wrist goes through q5 = 0: ik_nearest's wrist flips there, the
+        // rest of its configuration kept; the unflipped wrist past it would need q4 ± π,
+        // outside the PUMA's −110°..170°, so ik_configured has none from there on.
+        let Tracks { nearest, configured, .. } = &tracks[0];
+        let [before, after] = nearest.configurations[..] else { panic!("{:?}", nearest.configurations) };
+        assert!(before.wrist.is_some() && before.wrist != after.wrist && before.shoulder == after.shoulder && before.elbow == after.elbow, "{before} → {after}");
+        let flip = nearest.q.iter().position(|q| q[4] < 0.0).unwrap();
+        assert_eq!(configured.as_ref().err(), Some(&flip));
+        let closed = &tracks[2].nearest;
         let (first, last) = (closed.q[0], closed.q[SAMPLES - 1]);
         for j in [0, 5] {
             assert!(first[j] < PI - 0.3 && last[j] > PI + 0.3, "q{}: {} to {}", j + 1, first[j], last[j]);

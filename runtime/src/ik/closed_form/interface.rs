@@ -4,6 +4,7 @@
 
 use nalgebra::{Matrix4, RealField, SVector};
 
+use super::configuration::{Configuration, Labelling};
 use super::nearest;
 use super::solutions::IkSolutions;
 use crate::kinematics::Kinematics;
@@ -52,6 +53,31 @@ pub trait ClosedFormIk<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
     fn ik_nearest(&self, target: &Matrix4<T>, q_ref: &SVector<T, N>) -> Option<SVector<T, N>> {
         let all = nearest::with_first_from(self, target, q_ref, None, self.ik_all(target), |t| self.ik_all(t));
         all.nearest_of(self, q_ref, None)
+    }
+
+    /// What the [`Configuration`] of this robot's family is made of (generated as
+    /// literals, from the runtime's [`Labelling::of`]).
+    fn labelling(&self) -> Labelling<T>;
+
+    /// The [`Configuration`] of q (shoulder, elbow, wrist), defined geometrically from
+    /// K(q) and J(q) ([`Labelling::signs`]): the branch of `ik_all` that solves K(q)
+    /// with q.
+    fn configuration(&self, q: &SVector<T, N>) -> Configuration {
+        let (k, j) = self.fk_jacobian(q);
+        Labelling::configuration(&self.labelling().signs(&k, &j))
+    }
+
+    /// The solution of `ik_all` on the branch `config` (a `None` in it is any:
+    /// `Configuration { elbow: Some(Elbow::Up), ..Default::default() }` takes the first
+    /// solution with the elbow up), or `None` when that branch does not reach the target
+    /// within the limits ([`Labelling::pick`]), as `ik_all`'s representative
+    /// ([`nearest_turns`] turns it to the one nearest a reference). Each of `ik_all`'s
+    /// solutions `s` carries its configuration as `self.configuration(s)`; this costs
+    /// K and J of each.
+    ///
+    /// [`nearest_turns`]: super::nearest_turns
+    fn ik_configured(&self, target: &Matrix4<T>, config: &Configuration) -> Option<SVector<T, N>> {
+        self.labelling().pick(self, &self.ik_all(target), config)
     }
 }
 

@@ -45,6 +45,13 @@
 //! representative nearest `q_ref` within the limits ([`nearest_turns`]), so a
 //! trajectory warm-started from the previous q never jumps a turn.
 //!
+//! Configurations: each solution is on one branch of its family's choices (shoulder,
+//! elbow, wrist), its [`Configuration`], defined geometrically from K(q) and J(q)
+//! (`configuration.rs`): [`DhChain::configuration`] (generated:
+//! [`ClosedFormIk::configuration`]) of any q is the branch that solves K(q) with q, and
+//! [`DhChain::ik_configured`] ([`ClosedFormIk::ik_configured`]) returns the solution on
+//! a given branch. Not for a held joint (`ik_all_free`).
+//!
 //! The `#[robot]` macro generates the same solver as straight-line code for a table in
 //! a family (`ClosedFormIk`), and is checked against this one.
 //!
@@ -66,9 +73,12 @@
 //! [`DhChain::ik_all`]: crate::DhChain::ik_all
 //! [`DhChain::ik_family`]: crate::DhChain::ik_family
 //! [`DhChain::ik_all_free`]: crate::DhChain::ik_all_free
+//! [`DhChain::configuration`]: crate::DhChain::configuration
+//! [`DhChain::ik_configured`]: crate::DhChain::ik_configured
 //! [`Task`]: crate::Task
 
 mod accept;
+mod configuration;
 mod family;
 mod held;
 mod interface;
@@ -84,6 +94,7 @@ mod turns;
 mod wrist;
 
 pub use accept::{atan2_or_zero, Acceptance};
+pub use configuration::{Configuration, Corner, Elbow, ElbowAxes, Labelling, ShoulderSide, Signs, Wrist};
 pub use family::{ClosedFormIkError, Geometry, IkFamily, Plan, Shoulder};
 pub use interface::{ClosedFormIk, ClosedFormIkFree};
 pub use pan_pitch_roll::{turned_into_reach, worth_turning};
