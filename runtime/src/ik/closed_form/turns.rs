@@ -9,7 +9,7 @@ use core::iter::FusedIterator;
 
 use nalgebra::{RealField, SVector};
 
-use super::solutions::{wrap_angle, IkSolutions};
+use super::solutions::{wrap_angle, IkSolutions, MAX_SOLUTIONS};
 use crate::model::table::JointKind;
 
 /// The slack of a limit x: 100 ε (1 + |x|), so that a solution a rounding error past its
@@ -54,6 +54,12 @@ fn turn_range<T: RealField + Copy>(x: T, [lo, hi]: [T; 2]) -> Option<(T, T)> {
 fn nearest_turn<T: RealField + Copy>(x: T, kind: JointKind, limits: Option<[T; 2]>, toward: T) -> Option<T> {
     if kind == JointKind::Prismatic {
         return inside(limits, x).then_some(x);
+    }
+    // x itself when it is within π of `toward` (here 3, so that the quotient rounds to
+    // k = 0 whatever its rounding) and within the limits: the clamp below keeps k = 0,
+    // without the quotients' rounding.
+    if (toward - x).abs() <= nalgebra::convert(3.0) && inside(limits, x) {
+        return Some(x);
     }
     let two_pi = T::two_pi();
     let k = ((toward - x) / two_pi).round();
@@ -273,16 +279,50 @@ impl<T: RealField + Copy, const N: usize> IkSolutions<T, N> {
     /// solutions as stored by their wrapped differences instead.
     #[must_use]
     pub fn nearest_within(&self, q_ref: &SVector<T, N>, limits: &[Option<[T; 2]>; N]) -> Option<SVector<T, N>> {
-        let mut best: Option<(T, SVector<T, N>)> = None;
-        for s in self.iter() {
-            let Some(r) = nearest_turns(s, self.kinds(), limits, q_ref) else { continue };
-            let d = (r - q_ref).norm_squared();
-            if best.as_ref().map_or(true, |(b, _)| d < *b) {
-                best = Some((d, r));
-            }
-        }
-        best.map(|(_, s)| s)
+        nearest_within_of(self.iter().copied(), self.kinds(), q_ref, limits)
     }
+}
+
+/// [`IkSolutions::nearest_within`] over `solutions` (at most [`MAX_SOLUTIONS`]), joints
+/// of `kinds`: the first at the least distance. A solution's representatives are no
+/// nearer `q_ref` than its wrapped differences (each joint's nearest turn of all), so
+/// the one of least wrapped distance is turned first, and a solution whose wrapped
+/// distance is no less than the best found is not turned.
+pub(crate) fn nearest_within_of<T: RealField + Copy, const N: usize>(
+    solutions: impl Iterator<Item = SVector<T, N>>,
+    kinds: &[JointKind; N],
+    q_ref: &SVector<T, N>,
+    limits: &[Option<[T; 2]>; N],
+) -> Option<SVector<T, N>> {
+    let mut items: heapless::Vec<(T, SVector<T, N>), MAX_SOLUTIONS> = heapless::Vec::new();
+    for s in solutions {
+        let mut bound = T::zero();
+        for i in 0..N {
+            let x = s[i] - q_ref[i];
+            let x = if kinds[i] == JointKind::Revolute { wrap_angle(x) } else { x };
+            bound += x * x;
+        }
+        // Cannot fail: the solutions are those of one list.
+        let _ = items.push((bound, s));
+    }
+    let first = (0..items.len()).fold(None, |m: Option<usize>, i| match m {
+        Some(m) if items[m].0 <= items[i].0 => Some(m),
+        _ => Some(i),
+    })?;
+    let mut best: Option<(T, usize, SVector<T, N>)> = None;
+    for i in core::iter::once(first).chain((0..items.len()).filter(|&i| i != first)) {
+        let (bound, s) = &items[i];
+        if best.as_ref().is_some_and(|(b, _, _)| *bound > *b) {
+            continue;
+        }
+        let Some(r) = nearest_turns(s, kinds, limits, q_ref) else { continue };
+        let d = (r - q_ref).norm_squared();
+        // The first in the list's order on a tie, as a scan in order finds.
+        if best.as_ref().map_or(true, |(b, k, _)| d < *b || (d == *b && i < *k)) {
+            best = Some((d, i, r));
+        }
+    }
+    best.map(|(_, _, s)| s)
 }
 
 #[cfg(test)]
