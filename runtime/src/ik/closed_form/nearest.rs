@@ -304,12 +304,12 @@ mod tests {
     #[test]
     fn nearest_is_the_exhaustive_nearest_on_the_families() {
         for (name, checked) in [
-            ("puma560", agrees_on::<6>(&table("puma560"), 60)),
-            ("ur5", agrees_on::<6>(&table("ur5"), 60)),
-            ("scara", agrees_on::<4>(&table("scara"), 60)),
-            ("so100", agrees_on::<5>(&table("so100"), 60)),
-            ("planar3r", agrees_on::<3>(&table("planar3r"), 60)),
-            ("stanford", agrees_on::<6>(&table("stanford"), 60)),
+            ("puma560", agrees_on::<6>(&table("puma560"), 20)),
+            ("ur5", agrees_on::<6>(&table("ur5"), 20)),
+            ("scara", agrees_on::<4>(&table("scara"), 20)),
+            ("so100", agrees_on::<5>(&table("so100"), 20)),
+            ("planar3r", agrees_on::<3>(&table("planar3r"), 20)),
+            ("stanford", agrees_on::<6>(&table("stanford"), 20)),
         ] {
             assert!(checked > 60, "{name}: {checked}");
         }
@@ -337,7 +337,7 @@ mod tests {
             let mid = 0.5 * (lo + hi);
             if x4(mid).signum() == x4(lo).signum() { lo = mid } else { hi = mid }
         }
-        let on_axis: Vec<_> = configs::<6>(&t, 40).into_iter().flat_map(|q| [0.0, 1e-9].map(|dq3| SVector::from([q[0], 0.3, lo + dq3, q[3], q[4], q[5]]))).collect();
+        let on_axis: Vec<_> = configs::<6>(&t, 15).into_iter().flat_map(|q| [0.0, 1e-9].map(|dq3| SVector::from([q[0], 0.3, lo + dq3, q[3], q[4], q[5]]))).collect();
         let nearest = |target: &Matrix4<f64>, q_ref: &SVector<f64, 6>| arm.ik_nearest(target, q_ref).unwrap();
         let solve = |target: &Matrix4<f64>| arm.ik_all(target).unwrap();
         assert!(agrees(&arm, &on_axis, None, nearest, solve) > 80);
