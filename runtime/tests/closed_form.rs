@@ -338,9 +338,11 @@ fn unsupported_tables_say_why() {
     table.joints[4].a = 0.1;
     let e = chain::<6>(&table).ik_family().unwrap_err();
     assert_eq!(e.to_string(), "axes 4, 5, 6 do not meet: axes 5 and 6 are 0.1 m apart");
-    // A calibrated wrist that misses by 1e-7 m is not spherical.
+    // A calibrated wrist that misses by 1e-7 m is near-spherical: solved through its
+    // nominal table (closed_form_calibrated.rs).
     table.joints[4].a = 1e-7;
-    assert!(chain::<6>(&table).ik_family().is_err());
+    assert_eq!(chain::<6>(&table).ik_family(), Ok(IkFamily::SphericalWrist));
+    assert!(chain::<6>(&table).ik_deviation().unwrap().is_some());
     // A planar arm with a tilted axis.
     let mut table = zoo("planar2r");
     table.joints[0].alpha = 0.01;

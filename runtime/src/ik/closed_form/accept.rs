@@ -35,9 +35,9 @@ pub fn atan2_or_zero<T: RealField + Copy>(y: T, x: T, a: T, b: T) -> T {
 /// pose error e is projected onto) and the arm's size, which scales position errors.
 #[derive(Clone, Copy, Debug)]
 pub struct Acceptance<T: RealField + Copy> {
-    s: SMatrix<T, 6, 6>,
-    scale: T,
-    held: Option<usize>,
+    pub(super) s: SMatrix<T, 6, 6>,
+    pub(super) scale: T,
+    pub(super) held: Option<usize>,
 }
 
 impl<T: RealField + Copy> Acceptance<T> {
@@ -112,7 +112,7 @@ impl<T: RealField + Copy> Acceptance<T> {
     }
 
     /// S e: the pose error of `k` on the task.
-    fn task_error(&self, target: &Matrix4<T>, k: &Matrix4<T>) -> Vector6<T> {
+    pub(super) fn task_error(&self, target: &Matrix4<T>, k: &Matrix4<T>) -> Vector6<T> {
         self.s * pose_error(target, k)
     }
 

@@ -134,6 +134,14 @@ pub enum ClosedFormIkError {
         /// Their distance, m.
         distance: f64,
     },
+    /// A 6-joint arm without a spherical wrist whose axes 2, 3, 4 are not parallel
+    /// either (the UR family being the nearer: see [`Geometry::classify`]).
+    NotThreeParallel {
+        /// The axes, from 1.
+        axes: [usize; 2],
+        /// The angle between them, rad.
+        angle: f64,
+    },
     /// A 5-joint arm (pan, pitch, pitch, pitch, roll) whose axes 2, 3, 4 are not parallel.
     PitchAxes {
         /// The axes, from 1.
@@ -228,6 +236,11 @@ impl fmt::Display for ClosedFormIkError {
             Self::AxesApart { axes: [i, j], distance } => {
                 write!(f, "axes 2, 3, 4 are parallel, but axes {i} and {j} do not meet: {} m apart", Num(distance))
             }
+            Self::NotThreeParallel { axes: [i, j], angle } => write!(
+                f,
+                "no spherical wrist, and axes 2, 3, 4 are not parallel (the UR family): axes {i} and {j} are {} rad apart",
+                Num(angle)
+            ),
             Self::PitchAxes { axes: [i, j], angle } => {
                 write!(f, "a 5-joint arm needs axes 2, 3, 4 parallel: axes {i} and {j} are {} rad apart", Num(angle))
             }
@@ -326,6 +339,28 @@ pub struct Geometry<T: RealField + Copy, const N: usize> {
     pub tol: T,
 }
 
+/// The largest deviation a relation may have and hold: the sine of an angle between
+/// axes, and a length (m).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Bounds<T> {
+    pub(super) angle: T,
+    pub(super) length: T,
+}
+
+impl<T: RealField + Copy> Bounds<T> {
+    /// How far beyond its bound the condition of a wrist's refusal `e` is (a ratio);
+    /// 0 for the degenerate arms, whose relations hold, infinite for a joint type.
+    fn excess(&self, e: &ClosedFormIkError) -> f64 {
+        let (angle, length) = (to_f64(self.angle), to_f64(self.length));
+        match *e {
+            ClosedFormIkError::WristApart { distance, .. } | ClosedFormIkError::WristPoints { distance } => distance / length,
+            ClosedFormIkError::Shoulder { distance, angle: a } => (distance / length).min(a.sin() / angle),
+            ClosedFormIkError::WristOnAxis3 { .. } | ClosedFormIkError::ShoulderOnAxis3 { .. } => 0.0,
+            _ => f64::INFINITY,
+        }
+    }
+}
+
 fn to_f64<T: RealField + Copy>(x: T) -> f64 {
     nalgebra::try_convert::<T, f64>(x).unwrap_or(f64::NAN)
 }
@@ -381,27 +416,34 @@ impl<T: RealField + Copy, const N: usize> Geometry<T, N> {
         Self { h, c, kind: chain.joints.map(|j| j.kind), m: chain.fk(&zero), scale, tol }
     }
 
-    /// The family, or why there is none (§1 of the closed-form notes).
-    /// The family, or why there is none.
+    /// The family, or why there is none (§1 of the closed-form notes): every relation
+    /// exact within [`Geometry::tol`] (angles' sines, and lengths relative to the arm's
+    /// size). [`Geometry::nominal`] admits calibrated tables too.
     ///
     /// # Errors
     /// The [`ClosedFormIkError`] naming the condition that fails.
     pub fn classify(&self) -> Result<Plan<T>, ClosedFormIkError> {
+        self.classify_within(&Bounds { angle: self.tol, length: self.tol * self.scale })
+    }
+
+    /// The family with every relation within `b`; the plan's points (wrist centre,
+    /// 5 ∩ 6) are then the middles of the closest points.
+    pub(super) fn classify_within(&self, b: &Bounds<T>) -> Result<Plan<T>, ClosedFormIkError> {
         match N {
-            2..=4 => self.planar(),
-            5 => self.pan_pitch_roll(),
-            6 => self.six(),
+            2..=4 => self.planar(b),
+            5 => self.pan_pitch_roll(b),
+            6 => self.six(b),
             dof => Err(ClosedFormIkError::JointCount { dof }),
         }
     }
 
-    fn planar(&self) -> Result<Plan<T>, ClosedFormIkError> {
+    fn planar(&self, b: &Bounds<T>) -> Result<Plan<T>, ClosedFormIkError> {
         let h = self.h[0];
         let mut revolute = [0; 3];
         let (mut count, mut prismatic) = (0, None);
         for i in 0..N {
             let angle = self.h[i].cross(&h).norm();
-            if angle > self.tol {
+            if angle > b.angle {
                 return Err(ClosedFormIkError::NotParallel { axes: [1, i + 1], angle: to_f64(angle.asin()) });
             }
             match self.kind[i] {
@@ -424,27 +466,27 @@ impl<T: RealField + Copy, const N: usize> Geometry<T, N> {
 
     /// Five revolute joints: axes 2 ∥ 3 ∥ 4 (along h), axis 1 not along h, axis 5 normal
     /// to h; the plan keeps the foot of the tool point on axis 5.
-    fn pan_pitch_roll(&self) -> Result<Plan<T>, ClosedFormIkError> {
+    fn pan_pitch_roll(&self, b: &Bounds<T>) -> Result<Plan<T>, ClosedFormIkError> {
         if let Some(joint) = (1..=5).find(|&j| self.kind[j - 1] != JointKind::Revolute) {
             return Err(ClosedFormIkError::JointType { joint, expected: JointKind::Revolute });
         }
         let h = self.h[1];
         for i in [3, 4] {
             let angle = self.h[i - 1].cross(&h).norm();
-            if angle > self.tol {
+            if angle > b.angle {
                 return Err(ClosedFormIkError::PitchAxes { axes: [2, i], angle: to_f64(angle.asin()) });
             }
         }
-        if self.h[0].cross(&h).norm() <= self.tol {
+        if self.h[0].cross(&h).norm() <= b.angle {
             return Err(ClosedFormIkError::ParallelAxes { axes: [1, 2] });
         }
         let off = self.h[4].dot(&h).abs();
-        if off > self.tol {
+        if off > b.angle {
             return Err(ClosedFormIkError::RollAxis { angle: to_f64(off.min(T::one()).asin()) });
         }
         let p0: Vector3<T> = self.m.fixed_view::<3, 1>(0, 3).into_owned();
         let w = self.c[4] + self.h[4] * self.h[4].dot(&(p0 - self.c[4]));
-        let through_axis_1 = self.h[0].dot(&h).abs() <= self.tol && h.dot(&(w - self.c[0])).abs() <= self.tol * self.scale;
+        let through_axis_1 = self.h[0].dot(&h).abs() <= b.angle && h.dot(&(w - self.c[0])).abs() <= b.length;
         Ok(Plan::PanPitchRoll { w, through_axis_1 })
     }
 
@@ -458,28 +500,35 @@ impl<T: RealField + Copy, const N: usize> Geometry<T, N> {
         (v - self.h[i] * self.h[i].dot(&v)).norm()
     }
 
-    /// A spherical wrist, else (axes 2 ∥ 3 ∥ 4) the UR family; the wrist's reason else.
-    fn six(&self) -> Result<Plan<T>, ClosedFormIkError> {
-        let wrist = self.wrist();
-        let parallel = (2..4).all(|i| self.h[i].cross(&self.h[1]).norm() <= self.tol);
+    /// A spherical wrist, else (axes 2 ∥ 3 ∥ 4 within `b`) the UR family; in neither,
+    /// the reason of the nearer family: the wrist's unless axes 2, 3, 4 are nearer
+    /// parallel than the wrist's axes are to meeting, each relative to its bound
+    /// ([`Bounds::excess`]): a UR5 with α3 off by 0.1 rad is refused for axes 2 and 3,
+    /// not for its wrist, which no UR arm has.
+    fn six(&self, b: &Bounds<T>) -> Result<Plan<T>, ClosedFormIkError> {
+        let wrist = self.wrist(b);
+        let (axis, sin) = (3..=4).map(|i| (i, self.h[i - 1].cross(&self.h[1]).norm())).fold((3, T::zero()), |m, x| if x.1 > m.1 { x } else { m });
         match wrist {
-            Err(_) if parallel => self.three_parallel(),
+            Err(_) if sin <= b.angle => self.three_parallel(b),
+            Err(e) if to_f64(sin / b.angle) < b.excess(&e) => {
+                Err(ClosedFormIkError::NotThreeParallel { axes: [2, axis], angle: to_f64(sin.min(T::one()).asin()) })
+            }
             w => w,
         }
     }
 
-    fn three_parallel(&self) -> Result<Plan<T>, ClosedFormIkError> {
+    fn three_parallel(&self, b: &Bounds<T>) -> Result<Plan<T>, ClosedFormIkError> {
         if let Some(joint) = (1..=6).find(|&j| self.kind[j - 1] != JointKind::Revolute) {
             return Err(ClosedFormIkError::JointType { joint, expected: JointKind::Revolute });
         }
         for (i, j) in [(1, 2), (5, 2)] {
             let angle = self.h[i - 1].cross(&self.h[j - 1]).norm();
-            if angle <= self.tol {
+            if angle <= b.angle {
                 return Err(ClosedFormIkError::ParallelAxes { axes: [i, j] });
             }
         }
-        match closest(self.axis(4), self.axis(5), self.tol) {
-            Some((p5, p6, d)) if d <= self.tol * self.scale => {
+        match closest(self.axis(4), self.axis(5), b.angle) {
+            Some((p5, p6, d)) if d <= b.length => {
                 let two = T::one() + T::one();
                 Ok(Plan::Parallel { p56: (p5 + p6) / two })
             }
@@ -490,14 +539,14 @@ impl<T: RealField + Copy, const N: usize> Geometry<T, N> {
         }
     }
 
-    fn wrist(&self) -> Result<Plan<T>, ClosedFormIkError> {
+    fn wrist(&self, b: &Bounds<T>) -> Result<Plan<T>, ClosedFormIkError> {
         for joint in [1, 2, 4, 5, 6] {
             if self.kind[joint - 1] != JointKind::Revolute {
                 return Err(ClosedFormIkError::JointType { joint, expected: JointKind::Revolute });
             }
         }
-        let len = self.tol * self.scale;
-        let meet = |i: usize, j: usize| match closest(self.axis(i - 1), self.axis(j - 1), self.tol) {
+        let len = b.length;
+        let meet = |i: usize, j: usize| match closest(self.axis(i - 1), self.axis(j - 1), b.angle) {
             None => Err(ClosedFormIkError::WristApart { axes: [i, j], distance: f64::INFINITY }),
             // the point on axis 5
             Some((p, q, d)) if d <= len => Ok(if i == 5 { p } else { q }),
@@ -515,7 +564,7 @@ impl<T: RealField + Copy, const N: usize> Geometry<T, N> {
         if self.kind[2] == JointKind::Revolute && off3 <= len {
             return Err(ClosedFormIkError::WristOnAxis3 { distance: to_f64(off3) });
         }
-        let shoulder = closest(self.axis(0), self.axis(1), self.tol);
+        let shoulder = closest(self.axis(0), self.axis(1), b.angle);
         let angle23 = self.h[1].cross(&self.h[2]).norm();
         let shoulder = match shoulder {
             Some((p1, p2, d)) if d <= len => {
@@ -526,7 +575,7 @@ impl<T: RealField + Copy, const N: usize> Geometry<T, N> {
                 }
                 Shoulder::Meet(o)
             }
-            _ if self.kind[2] == JointKind::Revolute && angle23 <= self.tol => Shoulder::Parallel,
+            _ if self.kind[2] == JointKind::Revolute && angle23 <= b.angle => Shoulder::Parallel,
             s => {
                 let distance = s.map_or(f64::INFINITY, |(_, _, d)| to_f64(d));
                 return Err(ClosedFormIkError::Shoulder { distance, angle: to_f64(angle23.asin()) });

@@ -8,6 +8,8 @@ use nalgebra::{Matrix3, Matrix4, RealField, SVector, Vector3};
 
 use super::accept::Acceptance;
 use super::family::{ClosedFormIkError, Geometry, IkFamily, Plan};
+use super::nominal::{Deviation, Nominal};
+use super::refine::nominal_eps;
 use super::rigid::is_rigid;
 use super::solutions::{Candidates, IkSolutions};
 use super::{nearest, pan_pitch_roll, parallel, planar, wrist};
@@ -39,7 +41,11 @@ fn solver_eps<T: RealField + Copy>() -> T {
 /// The raw candidates of the solver of `plan` for `target` (a rigid transform); those of
 /// a pan–pitch–roll arm without the targets they reproduce.
 pub(super) fn candidates<T: RealField + Copy, const N: usize>(g: &Geometry<T, N>, plan: &Plan<T>, target: &Matrix4<T>) -> Candidates<T, N> {
-    let eps = solver_eps();
+    candidates_within(g, plan, target, solver_eps())
+}
+
+/// [`candidates`] with the subproblems' tolerance `eps`.
+fn candidates_within<T: RealField + Copy, const N: usize>(g: &Geometry<T, N>, plan: &Plan<T>, target: &Matrix4<T>, eps: T) -> Candidates<T, N> {
     let r_t: Matrix3<T> = target.fixed_view::<3, 3>(0, 0).into_owned();
     let p_t: Vector3<T> = target.fixed_view::<3, 1>(0, 3).into_owned();
     let mut raw = Candidates::new();
@@ -68,8 +74,10 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
     /// The closed-form family of the table, or why it has none, e.g.
     /// "axes 4, 5, 6 do not meet: axes 5 and 6 are 0.1 m apart". Axes are compared as
     /// lines at q = 0 with a tolerance of max(1e-10, 100 ε) relative to the arm's size
-    /// (Σ |a_i| + |d_i| + stroke + base and tool offsets): a calibrated wrist that misses
-    /// by 1e-7 m is not spherical.
+    /// (Σ |a_i| + |d_i| + stroke + base and tool offsets); a table within calibration
+    /// distance of a family (angles within 5e-3 rad, lengths within 2e-3 of the arm's
+    /// size: a calibrated wrist that misses by 1e-7 m) is in that family too, solved
+    /// through its nominal table ([`DhChain::ik_deviation`] says how far it is).
     ///
     /// ```
     /// use denavit_runtime::closed_form::IkFamily;
@@ -83,7 +91,28 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
     /// # Errors
     /// The [`ClosedFormIkError`] naming the condition that fails.
     pub fn ik_family(&self) -> Result<IkFamily, ClosedFormIkError> {
-        Geometry::new(self).classify().map(|p| p.family())
+        Geometry::new(self).nominal().map(|n| n.plan.family())
+    }
+
+    /// How far the table is from the nominal table of its family
+    /// ([`Geometry::nominal`]): `None` for a table in its family (within max(1e-10,
+    /// 100 ε)), the largest angle and distance by which its axes were moved for a
+    /// calibrated one. Its `ik_all` refines each candidate of the nominal closed form
+    /// by Newton steps on the real table.
+    ///
+    /// ```
+    /// use denavit_runtime::{Convention, DhChain, DhTable, Joint};
+    /// let table = DhTable::new("2R", Convention::Standard)
+    ///     .with_joints([Joint::revolute(0.0, 0.0, 1.0, 1e-3), Joint::revolute(0.0, 0.0, 0.8, 0.0)])?;
+    /// let deviation = DhChain::<f64, 2>::from_table(&table)?.ik_deviation().unwrap().unwrap();
+    /// assert!((deviation.angle - 1e-3).abs() < 1e-12);
+    /// # Ok::<(), denavit_runtime::TableError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`DhChain::ik_family`].
+    pub fn ik_deviation(&self) -> Result<Option<Deviation>, ClosedFormIkError> {
+        Geometry::new(self).nominal().map(|n| n.deviation)
     }
 
     /// Every solution q of K(q) = `target` in closed form (see [`closed_form`](super)):
@@ -115,13 +144,20 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
     /// [`ClosedFormIkError`]: the table is in no family, or the target is no finite
     /// rigid transform.
     pub fn ik_all(&self, target: &Matrix4<T>) -> Result<IkSolutions<T, N>, ClosedFormIkError> {
-        let g = Geometry::new(self);
-        let plan = g.classify()?;
+        let Nominal { geometry: g, plan, deviation } = Geometry::new(self).nominal()?;
         if !is_rigid(target) {
             return Err(ClosedFormIkError::InvalidTarget);
         }
         let accept = acceptance(&plan, g.scale);
         let mut out = IkSolutions::new(g.kind);
+        if let Some(deviation) = deviation {
+            // A calibrated table: the nominal's candidates, refined on the real table (a
+            // pan–pitch–roll arm's against the target itself: see `nominal.rs`).
+            for q in candidates_within(&g, &plan, target, nominal_eps(&deviation, g.scale)) {
+                accept.push_refined(self, target, q, &mut out);
+            }
+            return Ok(out);
+        }
         if let Plan::PanPitchRoll { w, through_axis_1 } = &plan {
             // The target itself where the candidate reproduces it (after the polish: in
             // f32 the pan near axis 1 is only good to ε / distance, and so T_c's plane),
