@@ -31,6 +31,14 @@ fn solver(table: &DhTable, free: Option<&str>) -> Result<Result<ik::IkModel, Str
     Ok(ik::model_free(table, joint).map_err(|e| format!("with {name} held: {e}")))
 }
 
+/// "three_parallel, calibrated: 1.9e-3 rad, 0.9 mm": the nominal family of a calibrated
+/// table and how far its axes are from it (nothing for a table in its family).
+fn calibrated(m: &ik::IkModel) -> String {
+    m.deviation.map_or(String::new(), |d| {
+        format!("nominal: {}, calibrated: {:.1e} rad, {:.1} mm (each candidate refined on the table)\n", describe(m.family).0, d.angle, d.length * 1e3)
+    })
+}
+
 pub(crate) fn run(path: &Path, free: Option<&str>, as_json: bool) -> Result<String, String> {
     let table = DhTable::from_path(path).map_err(|e| e.to_string())?;
     let held = free.map_or(String::new(), |name| format!(" with {name} held"));
@@ -38,9 +46,10 @@ pub(crate) fn run(path: &Path, free: Option<&str>, as_json: bool) -> Result<Stri
         (Ok(m), false) => {
             let c = m.function().count(&m.dag);
             format!(
-                "{}{held}: {}\n{}: {} candidates; {} add, {} mul, {} neg, {} div, {} sqrt, {} sin_cos, {} atan2, then K(q) of each\n",
+                "{}{held}: {}\n{}{}: {} candidates; {} add, {} mul, {} neg, {} div, {} sqrt, {} sin_cos, {} atan2, then K(q) of each\n",
                 table.name,
                 m.family,
+                calibrated(&m),
                 m.function().name,
                 m.candidates.len(),
                 c.add,
@@ -61,6 +70,9 @@ pub(crate) fn run(path: &Path, free: Option<&str>, as_json: bool) -> Result<Stri
             v[m.function().name] = ops;
             if let Some(name) = free {
                 v["free"] = json!(name);
+            }
+            if let Some(d) = m.deviation {
+                v["calibrated"] = json!({ "angle": d.angle, "length": d.length });
             }
             v.to_string() + "\n"
         }

@@ -390,3 +390,18 @@ fn urdf_warns_on_stderr_and_names_an_unknown_tip_with_the_nearest_links() {
     assert!(!ok && stdout.is_empty());
     assert_eq!(stderr.trim(), "error: robots/urdf/panda.urdf: unknown link `panda_link9`; the nearest names: `panda_link0`, `panda_link1`, `panda_link2`");
 }
+
+/// `ik` of a calibrated table names its nominal family and how far it is from it (the
+/// PUMA's wrist and shoulder are snapped by moving axes only: no angle).
+#[test]
+fn ik_reports_a_calibrated_tables_deviation() {
+    let (ok, stdout, _) = denavit(&["ik", "tests/tables/ur5_calibrated.toml"]);
+    assert!(ok, "{stdout}");
+    let line = stdout.lines().nth(1).unwrap_or_default();
+    assert!(line.starts_with("nominal: three_parallel, calibrated: ") && line.contains(" rad, ") && line.contains(" mm"), "{stdout}");
+    let v = json(&["ik", "tests/tables/puma560_calibrated.toml", "--json"]);
+    assert_eq!(v["family"], "spherical_wrist");
+    assert!(v["calibrated"]["angle"].as_f64().is_some_and(|a| (0.0..5e-3).contains(&a)), "{v}");
+    assert!(v["calibrated"]["length"].as_f64().is_some_and(|l| l > 0.0 && l < 3e-3), "{v}");
+    assert!(json(&["ik", "robots/ur5.toml", "--json"])["calibrated"].is_null());
+}

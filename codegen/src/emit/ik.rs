@@ -21,6 +21,15 @@ fn doc(model: &IkModel) -> TokenStream {
         " Every solution q of K(q) = `target`{held} in closed form ({}), within the joint limits (each revolute angle in (−π, π] where that fits its limits, else its turn q + 2π k within them nearest 0; `IkSolutions::turns` lists every turn within the limits, `ik_nearest` takes the one nearest `q_ref`), duplicates merged, each reproducing the target's task to 1e4 ε; empty when the pose is out of reach or `target` is no rigid transform.",
         model.family
     );
+    let purpose = match model.deviation {
+        Some(d) => format!(
+            "{purpose} A calibrated table ({:.1e} rad, {:.1e} m from its nominal table): the candidates are the nominal table's closed form, each refined by at most {} Newton steps on this table's `fk_jacobian` until it reproduces the target within 100 ε.",
+            d.angle,
+            d.length,
+            denavit_runtime::closed_form::REFINE_STEPS
+        ),
+        None => purpose,
+    };
     let counts = format!(
         " Straight-line code of the {} candidates with their joints' cosines and sines: {} mul, {} add, {} neg, {} div, {} sqrt, {} sin_cos, {} atan2; then K(q) of each candidate that exists, from those cosines and sines.",
         model.candidates.len(),
@@ -60,9 +69,15 @@ fn acceptance(model: &IkModel) -> TokenStream {
 fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
     let n = Literal::usize_unsuffixed(model.kinds.len());
     let lets = body.statements();
-    let eps = (body.reads("eps") || body.reads("axis_eps")).then(|| {
-        let thousand = convert(1000.0);
-        quote!(let eps = T::default_epsilon() * #thousand;)
+    let eps = (body.reads("eps") || body.reads("axis_eps")).then(|| match model.nominal_eps() {
+        Some(eps) => {
+            let (eps, thousand) = (convert(eps), convert(1000.0));
+            quote!(let eps = #eps.max(T::default_epsilon() * #thousand);)
+        }
+        None => {
+            let thousand = convert(1000.0);
+            quote!(let eps = T::default_epsilon() * #thousand;)
+        }
     });
     let axis_eps = body.reads("axis_eps").then(|| {
         let cap = convert(1e-6);
@@ -93,12 +108,14 @@ fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
             })
             .collect();
         let push = |target: TokenStream| match &cs {
+            // A calibrated table: Newton on the generated fk and Jacobian.
+            _ if model.deviation.is_some() => quote!(accept.push_refined(self, #target, #q, &mut out)),
             Some(cs) => quote!(accept.push_with(self, #target, #q, |q| Self::__fk_cos_sin(q, &[#(#cs),*]), &mut out)),
             None => quote!(accept.push(self, #target, #q, &mut out)),
         };
         // A pan–pitch–roll candidate: the target itself where the candidate reproduces
         // it, else the target turned into the arm's reach (computed only then).
-        let push = match c.turned {
+        let push = match c.turned.filter(|_| model.deviation.is_none()) {
             Some((t, sin2)) => {
                 let [w, a_t, a_c] = [0, 1, 2].map(|k| {
                     let [x, y, z] = [0, 1, 2].map(|i| body.operand(t[3 * k + i]));

@@ -40,10 +40,11 @@ impl IkModel {
         let mut kinds = [JointKind::Revolute; N];
         kinds.iter_mut().zip(&self.kinds).for_each(|(k, &m)| *k = m);
         let mut out = IkSolutions::new(kinds);
+        let eps = self.nominal_eps().unwrap_or(EPS);
         let values = self.dag.values(&|v| match v {
             Var::Target(i) => target[(usize::from(i / 4), usize::from(i % 4))],
-            Var::Eps => EPS,
-            Var::AxisEps => on_axis(EPS),
+            Var::Eps => eps,
+            Var::AxisEps => on_axis(eps),
             Var::Free => q_free,
             _ => f64::NAN,
         });
@@ -51,6 +52,11 @@ impl IkModel {
         for c in &self.candidates {
             if c.valid.iter().all(|v| values[v.index()] >= 0.0) {
                 let q = SVector::<f64, N>::from_iterator(c.q.iter().map(|x| values[x.index()]));
+                // A calibrated table: refined on the real table (as the runtime).
+                if self.deviation.is_some() {
+                    accept.push_refined(robot, target, q, &mut out);
+                    continue;
+                }
                 // A pan–pitch–roll candidate: the target itself where it reproduces it,
                 // else the target turned into the arm's reach (as the emitted code and
                 // the runtime).

@@ -13,7 +13,7 @@ mod reason;
 mod subproblems;
 mod sym;
 
-use denavit_runtime::closed_form::{ClosedFormIkError, Geometry, IkFamily, Plan};
+use denavit_runtime::closed_form::{nominal_eps, ClosedFormIkError, Deviation, Geometry, IkFamily, Nominal, Plan};
 use denavit_runtime::nalgebra::Matrix4;
 use denavit_runtime::{with_dof, DhChain, DhTable, JointKind};
 
@@ -94,6 +94,18 @@ pub struct IkModel {
     pub kinds: Vec<JointKind>,
     /// The joint held at q_free (from 0), for `ik_all_free` of a 7-joint arm.
     pub free: Option<usize>,
+    /// How far a calibrated table is from its nominal table, whose closed form the
+    /// candidates are (each then refined on the real table); `None` in the family.
+    pub deviation: Option<Deviation>,
+}
+
+impl IkModel {
+    /// The subproblems' tolerance (`eps` in the emitted code): 1000 ε, or for a
+    /// calibrated table the runtime's `nominal_eps` (in f64).
+    #[must_use]
+    pub fn nominal_eps(&self) -> Option<f64> {
+        self.deviation.map(|d| nominal_eps(&d, self.scale))
+    }
 }
 
 impl IkModel {
@@ -140,15 +152,14 @@ fn solver(sym: &mut Sym<'_>, axes: &Axes, plan: &Plan<f64>) -> (Vec<Candidate>, 
 
 fn model_n<const N: usize>(table: &DhTable) -> Result<IkModel, ClosedFormIkError> {
     let chain = DhChain::<f64, N>::from_table(table).map_err(|_| ClosedFormIkError::JointCount { dof: N })?;
-    let g = Geometry::new(&chain);
-    let plan = g.classify()?;
+    let Nominal { geometry: g, plan, deviation } = Geometry::new(&chain).nominal()?;
     let axes = axes(&g, None);
     let mut dag = Dag::new();
     crate::kinematics::name_cells(&mut dag, table);
     dag.name_quantity(g.scale, "scale");
     let mut sym = Sym { dag: &mut dag, scale: g.scale };
     let (candidates, task) = solver(&mut sym, &axes, &plan);
-    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: g.scale, kinds: axes.kind, free: None })
+    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: g.scale, kinds: axes.kind, free: None, deviation })
 }
 
 /// The closed-form solver of `table`, or why its table is in no family.
@@ -195,5 +206,5 @@ pub fn model_free(table: &DhTable, free: usize) -> Result<IkModel, ClosedFormIkE
         c.q.insert(free, q_free);
         c.cs.insert(free, held_cs);
     }
-    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: six.scale, kinds: g.kind.to_vec(), free: Some(free) })
+    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: six.scale, kinds: g.kind.to_vec(), free: Some(free), deviation: None })
 }
