@@ -54,6 +54,10 @@ struct Scara;
 struct So100;
 #[robot(file = "../robots/iiwa7.toml", ik_free = "A3")]
 struct IiwaA3;
+#[robot(file = "../tests/tables/puma560_calibrated.toml", ik = "closed_form")]
+struct Puma560Calibrated;
+#[robot(file = "../tests/tables/ur5_calibrated.toml", ik = "closed_form")]
+struct Ur5Calibrated;
 
 /// The seed of the numeric IK's home, a configuration within the limits.
 const HOME_SEED: u64 = SEED + 4;
@@ -78,7 +82,16 @@ impl<const N: usize> Arm<N> {
     }
 
     fn from_file(name: &'static str) -> Self {
-        let path = format!("{}/../robots/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+        Self::from_path(name, &format!("{}/../robots/{name}.toml", env!("CARGO_MANIFEST_DIR")))
+    }
+
+    /// A calibrated table of tests/tables/ (a near-family table: the nominal's closed
+    /// form, each candidate refined by Newton on the table).
+    fn calibrated(name: &'static str) -> Self {
+        Self::from_path(name, &format!("{}/../tests/tables/{name}.toml", env!("CARGO_MANIFEST_DIR")))
+    }
+
+    fn from_path(name: &'static str, path: &str) -> Self {
         Self::new(name, DhTable::from_path(&path).unwrap_or_else(|e| panic!("{path}: {e}")))
     }
 
@@ -164,6 +177,13 @@ fn robots(c: &mut Criterion) {
     so100.time_generated(&mut group, &So100);
     so100.time_runtime(&mut group);
     group.finish();
+
+    for (arm, robot) in [(Arm::<6>::calibrated("puma560_calibrated"), &Puma560Calibrated as &dyn ClosedFormIk<f64, 6>), (Arm::<6>::calibrated("ur5_calibrated"), &Ur5Calibrated)] {
+        let mut group = c.benchmark_group(arm.name);
+        time_solver(&mut group, arm.name, "generated", &arm.targets, |t| robot.ik_all(t).len());
+        arm.time_runtime(&mut group);
+        group.finish();
+    }
 
     let iiwa = Arm::<7>::from_file("iiwa7");
     let mut group = c.benchmark_group(iiwa.name);

@@ -38,6 +38,22 @@
 //! limits within ±3π), and where none is within them the solution is dropped.
 //! Solutions closer than 10 √ε (2π-aware, per joint) are merged.
 //!
+//! Calibrated tables (near a family): a table whose axes are within 5e-3 rad
+//! ([`CALIBRATION_ANGLE`]) of its family's relations and whose axes miss them by at
+//! most 2e-3 of the arm's size ([`CALIBRATION_LENGTH`]) — calibration corrections of
+//! industrial arms (≤ ~2e-3 rad, ≤ ~1 mm) a few times over — is solved through its
+//! nominal table ([`Geometry::nominal`]: the relations snapped, axes turned onto the
+//! parallel direction, moved through their common point): the nominal's closed form
+//! gives candidates, each refined by Newton steps on the real table
+//! ([`Acceptance::push_refined`], at most [`REFINE_STEPS`]) until it reproduces the
+//! target within 100 ε, then accepted as above. [`DhChain::ik_deviation`] reports the
+//! distance; `denavit ik` prints it. Known limits (issue 18): near a fold of the
+//! nominal (a stretched elbow, the wrist centre near axis 1: within ~√deviation of
+//! it) a real root may be missed; a pan–pitch–roll arm's out-of-reach targets give
+//! no solution (the refinement is on the full pose). Beyond the bounds the table is
+//! refused with the condition that fails; a 6-joint arm in neither family with the
+//! nearer family's (a UR5 with α3 0.1 rad off: axes 2, 3, 4, not its wrist).
+//!
 //! Turns: a joint whose limits span more than 2π (UR arms ±2π, KUKA ±350°) reaches a
 //! pose at several angles q_i + 2π k. `ik_all` lists each solution once, as the
 //! representative above; [`IkSolutions::turns`] (or [`representatives`] of one q) lists
@@ -65,6 +81,7 @@
 //!
 //! [`DhChain::ik_all`]: crate::DhChain::ik_all
 //! [`DhChain::ik_family`]: crate::DhChain::ik_family
+//! [`DhChain::ik_deviation`]: crate::DhChain::ik_deviation
 //! [`DhChain::ik_all_free`]: crate::DhChain::ik_all_free
 //! [`Task`]: crate::Task
 
