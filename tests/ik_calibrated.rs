@@ -82,7 +82,6 @@ impl TableOf for Ur5Calibrated {
 }
 
 #[test]
-#[ignore = "near a fold the generated and the runtime refinement may find different root sets (issue 18, open)"]
 fn generated_calibrated_ik_all_equals_the_runtime_twin_in_f64() {
     f64_twins("puma560 calibrated", &Puma560Calibrated, &Puma560Calibrated::chain());
     f64_twins("ur5 calibrated", &Ur5Calibrated, &Ur5Calibrated::chain());

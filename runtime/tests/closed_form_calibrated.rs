@@ -19,6 +19,8 @@ mod closed_form_common;
 use closed_form_common::fixed;
 
 const SEED: u64 = 0xca1b;
+/// The merge tolerance of `IkSolutions` in f64: 10 √ε.
+const MERGE: f64 = 10.0 * 1.490_116_119_384_765_6e-8;
 const TABLES: u32 = 20;
 const POSES: usize = 100;
 
@@ -66,7 +68,11 @@ fn calibrated_case<const N: usize>(table: &DhTable, family: IkFamily, task: Task
         let target = arm.fk(&q);
         let all = arm.ik_all(&target).unwrap();
         let nearest = all.iter().map(|s| distance(&kinds, s, &q)).fold(f64::INFINITY, f64::min);
-        prop_assert!(nearest <= 1e-9, "{}: q = {:?} not found (nearest {:e}) in {:?}; cells {:?}", table.name, q, nearest, &all[..], table.joints.iter().map(|j| [j.theta, j.d, j.a, j.alpha]).collect::<Vec<_>>());
+        // Found: within 1e-9, or, at a pose within merging distance of a double root
+        // (two roots closer than the merge tolerance 10 √ε are one, and there q is
+        // determined only to ~residual / σ_min), within that tolerance, the solution
+        // reproducing the pose (checked below for every solution).
+        prop_assert!(nearest <= 1e-9 || (nearest <= MERGE && weakest(&arm, &q, task, scale) <= 1e-4), "{}: q = {:?} not found (nearest {:e}) in {:?}; cells {:?}", table.name, q, nearest, &all[..], table.joints.iter().map(|j| [j.theta, j.d, j.a, j.alpha]).collect::<Vec<_>>());
         for s in &all {
             let e = task.select(&pose_error(&target, &arm.fk(s)));
             let (v, w) = (e.fixed_rows::<3>(0).norm() / scale, e.fixed_rows::<3>(3).norm());
@@ -77,6 +83,18 @@ fn calibrated_case<const N: usize>(table: &DhTable, family: IkFamily, task: Task
         }
     }
     Ok(())
+}
+
+/// σ_min of the task Jacobian at q, position rows relative to the arm's size: below
+/// 1e-4, a rounding-level residual (100 ε) moves the root by more than 1e-9.
+fn weakest<const N: usize>(arm: &DhChain<f64, N>, q: &SVector<f64, N>, task: Task, scale: f64) -> f64 {
+    let mut j = arm.jacobian(q);
+    for mut col in j.column_iter_mut() {
+        let mut x = task.select(&col.clone_owned());
+        x.fixed_rows_mut::<3>(0).unscale_mut(scale);
+        col.copy_from(&x);
+    }
+    denavit_runtime::nalgebra::DMatrix::from_column_slice(6, N, j.as_slice()).svd(false, false).singular_values.min()
 }
 
 /// Numeric IK (damped least squares) from 64 random starts converges only into `all`.
@@ -123,31 +141,29 @@ proptest! {
     }
 
     #[test]
-    #[ignore = "fails at poses near a fold (stretched elbow, wrist centre near axis 1): a real root is missed there (issue 18, open)"]
     fn calibrated_scara(v in proptest::collection::vec(-1.0f64..1.0, 24), seed: u64) {
         family_case::<4>("scara", IkFamily::Scara, Task::position() | Task::RZ, &v, seed)?;
     }
 
     #[test]
-    #[ignore = "fails at poses near a fold (stretched elbow, wrist centre near axis 1): a real root is missed there (issue 18, open)"]
+    #[ignore = "fails where the wrist is near its singularity (|q5| < ~0.1) at once with another fold (seed 0xca1b: q5 = 0.086 with the shoulder pair merged in the nominal): two weak directions, the fold model takes one (issue 18, open)"]
     fn calibrated_puma560(v in proptest::collection::vec(-1.0f64..1.0, 24), seed: u64) {
         family_case::<6>("puma560", IkFamily::SphericalWrist, Task::full(), &v, seed)?;
     }
 
     #[test]
-    #[ignore = "fails at poses near a fold (stretched elbow, wrist centre near axis 1): a real root is missed there (issue 18, open)"]
     fn calibrated_stanford(v in proptest::collection::vec(-1.0f64..1.0, 24), seed: u64) {
         family_case::<6>("stanford", IkFamily::SphericalWrist, Task::full(), &v, seed)?;
     }
 
     #[test]
-    #[ignore = "fails at poses near a fold (stretched elbow, wrist centre near axis 1): a real root is missed there (issue 18, open)"]
+    #[ignore = "fails where q5 is within ~0.06 of 0 or π (axes 4 and 6 near parallel: the weak direction is a circle, not a fold; seed 0xca1b: q5 = π + 0.008) (issue 18, open)"]
     fn calibrated_ur5(v in proptest::collection::vec(-1.0f64..1.0, 24), seed: u64) {
         family_case::<6>("ur5", IkFamily::ThreeParallel, Task::full(), &v, seed)?;
     }
 
     #[test]
-    #[ignore = "fails at poses near a fold (stretched elbow, wrist centre near axis 1): a real root is missed there (issue 18, open)"]
+    #[ignore = "the nominal pan-pitch-roll closed form gives candidates far from the real roots (q1 = 0 where the target is within tolerance of axis 1) and Newton from them reaches a least-squares minimum that misses (~1 pose in 200) (issue 18, open)"]
     fn calibrated_so100(v in proptest::collection::vec(-1.0f64..1.0, 24), seed: u64) {
         family_case::<5>("so100", IkFamily::PanPitchRoll, Task::full(), &v, seed)?;
     }

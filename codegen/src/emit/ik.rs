@@ -55,6 +55,13 @@ fn acceptance(model: &IkModel) -> TokenStream {
             quote!(Acceptance::planar(&Vector3::new(#x, #y, #z), #rotation, #along_h, #scale))
         }
     };
+    let accept = match model.relative_deviation() {
+        Some(d) => {
+            let d = convert(d);
+            quote!(#accept.calibrated(#d))
+        }
+        None => accept,
+    };
     match model.free {
         Some(free) => {
             let free = Literal::usize_unsuffixed(free);

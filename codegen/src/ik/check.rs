@@ -27,6 +27,10 @@ impl IkModel {
             Task::Full => Acceptance::full_pose(self.scale),
             Task::Planar { h, rotation, along_h } => Acceptance::planar(&Vector3::from(h), rotation, along_h, self.scale),
         };
+        let accept = match self.relative_deviation() {
+            Some(d) => accept.calibrated(d),
+            None => accept,
+        };
         match self.free {
             Some(free) => accept.holding(free),
             None => accept,

@@ -13,7 +13,7 @@ mod reason;
 mod subproblems;
 mod sym;
 
-use denavit_runtime::closed_form::{nominal_eps, ClosedFormIkError, Deviation, Geometry, IkFamily, Nominal, Plan};
+use denavit_runtime::closed_form::{nominal_eps, relative_deviation, ClosedFormIkError, Deviation, Geometry, IkFamily, Nominal, Plan};
 use denavit_runtime::nalgebra::Matrix4;
 use denavit_runtime::{with_dof, DhChain, DhTable, JointKind};
 
@@ -104,7 +104,14 @@ impl IkModel {
     /// calibrated table the runtime's `nominal_eps` (in f64).
     #[must_use]
     pub fn nominal_eps(&self) -> Option<f64> {
-        self.deviation.map(|d| nominal_eps(&d, self.scale))
+        self.deviation.map(|d| nominal_eps(&d, self.scale, self.family))
+    }
+
+    /// A calibrated table's relative deviation from its nominal table (the runtime's
+    /// `relative_deviation`, what `Acceptance::calibrated` takes).
+    #[must_use]
+    pub fn relative_deviation(&self) -> Option<f64> {
+        self.deviation.map(|d| relative_deviation(&d, self.scale))
     }
 }
 

@@ -38,13 +38,16 @@ pub struct Acceptance<T: RealField + Copy> {
     pub(super) s: SMatrix<T, 6, 6>,
     pub(super) scale: T,
     pub(super) held: Option<usize>,
+    /// A calibrated table's relative deviation from its nominal table (0 in a family):
+    /// what [`Acceptance::push_refined`] sizes its margins and its fold test by.
+    pub(super) deviation: T,
 }
 
 impl<T: RealField + Copy> Acceptance<T> {
     /// The full pose (6-DoF families).
     #[must_use]
     pub fn full_pose(scale: T) -> Self {
-        Self { s: SMatrix::identity(), scale, held: None }
+        Self { s: SMatrix::identity(), scale, held: None, deviation: T::zero() }
     }
 
     /// A planar arm with axes along the unit vector `h`: the position normal to h (and
@@ -57,7 +60,7 @@ impl<T: RealField + Copy> Acceptance<T> {
         let mut s = SMatrix::<T, 6, 6>::zeros();
         s.fixed_view_mut::<3, 3>(0, 0).copy_from(&pos);
         s.fixed_view_mut::<3, 3>(3, 3).copy_from(&rot);
-        Self { s, scale, held: None }
+        Self { s, scale, held: None, deviation: T::zero() }
     }
 
     /// The same test with joint `joint` (from 0) held where the candidate has it: the
@@ -65,6 +68,16 @@ impl<T: RealField + Copy> Acceptance<T> {
     #[must_use]
     pub fn holding(self, joint: usize) -> Self {
         Self { held: Some(joint), ..self }
+    }
+
+    /// The same test for a calibrated table `deviation` (relative: the largest angle
+    /// plus the largest distance over the arm's size, [`relative_deviation`]) from its
+    /// nominal table, whose candidates [`Acceptance::push_refined`] takes.
+    ///
+    /// [`relative_deviation`]: super::relative_deviation
+    #[must_use]
+    pub fn calibrated(self, deviation: T) -> Self {
+        Self { deviation, ..self }
     }
 
     /// Adds candidate `q` of `robot` to `out` if it reproduces `target`'s task within

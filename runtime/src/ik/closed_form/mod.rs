@@ -106,7 +106,7 @@ pub use accept::{atan2_or_zero, Acceptance};
 pub use family::{ClosedFormIkError, Geometry, IkFamily, Plan, Shoulder};
 pub use interface::{ClosedFormIk, ClosedFormIkFree};
 pub use nominal::{Deviation, Nominal, CALIBRATION_ANGLE, CALIBRATION_LENGTH};
-pub use refine::{nominal_eps, FOLD, REFINE_STEPS};
+pub use refine::{nominal_eps, relative_deviation, LIMIT_MARGIN, REFINE_STEPS};
 pub use pan_pitch_roll::{turned_into_reach, worth_turning};
 pub use rigid::is_rigid;
 pub use solutions::{wrap_angle, IkSolutions, MAX_SOLUTIONS};

@@ -1,120 +1,371 @@
 //! The candidates of a calibrated table's nominal closed form ([`Geometry::nominal`]),
 //! refined on the real table: Newton steps on the task error until K(q) reproduces the
-//! target, then the same acceptance as every other candidate.
+//! target, then the same acceptance as every other candidate; near a fold, the pair of
+//! real roots there from the quadratic model along the fold's direction.
 //!
-//! A step solves the damped normal equations (Sᵀ-projected Jacobian J = S J(q))
-//! (JᵀJ + λ² I) δq = Jᵀ e with λ² = 100 ε (1 + tr JᵀJ) (Levenberg–Marquardt, a Newton
-//! step for a regular square J). The factorization of JᵀJ is kept while each step
-//! shrinks the error at least 100-fold (the chord method: from a candidate 1e-3 off,
-//! the error falls 1e-3 → 1e-6 → 1e-9 → …, each step one K(q)); J(q) is taken anew when
-//! it does not. At most [`REFINE_STEPS`] steps.
+//! Newton: the error is weighted, ê = W S e with W = diag(I/scale, I) (positions
+//! relative to the arm's size), the rotation error as vee((R − Rᵀ)/2) of R = R_t R_qᵀ
+//! (sin θ times the axis: the exact logarithm only in the acceptance), and each step
+//! solves the damped normal equations (ĴᵀĴ + λ² I) δq = Ĵᵀ ê of Ĵ = W S J(q) with
+//! λ² = 100 ε (1 + tr ĴᵀĴ) (Levenberg–Marquardt, a Newton step for a regular square Ĵ).
+//! The chord method: one factorization, kept while each step shrinks the error at least
+//! 4-fold (from a candidate 1e-3 off, 1e-3 → 1e-6 → 1e-9 → …, each step one K(q)), taken
+//! anew when a step does not; a candidate whose error does not halve on a fresh
+//! factorization is dropped, and so is one outside the joint limits by more than the
+//! fold reach 4 √d (d the relative deviation, [`relative_deviation`]), before any K(q).
+//!
+//! Folds. Near a fold of the real arm (a stretched or folded elbow, the wrist centre at
+//! the shoulder's offset from axis 1, q5 of a UR arm near 0 or π) its two roots are ~√d
+//! from the nominal's, which may have two roots, one double root (a square-root argument
+//! just below 0, kept by [`nominal_eps`]) or the pair on the other side of its own fold:
+//! Newton from them may miss a root, take both to one, or diverge. There Ĵ has a weak
+//! direction: v, its right singular vector of σ = σ_min(Ĵ), and u = Ĵ v / σ (by inverse
+//! iteration on the factorization already made). So where σ < 4 √d, along q + s v the
+//! error's u-component is the quadratic a s² − σ s + ê_u (a = uᵀ w / 2h², w the second
+//! difference of ê along v with step h = 8 ε^¼, two K(q)), the other components being
+//! solved by the Newton step Δ and its correction for s²: the starts
+//! q + P(Δ + s² Ĵ⁺ w / 2h²) + s v (P = I − v vᵀ) at both roots s of the quadratic (at its
+//! vertex when it has none: the real arm may still reach the pose, a little further),
+//! each then refined by Newton. A start within a quarter of the pair's distance of a
+//! solution already found is skipped (the other candidate of the pair found both);
+//! where the starts give one root A only, its partner from A itself, s = σ / a.
 //!
 //! [`Geometry::nominal`]: super::Geometry::nominal
 
-use nalgebra::{Cholesky, Matrix4, RealField, SMatrix, SVector, Vector6};
+use nalgebra::{Cholesky, Const, Matrix4, RealField, SMatrix, SVector, Vector6};
 
 use super::accept::Acceptance;
+use super::family::IkFamily;
 use super::nominal::Deviation;
 use super::solutions::IkSolutions;
+use super::turns::within_limits;
 use crate::kinematics::Kinematics;
+use crate::model::table::JointKind;
 
-/// The most Newton steps a candidate of a calibrated table's nominal closed form takes.
+/// The most Newton steps (K(q) evaluations) a start of a calibrated table's refinement
+/// takes.
 pub const REFINE_STEPS: usize = 12;
 
-/// How far (rad, m) Newton may move a candidate before it is taken for one near a fold
-/// ([`Acceptance::push_refined`]).
-pub const FOLD: f64 = 1e-2;
+/// How far (rad) outside its joint limits a revolute joint of a calibrated table's
+/// nominal candidate may be and still be refined: near a fold the real root is ~√d
+/// away, and near the wrist singularity (q5 ≈ 0.1) the wrist angles move by that over
+/// sin q5 (the limits themselves are applied to the refined solution).
+pub const LIMIT_MARGIN: f64 = 0.5;
 
-/// The subproblems' tolerance for a calibrated table's nominal closed form:
-/// 20 (angle + length / scale) of its deviation (a square-root argument is relative to
-/// the lengths it is made of, which may be a tenth of the arm's size), at most 1e-2 and
-/// at least 1000 ε. A square-root argument
-/// down to −tolerance (relative) gives the double root rather than nothing: the
-/// nominal's fold is not the real arm's, and a real pair of roots may lie just beyond it.
+/// The subproblems' tolerance for a calibrated table of `family`'s nominal closed form:
+/// 60 d of its relative deviation d ([`relative_deviation`]), at most 3e-2 (a
+/// square-root argument is relative to the lengths it is made of, and the real reach
+/// differs from the nominal's by several axes' moves), and at least 1000 ε; for a
+/// pan–pitch–roll arm 20 d, at most 1e-2 (its pan is taken as 0 for a point within
+/// tolerance of axis 1, and the refinement is not global). A square-root argument down
+/// to −tolerance (relative) gives the double root rather than nothing: the nominal's
+/// fold is not the real arm's, and a real pair of roots may lie just beyond it
+/// ([`Acceptance::push_refined`] finds both from it).
 #[must_use]
-pub fn nominal_eps<T: RealField + Copy>(deviation: &Deviation, scale: T) -> T {
-    let d = nalgebra::convert::<f64, T>(deviation.angle) + nalgebra::convert::<f64, T>(deviation.length) / scale;
-    (d * nalgebra::convert(20.0)).min(nalgebra::convert(1e-2)).max(T::default_epsilon() * nalgebra::convert(1e3))
+pub fn nominal_eps<T: RealField + Copy>(deviation: &Deviation, scale: T, family: IkFamily) -> T {
+    let (times, most) = if family == IkFamily::PanPitchRoll { (20.0, 1e-2) } else { (60.0, 3e-2) };
+    (relative_deviation(deviation, scale) * c(times)).min(c(most)).max(T::default_epsilon() * c(1e3))
 }
 
-/// The factored damped normal equations of S J(q) at one q.
-struct Factored<T: RealField + Copy, const N: usize> {
+/// The relative deviation d = angle + length / scale of a calibrated table from its
+/// nominal table, what [`Acceptance::calibrated`] takes.
+#[must_use]
+pub fn relative_deviation<T: RealField + Copy>(deviation: &Deviation, scale: T) -> T {
+    c::<T>(deviation.angle) + c::<T>(deviation.length) / scale
+}
+
+fn c<T: RealField + Copy>(x: f64) -> T {
+    nalgebra::convert(x)
+}
+
+/// The linearization at one q: K(q), Ĵ = W S J(q) and its damped normal equations
+/// factored.
+struct Linear<T: RealField + Copy, const N: usize> {
+    q: SVector<T, N>,
+    k: Matrix4<T>,
     j: SMatrix<T, 6, N>,
-    llt: Cholesky<T, nalgebra::Const<N>>,
+    llt: Cholesky<T, Const<N>>,
+}
+
+impl<T: RealField + Copy, const N: usize> Linear<T, N> {
+    /// The damped least-squares step Ĵ⁺ ê.
+    fn step(&self, e: &Vector6<T>) -> SVector<T, N> {
+        self.llt.solve(&self.j.tr_mul(e))
+    }
+}
+
+
+/// The largest |x_i|.
+fn amax<T: RealField + Copy, const N: usize>(x: &SVector<T, N>) -> T {
+    x.iter().fold(T::zero(), |m, v| m.max(v.abs()))
 }
 
 impl<T: RealField + Copy> Acceptance<T> {
-    /// Adds candidate `q` of a calibrated table's nominal closed form to `out`, once
-    /// refined on `robot` (the real table) by Newton steps until K(q) reproduces
-    /// `target`'s task within 100 ε (relative to the arm's size), if it then passes
-    /// [`Acceptance::push`] (within min(1e4 ε, 1e-5), the limits, not a duplicate);
-    /// whether it was added.
-    ///
-    /// Near a fold (a stretched elbow, the wrist centre near axis 1) the nominal's two
-    /// roots are not the real ones moved a little: the nominal may have one double root
-    /// where the real arm has two roots ~√(deviation) apart, or two roots that both
-    /// converge to one. So where the refined q moved by more than [`FOLD`] or is one
-    /// already found, Newton starts once more from the candidate's mirror image
-    /// 2 q_c − q, where the other root of the fold lies.
+    /// Adds the solutions near candidate `q` of a calibrated table's nominal closed
+    /// form to `out`: `q` refined on `robot` (the real table) by Newton steps until K(q)
+    /// reproduces `target`'s task within 100 ε (relative to the arm's size), then
+    /// [`Acceptance::push`] (within min(1e4 ε, 1e-5), the limits, not a duplicate); near
+    /// a fold both roots there (see the module docs); whether one was added.
     pub fn push_refined<K: Kinematics<T, N>, const N: usize>(&self, robot: &K, target: &Matrix4<T>, q: SVector<T, N>, out: &mut IkSolutions<T, N>) -> bool {
-        let Some((found, k)) = self.refine(robot, target, q) else { return false };
-        let fold = nalgebra::convert::<f64, T>(FOLD);
-        let known = out.iter().any(|s| out.distance(s, &found) <= fold * nalgebra::convert(1e-4));
-        let added = self.push_with(robot, target, found, |_| k, out);
-        if !known && out.distance(&found, &q) <= fold {
-            return added;
+        if !q.iter().all(|x| x.is_finite()) || !self.near_limits(robot, out, &q) {
+            return false;
         }
-        let mirror = q * nalgebra::convert::<f64, T>(2.0) - found;
-        match self.refine(robot, target, mirror) {
-            Some((other, k)) => self.push_with(robot, target, other, |_| k, out) || added,
-            None => added,
+        let (k, j) = robot.fk_jacobian(&q);
+        let Some(lin) = self.factor(q, k, &j) else { return false };
+        let e = self.error(target, &lin.k);
+        let step = lin.step(&e);
+        let (sigma, v) = self.weakest(&lin, &step);
+        if sigma >= self.fold_sigma() {
+            return match self.newton(robot, target, lin, e) {
+                Some((q, k)) => self.push_with(robot, target, q, |_| k, out),
+                None => false,
+            };
         }
+        // Near a fold: the regular part solved first (two Newton steps normal to the
+        // weak direction, each linearized anew), so that the quadratic model along it
+        // is not spoilt by the cross terms H[δq, v].
+        let (mut lin, mut e, mut step, mut sigma, mut v) = (lin, e, step, sigma, v);
+        for _ in 0..2 {
+            let q = lin.q + step - v * v.dot(&step);
+            if !q.iter().all(|x| x.is_finite()) {
+                return false;
+            }
+            let (k, j) = robot.fk_jacobian(&q);
+            let Some(next) = self.factor(q, k, &j) else { return false };
+            lin = next;
+            e = self.error(target, &lin.k);
+            step = lin.step(&e);
+            (sigma, v) = self.weakest(&lin, &step);
+        }
+        let starts = self.fold_starts(robot, target, &lin, &e, &step, sigma, &v);
+        let skip = if starts.len() == 2 { (out.distance(&starts[0], &starts[1]) * c(0.25)).min(self.fold_sigma() * c(0.25)) } else { T::zero() };
+        let mut roots = heapless::Vec::<SVector<T, N>, 2>::new();
+        let mut added = false;
+        for start in &starts {
+            if let Some(s) = out.iter().find(|s| skip > T::zero() && out.distance(s, start) <= skip) {
+                if !roots.iter().any(|r| out.distance(r, s) <= self.merge()) {
+                    let _ = roots.push(*s);
+                }
+                continue;
+            }
+            if let Some((q, k)) = self.newton_from(robot, target, start) {
+                if !roots.iter().any(|r| out.distance(r, &q) <= self.merge()) {
+                    let _ = roots.push(q);
+                }
+                added |= self.push_with(robot, target, q, |_| k, out);
+            }
+        }
+        if roots.is_empty() {
+            // No root from the fold's starts (at a wrist singularity the weak direction is
+            // a circle, not a fold): Newton from the candidate itself.
+            return match self.newton(robot, target, lin, e) {
+                Some((q, k)) => self.push_with(robot, target, q, |_| k, out) || added,
+                None => added,
+            };
+        }
+        if let [a] = roots[..] {
+            // One root of the pair: its partner from the root itself.
+            let (k, j) = robot.fk_jacobian(&a);
+            let Some(lin) = self.factor(a, k, &j) else { return added };
+            let e = self.error(target, &lin.k);
+            let step = lin.step(&e);
+            let (sigma, v) = self.weakest(&lin, &step);
+            if sigma < self.fold_sigma() {
+                let starts = self.fold_starts(robot, target, &lin, &e, &step, sigma, &v);
+                for start in &starts {
+                    if out.distance(start, &a) > self.merge() {
+                        if let Some((q, k)) = self.newton_from(robot, target, start) {
+                            added |= self.push_with(robot, target, q, |_| k, out);
+                        }
+                    }
+                }
+            }
+        }
+        added
     }
 
-    /// (‖e_v‖ / scale, ‖e_ω‖) of a task error: the larger of the two.
-    fn size(&self, e: &Vector6<T>) -> T {
-        (e.fixed_rows::<3>(0).norm() / self.scale).max(e.fixed_rows::<3>(3).norm())
+    /// The merge tolerance of [`IkSolutions`]: 10 √ε.
+    fn merge(&self) -> T {
+        T::default_epsilon().sqrt() * c(10.0)
     }
 
-    /// S J(q), with a held joint's column 0, factored as JᵀJ + λ² I = L Lᵀ.
-    fn factor<const N: usize>(&self, j: &SMatrix<T, 6, N>) -> Option<Factored<T, N>> {
+    /// The fold reach 4 √d, at most 0.5: how far a real root may be from its nominal
+    /// candidate (near a fold), the margin of the limits and the weak singular value
+    /// below which a candidate is taken as near one.
+    fn fold_sigma(&self) -> T {
+        (self.deviation.sqrt() * c(4.0)).min(c(0.5))
+    }
+
+    /// Whether `q` is within the joint limits widened by [`LIMIT_MARGIN`] (a prismatic
+    /// joint's by the fold reach times the arm's size).
+    fn near_limits<K: Kinematics<T, N>, const N: usize>(&self, robot: &K, out: &IkSolutions<T, N>, q: &SVector<T, N>) -> bool {
+        let mut limits = robot.joint_limits();
+        for (l, kind) in limits.iter_mut().zip(out.kinds()) {
+            let margin = if *kind == JointKind::Revolute { c(LIMIT_MARGIN) } else { self.fold_sigma() * self.scale };
+            *l = l.map(|[lo, hi]| [lo - margin, hi + margin]);
+        }
+        within_limits(&limits, out.kinds(), *q).is_some()
+    }
+
+    /// ê = W S e of the pose `k`, the rotation error as vee((R − Rᵀ)/2), R = R_t R_kᵀ.
+    fn error(&self, target: &Matrix4<T>, k: &Matrix4<T>) -> Vector6<T> {
+        let r = |i: usize, j: usize| (0..3).fold(T::zero(), |s, m| s + target[(i, m)] * k[(j, m)]);
+        let half: T = c(0.5);
+        let w = [(r(2, 1) - r(1, 2)) * half, (r(0, 2) - r(2, 0)) * half, (r(1, 0) - r(0, 1)) * half];
+        let p = [0, 1, 2].map(|i| target[(i, 3)] - k[(i, 3)]);
+        let mut e = self.s * Vector6::new(p[0], p[1], p[2], w[0], w[1], w[2]);
+        e.fixed_rows_mut::<3>(0).unscale_mut(self.scale);
+        e
+    }
+
+    /// The larger of ‖ê_v‖ and ‖ê_ω‖.
+    fn size(e: &Vector6<T>) -> T {
+        e.fixed_rows::<3>(0).norm().max(e.fixed_rows::<3>(3).norm())
+    }
+
+    /// The linearization at `q` (K(q) = `k`, J(q) = `j`): Ĵ = W S J, a held joint's
+    /// column 0, and JᵀJ + λ² I = L Lᵀ.
+    fn factor<const N: usize>(&self, q: SVector<T, N>, k: Matrix4<T>, j: &SMatrix<T, 6, N>) -> Option<Linear<T, N>> {
         let mut j = self.s * j;
+        j.fixed_rows_mut::<3>(0).unscale_mut(self.scale);
         if let Some(held) = self.held.filter(|&h| h < N) {
             j.column_mut(held).fill(T::zero());
         }
         let jtj = j.tr_mul(&j);
-        let lambda2 = T::default_epsilon() * nalgebra::convert(100.0) * (T::one() + jtj.trace());
+        let lambda2 = T::default_epsilon() * c(100.0) * (T::one() + jtj.trace());
         let llt = (jtj + SMatrix::<T, N, N>::identity() * lambda2).cholesky()?;
-        Some(Factored { j, llt })
+        Some(Linear { q, k, j, llt })
     }
 
-    /// `q` refined on `robot` towards `target`, with K(q); `None` if a step fails or
-    /// leaves the finite numbers. After [`REFINE_STEPS`] steps the last q is returned
-    /// (the acceptance decides).
-    fn refine<K: Kinematics<T, N>, const N: usize>(&self, robot: &K, target: &Matrix4<T>, mut q: SVector<T, N>) -> Option<(SVector<T, N>, Matrix4<T>)> {
+    /// σ_min(Ĵ) and its right singular vector, by three steps of inverse iteration on
+    /// the factorization, from the Newton step `step` (near a fold it is mostly along
+    /// the weak direction) plus a fixed vector.
+    fn weakest<const N: usize>(&self, lin: &Linear<T, N>, step: &SVector<T, N>) -> (T, SVector<T, N>) {
+        let n = amax(step);
+        let mut x = SVector::<T, N>::repeat(c(0.5));
+        if n > T::zero() && n.is_finite() {
+            x += step / n;
+        }
+        for _ in 0..3 {
+            x = lin.llt.solve(&x);
+            if let Some(held) = self.held.filter(|&h| h < N) {
+                x[held] = T::zero();
+            }
+            let n = x.norm();
+            if !(n > T::zero() && n.is_finite()) {
+                return (T::zero(), SVector::zeros());
+            }
+            x.unscale_mut(n);
+        }
+        ((lin.j * x).norm(), x)
+    }
+
+    /// The starts near a fold at `lin` (error `e`, Newton step `step`, weak singular
+    /// value `sigma` along `v`): at the roots of the quadratic model along v (see the
+    /// module docs), at its vertex when it has none, the Newton step when it is flat.
+    #[allow(clippy::too_many_arguments)]
+    fn fold_starts<K: Kinematics<T, N>, const N: usize>(
+        &self,
+        robot: &K,
+        target: &Matrix4<T>,
+        lin: &Linear<T, N>,
+        e: &Vector6<T>,
+        step: &SVector<T, N>,
+        sigma: T,
+        v: &SVector<T, N>,
+    ) -> heapless::Vec<SVector<T, N>, 2> {
+        let mut starts = heapless::Vec::new();
+        let h = (T::default_epsilon().sqrt().sqrt() * c(8.0)).min(c(0.05));
+        let w = self.error(target, &robot.fk(&(lin.q + v * h))) + self.error(target, &robot.fk(&(lin.q - v * h))) - e * c::<T>(2.0);
+        let jv = lin.j * v;
+        let u = if sigma > T::default_epsilon().sqrt() { jv / sigma } else { w.try_normalize(T::zero()).unwrap_or(jv) };
+        let half_h2 = T::one() / (h * h * c(2.0));
+        let (a, eu) = (u.dot(&w) * half_h2, u.dot(e));
+        let along = |x: &SVector<T, N>| x - v * v.dot(x);
+        let (base, bend) = (along(step), along(&lin.step(&(w * half_h2))));
+        let start = |s: T| lin.q + base + bend * (s * s) + v * s;
+        let finite = |s: T| s.is_finite() && s.abs() <= c(3.0);
+        if a.abs() * c(1e3) <= sigma {
+            let s = eu / sigma;
+            if finite(s) {
+                let _ = starts.push(start(s));
+            }
+            return starts;
+        }
+        let disc = sigma * sigma - a * eu * c(4.0);
+        let two_a = a * c(2.0);
+        if disc < T::zero() {
+            let s = sigma / two_a;
+            if finite(s) {
+                let _ = starts.push(start(s));
+            }
+            return starts;
+        }
+        let r = disc.sqrt();
+        for s in [(sigma - r) / two_a, (sigma + r) / two_a] {
+            if finite(s) {
+                let _ = starts.push(start(s));
+            }
+        }
+        starts
+    }
+
+    /// [`Acceptance::newton`] from `q`, linearized there.
+    fn newton_from<K: Kinematics<T, N>, const N: usize>(&self, robot: &K, target: &Matrix4<T>, q: &SVector<T, N>) -> Option<(SVector<T, N>, Matrix4<T>)> {
         if !q.iter().all(|x| x.is_finite()) {
             return None;
         }
-        let tight = T::default_epsilon() * nalgebra::convert(100.0);
-        let (mut k, j) = robot.fk_jacobian(&q);
-        let mut factored = self.factor(&j)?;
-        let mut last = T::max_value()?;
+        let (k, j) = robot.fk_jacobian(q);
+        let lin = self.factor(*q, k, &j)?;
+        let e = self.error(target, &lin.k);
+        self.newton(robot, target, lin, e)
+    }
+
+    /// Newton (chord) steps from `lin.q` (error `e`) until the error is within 100 ε, at
+    /// most [`REFINE_STEPS`] evaluations of K(q): the factorization kept while each step
+    /// shrinks the error 4-fold, taken anew when one does not; `None` when a step on a
+    /// fresh factorization does not halve it and it misses by more than the
+    /// acceptance's min(1e4 ε, 1e-5), or leaves the finite numbers.
+    fn newton<K: Kinematics<T, N>, const N: usize>(&self, robot: &K, target: &Matrix4<T>, mut lin: Linear<T, N>, mut e: Vector6<T>) -> Option<(SVector<T, N>, Matrix4<T>)> {
+        let eps = T::default_epsilon();
+        let (tight, accept) = (eps * c(100.0), (eps * c(1e4)).min(c(1e-5)));
+        let (mut q, mut k) = (lin.q, lin.k);
+        let mut size = Self::size(&e);
+        let mut fresh = true;
         for _ in 0..REFINE_STEPS {
-            let e = self.task_error(target, &k);
-            let size = self.size(&e);
             if size <= tight {
-                break;
+                return Some((q, k));
             }
-            if size * nalgebra::convert(100.0) > last {
-                factored = self.factor(&robot.fk_jacobian(&q).1)?;
-            }
-            last = size;
-            q += factored.llt.solve(&factored.j.tr_mul(&e));
-            if !q.iter().all(|x| x.is_finite()) {
+            let step = lin.step(&e);
+            let mut next = q + step;
+            if !next.iter().all(|x| x.is_finite()) {
                 return None;
             }
-            k = robot.fk(&q);
+            let mut k_next = robot.fk(&next);
+            let mut e_next = self.error(target, &k_next);
+            let mut size_next = Self::size(&e_next);
+            if fresh && size_next >= size {
+                // Far from a root: the step halved (once; a second K(q)).
+                next = q + step * c::<T>(0.5);
+                k_next = robot.fk(&next);
+                e_next = self.error(target, &k_next);
+                size_next = Self::size(&e_next);
+            }
+            if size_next * c(4.0) <= size {
+                (q, k, e, size) = (next, k_next, e_next, size_next);
+                fresh = false;
+                continue;
+            }
+            if fresh && size_next >= size {
+                return (size <= accept).then_some((q, k));
+            }
+            if size_next < size {
+                (q, k, e, size) = (next, k_next, e_next, size_next);
+            }
+            let (_, j) = robot.fk_jacobian(&q);
+            lin = self.factor(q, k, &j)?;
+            fresh = true;
         }
-        Some((q, k))
+        (size <= accept).then_some((q, k))
     }
 }

@@ -9,7 +9,7 @@ use nalgebra::{Matrix3, Matrix4, RealField, SVector, Vector3};
 use super::accept::Acceptance;
 use super::family::{ClosedFormIkError, Geometry, IkFamily, Plan};
 use super::nominal::{Deviation, Nominal};
-use super::refine::nominal_eps;
+use super::refine::{nominal_eps, relative_deviation};
 use super::rigid::is_rigid;
 use super::solutions::{Candidates, IkSolutions};
 use super::{nearest, pan_pitch_roll, parallel, planar, wrist};
@@ -153,7 +153,8 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
         if let Some(deviation) = deviation {
             // A calibrated table: the nominal's candidates, refined on the real table (a
             // pan–pitch–roll arm's against the target itself: see `nominal.rs`).
-            for q in candidates_within(&g, &plan, target, nominal_eps(&deviation, g.scale)) {
+            let accept = accept.calibrated(relative_deviation(&deviation, g.scale));
+            for q in candidates_within(&g, &plan, target, nominal_eps(&deviation, g.scale, plan.family())) {
                 accept.push_refined(self, target, q, &mut out);
             }
             return Ok(out);
