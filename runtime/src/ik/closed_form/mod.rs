@@ -43,16 +43,31 @@
 //! most 2e-3 of the arm's size ([`CALIBRATION_LENGTH`]) — calibration corrections of
 //! industrial arms (≤ ~2e-3 rad, ≤ ~1 mm) a few times over — is solved through its
 //! nominal table ([`Geometry::nominal`]: the relations snapped, axes turned onto the
-//! parallel direction, moved through their common point): the nominal's closed form
-//! gives candidates, each refined by Newton steps on the real table
-//! ([`Acceptance::push_refined`], at most [`REFINE_STEPS`]) until it reproduces the
-//! target within 100 ε, then accepted as above. [`DhChain::ik_deviation`] reports the
-//! distance; `denavit ik` prints it. Known limits (issue 18): near a fold of the
-//! nominal (a stretched elbow, the wrist centre near axis 1: within ~√deviation of
-//! it) a real root may be missed; a pan–pitch–roll arm's out-of-reach targets give
-//! no solution (the refinement is on the full pose). Beyond the bounds the table is
-//! refused with the condition that fails; a 6-joint arm in neither family with the
-//! nearer family's (a UR5 with α3 0.1 rad off: axes 2, 3, 4, not its wrist).
+//! parallel direction, moved through their common point). Why these bounds: within
+//! them a nominal candidate is within ~d of the arm's size of a real root (d =
+//! angle + length / scale, [`relative_deviation`]) away from the folds, so a few Newton
+//! steps take it there, and near a fold within ~√d, where the fold handling below
+//! finds both roots; further out the real arm's roots are no longer the nominal's
+//! moved a little. The nominal's closed form runs with a wider tolerance
+//! ([`nominal_eps`]: 60 d, a square-root argument down to −60 d gives the double root),
+//! each candidate within [`LIMIT_MARGIN`] of the limits is refined on the real table
+//! ([`Acceptance::push_refined`]: chord Newton, at most [`REFINE_STEPS`] K(q) a start,
+//! until it reproduces the target within 100 ε) and accepted as above. Folds (a
+//! stretched or folded elbow, the shoulder pair merging): where the weak singular value
+//! of the candidate's Jacobian is below √d, both roots of the quadratic model along
+//! that direction are refined, so a pair the nominal merged, lost or put on the other
+//! side of its own fold is found (see `refine.rs`). Cost: about 7 Jacobians and 40
+//! evaluations of K(q) a pose on a calibrated PUMA 560 or UR5 (18 µs and 24 µs
+//! generated, against ~1.2 µs for the exact tables). [`DhChain::ik_deviation`] reports
+//! the distance; `denavit ik` prints it. Known limits (issue 18): at the wrist
+//! singularity (q5 within ~0.1 of 0 for a PUMA, of 0 or π for a UR arm) the weak
+//! direction is a circle, not a fold, and with a second fold there at once a root may
+//! be missed (about 1 pose in 400 of the random calibrated tables); a pan–pitch–roll
+//! arm's nominal candidates can be far from the real roots (about 1 pose in 150 has
+//! none), and its out-of-reach targets give no solution (the refinement is on the full
+//! pose). Beyond the bounds the table is refused with the condition that fails; a
+//! 6-joint arm in neither family with the nearer family's (a UR5 with α3 0.1 rad off:
+//! axes 2, 3, 4, not its wrist).
 //!
 //! Turns: a joint whose limits span more than 2π (UR arms ±2π, KUKA ±350°) reaches a
 //! pose at several angles q_i + 2π k. `ik_all` lists each solution once, as the

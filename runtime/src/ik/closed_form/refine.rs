@@ -10,25 +10,31 @@
 //! λ² = 100 ε (1 + tr ĴᵀĴ) (Levenberg–Marquardt, a Newton step for a regular square Ĵ).
 //! The chord method: one factorization, kept while each step shrinks the error at least
 //! 4-fold (from a candidate 1e-3 off, 1e-3 → 1e-6 → 1e-9 → …, each step one K(q)), taken
-//! anew when a step does not; a candidate whose error does not halve on a fresh
-//! factorization is dropped, and so is one outside the joint limits by more than the
-//! fold reach 4 √d (d the relative deviation, [`relative_deviation`]), before any K(q).
+//! anew when a step does not; on a fresh factorization a step that does not shrink the
+//! error is halved once, and if that does not either the start is given up (kept if it
+//! already passes the acceptance). A candidate with a revolute joint more than
+//! [`LIMIT_MARGIN`] outside its limits is dropped before any K(q).
 //!
 //! Folds. Near a fold of the real arm (a stretched or folded elbow, the wrist centre at
-//! the shoulder's offset from axis 1, q5 of a UR arm near 0 or π) its two roots are ~√d
-//! from the nominal's, which may have two roots, one double root (a square-root argument
-//! just below 0, kept by [`nominal_eps`]) or the pair on the other side of its own fold:
-//! Newton from them may miss a root, take both to one, or diverge. There Ĵ has a weak
-//! direction: v, its right singular vector of σ = σ_min(Ĵ), and u = Ĵ v / σ (by inverse
-//! iteration on the factorization already made). So where σ < 4 √d, along q + s v the
-//! error's u-component is the quadratic a s² − σ s + ê_u (a = uᵀ w / 2h², w the second
-//! difference of ê along v with step h = 8 ε^¼, two K(q)), the other components being
-//! solved by the Newton step Δ and its correction for s²: the starts
-//! q + P(Δ + s² Ĵ⁺ w / 2h²) + s v (P = I − v vᵀ) at both roots s of the quadratic (at its
-//! vertex when it has none: the real arm may still reach the pose, a little further),
-//! each then refined by Newton. A start within a quarter of the pair's distance of a
+//! the shoulder's offset from axis 1) its two roots are ~√d from the nominal's (d the
+//! relative deviation, [`relative_deviation`]), which may have two roots, one double
+//! root (a square-root argument just below 0, kept by [`nominal_eps`]) or the pair on
+//! the other side of its own fold: Newton from them may miss a root, take both to one,
+//! or diverge. There Ĵ has a weak direction: v, its right singular vector of
+//! σ = σ_min(Ĵ), and u = Ĵ v / σ (three steps of inverse iteration on the factorization
+//! already made, from the Newton step). So where σ < √d: two Newton steps normal to v
+//! (each linearized anew) solve the regular part, so that the cross terms H[δq, v] do
+//! not spoil the model; then along q + s v the error's u-component is the quadratic
+//! a s² − σ s + ê_u (a = uᵀ w / 2h², w the second difference of ê along v with step
+//! h = 8 ε^¼, two K(q)), and the starts q + P(Δ + s² Ĵ⁺ w / 2h²) + s v (Δ the Newton
+//! step, P = I − v vᵀ) at both roots s of the quadratic (|s| ≤ 3; at its vertex when it
+//! has none: the real arm may still reach the pose, a little further) are each refined
+//! by Newton. A start within a quarter of the pair's distance (and of √d / 4) of a
 //! solution already found is skipped (the other candidate of the pair found both);
-//! where the starts give one root A only, its partner from A itself, s = σ / a.
+//! where the starts give one root A only, its partner from A itself (ê_u = 0:
+//! s = σ / a); where they give none (the weak direction is not a fold), Newton from the
+//! candidate. Not handled: two weak directions at once (the wrist singularity, q5 ≈ 0,
+//! where the weak direction is a circle, together with a fold).
 //!
 //! [`Geometry::nominal`]: super::Geometry::nominal
 
@@ -73,6 +79,9 @@ pub fn nominal_eps<T: RealField + Copy>(deviation: &Deviation, scale: T, family:
 pub fn relative_deviation<T: RealField + Copy>(deviation: &Deviation, scale: T) -> T {
     c::<T>(deviation.angle) + c::<T>(deviation.length) / scale
 }
+
+/// The weak singular value, over √d, below which a candidate is taken as near a fold.
+const FOLD_SIGMA: f64 = 1.0;
 
 fn c<T: RealField + Copy>(x: f64) -> T {
     nalgebra::convert(x)
@@ -189,15 +198,15 @@ impl<T: RealField + Copy> Acceptance<T> {
         T::default_epsilon().sqrt() * c(10.0)
     }
 
-    /// The fold reach 4 √d, at most 0.5: how far a real root may be from its nominal
-    /// candidate (near a fold), the margin of the limits and the weak singular value
-    /// below which a candidate is taken as near one.
+    /// √d ([`FOLD_SIGMA`] √d), at most 0.5: the weak singular value below which a
+    /// candidate is taken as near a fold (and a prismatic joint's margin of its limits,
+    /// times the arm's size).
     fn fold_sigma(&self) -> T {
-        (self.deviation.sqrt() * c(4.0)).min(c(0.5))
+        (self.deviation.sqrt() * c(FOLD_SIGMA)).min(c(0.5))
     }
 
     /// Whether `q` is within the joint limits widened by [`LIMIT_MARGIN`] (a prismatic
-    /// joint's by the fold reach times the arm's size).
+    /// joint's by √d times the arm's size).
     fn near_limits<K: Kinematics<T, N>, const N: usize>(&self, robot: &K, out: &IkSolutions<T, N>, q: &SVector<T, N>) -> bool {
         let mut limits = robot.joint_limits();
         for (l, kind) in limits.iter_mut().zip(out.kinds()) {
