@@ -13,7 +13,7 @@ mod reason;
 mod subproblems;
 mod sym;
 
-use denavit_runtime::closed_form::{ClosedFormIkError, Geometry, IkFamily, Labelling, Plan};
+use denavit_runtime::closed_form::{nominal_eps, relative_deviation, ClosedFormIkError, Deviation, Geometry, IkFamily, Labelling, Nominal, Plan};
 use denavit_runtime::nalgebra::Matrix4;
 use denavit_runtime::{with_dof, DhChain, DhTable, JointKind};
 
@@ -96,6 +96,25 @@ pub struct IkModel {
     pub free: Option<usize>,
     /// What the configurations of the family are made of (`None` with a held joint).
     pub labelling: Option<Labelling<f64>>,
+    /// How far a calibrated table is from its nominal table, whose closed form the
+    /// candidates are (each then refined on the real table); `None` in the family.
+    pub deviation: Option<Deviation>,
+}
+
+impl IkModel {
+    /// The subproblems' tolerance (`eps` in the emitted code): 1000 ε, or for a
+    /// calibrated table the runtime's `nominal_eps` (in f64).
+    #[must_use]
+    pub fn nominal_eps(&self) -> Option<f64> {
+        self.deviation.map(|d| nominal_eps(&d, self.scale, self.family))
+    }
+
+    /// A calibrated table's relative deviation from its nominal table (the runtime's
+    /// `relative_deviation`, what `Acceptance::calibrated` takes).
+    #[must_use]
+    pub fn relative_deviation(&self) -> Option<f64> {
+        self.deviation.map(|d| relative_deviation(&d, self.scale))
+    }
 }
 
 impl IkModel {
@@ -142,8 +161,7 @@ fn solver(sym: &mut Sym<'_>, axes: &Axes, plan: &Plan<f64>) -> (Vec<Candidate>, 
 
 fn model_n<const N: usize>(table: &DhTable) -> Result<IkModel, ClosedFormIkError> {
     let chain = DhChain::<f64, N>::from_table(table).map_err(|_| ClosedFormIkError::JointCount { dof: N })?;
-    let g = Geometry::new(&chain);
-    let plan = g.classify()?;
+    let Nominal { geometry: g, plan, deviation } = Geometry::new(&chain).nominal()?;
     let axes = axes(&g, None);
     let mut dag = Dag::new();
     crate::kinematics::name_cells(&mut dag, table);
@@ -151,7 +169,7 @@ fn model_n<const N: usize>(table: &DhTable) -> Result<IkModel, ClosedFormIkError
     let mut sym = Sym { dag: &mut dag, scale: g.scale };
     let (candidates, task) = solver(&mut sym, &axes, &plan);
     let labelling = Some(Labelling::of(&g, &plan));
-    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: g.scale, kinds: axes.kind, free: None, labelling })
+    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: g.scale, kinds: axes.kind, free: None, labelling, deviation })
 }
 
 /// The closed-form solver of `table`, or why its table is in no family.
@@ -198,5 +216,5 @@ pub fn model_free(table: &DhTable, free: usize) -> Result<IkModel, ClosedFormIkE
         c.q.insert(free, q_free);
         c.cs.insert(free, held_cs);
     }
-    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: six.scale, kinds: g.kind.to_vec(), free: Some(free), labelling: None })
+    Ok(IkModel { dag, family: plan.family(), candidates, task, scale: six.scale, kinds: g.kind.to_vec(), free: Some(free), labelling: None, deviation: None })
 }

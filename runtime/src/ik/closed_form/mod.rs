@@ -38,6 +38,37 @@
 //! limits within ±3π), and where none is within them the solution is dropped.
 //! Solutions closer than 10 √ε (2π-aware, per joint) are merged.
 //!
+//! Calibrated tables (near a family): a table whose axes are within 5e-3 rad
+//! ([`CALIBRATION_ANGLE`]) of its family's relations and whose axes miss them by at
+//! most 2e-3 of the arm's size ([`CALIBRATION_LENGTH`]) — calibration corrections of
+//! industrial arms (≤ ~2e-3 rad, ≤ ~1 mm) a few times over — is solved through its
+//! nominal table ([`Geometry::nominal`]: the relations snapped, axes turned onto the
+//! parallel direction, moved through their common point). Why these bounds: within
+//! them a nominal candidate is within ~d of the arm's size of a real root (d =
+//! angle + length / scale, [`relative_deviation`]) away from the folds, so a few Newton
+//! steps take it there, and near a fold within ~√d, where the fold handling below
+//! finds both roots; further out the real arm's roots are no longer the nominal's
+//! moved a little. The nominal's closed form runs with a wider tolerance
+//! ([`nominal_eps`]: 60 d, a square-root argument down to −60 d gives the double root),
+//! each candidate within [`LIMIT_MARGIN`] of the limits is refined on the real table
+//! ([`Acceptance::push_refined`]: chord Newton, at most [`REFINE_STEPS`] K(q) a start,
+//! until it reproduces the target within 100 ε) and accepted as above. Folds (a
+//! stretched or folded elbow, the shoulder pair merging): where the weak singular value
+//! of the candidate's Jacobian is below √d, both roots of the quadratic model along
+//! that direction are refined, so a pair the nominal merged, lost or put on the other
+//! side of its own fold is found (see `refine.rs`). Cost: about 7 Jacobians and 40
+//! evaluations of K(q) a pose on a calibrated PUMA 560 or UR5 (18 µs and 24 µs
+//! generated, against ~1.2 µs for the exact tables). [`DhChain::ik_deviation`] reports
+//! the distance; `denavit ik` prints it. Known limits (issue 18): at the wrist
+//! singularity (q5 within ~0.1 of 0 for a PUMA, of 0 or π for a UR arm) the weak
+//! direction is a circle, not a fold, and with a second fold there at once a root may
+//! be missed (about 1 pose in 400 of the random calibrated tables); a pan–pitch–roll
+//! arm's nominal candidates can be far from the real roots (about 1 pose in 150 has
+//! none), and its out-of-reach targets give no solution (the refinement is on the full
+//! pose). Beyond the bounds the table is refused with the condition that fails; a
+//! 6-joint arm in neither family with the nearer family's (a UR5 with α3 0.1 rad off:
+//! axes 2, 3, 4, not its wrist).
+//!
 //! Turns: a joint whose limits span more than 2π (UR arms ±2π, KUKA ±350°) reaches a
 //! pose at several angles q_i + 2π k. `ik_all` lists each solution once, as the
 //! representative above; [`IkSolutions::turns`] (or [`representatives`] of one q) lists
@@ -72,6 +103,7 @@
 //!
 //! [`DhChain::ik_all`]: crate::DhChain::ik_all
 //! [`DhChain::ik_family`]: crate::DhChain::ik_family
+//! [`DhChain::ik_deviation`]: crate::DhChain::ik_deviation
 //! [`DhChain::ik_all_free`]: crate::DhChain::ik_all_free
 //! [`DhChain::configuration`]: crate::DhChain::configuration
 //! [`DhChain::ik_configured`]: crate::DhChain::ik_configured
@@ -83,9 +115,11 @@ mod family;
 mod held;
 mod interface;
 mod nearest;
+mod nominal;
 mod pan_pitch_roll;
 mod parallel;
 mod planar;
+mod refine;
 mod rigid;
 mod solutions;
 mod solver;
@@ -97,6 +131,8 @@ pub use accept::{atan2_or_zero, Acceptance};
 pub use configuration::{Configuration, Corner, Elbow, ElbowAxes, Labelling, ShoulderSide, Signs, Wrist};
 pub use family::{ClosedFormIkError, Geometry, IkFamily, Plan, Shoulder};
 pub use interface::{ClosedFormIk, ClosedFormIkFree};
+pub use nominal::{Deviation, Nominal, CALIBRATION_ANGLE, CALIBRATION_LENGTH};
+pub use refine::{nominal_eps, relative_deviation, LIMIT_MARGIN, REFINE_STEPS};
 pub use pan_pitch_roll::{turned_into_reach, worth_turning};
 pub use rigid::is_rigid;
 pub use solutions::{wrap_angle, IkSolutions, MAX_SOLUTIONS};
