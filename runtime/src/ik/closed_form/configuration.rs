@@ -232,13 +232,14 @@ impl<T: RealField + Copy> Labelling<T> {
 }
 
 impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
-    /// The [`Labelling`] of the table's family.
+    /// The [`Labelling`] of the table's family (of its nominal table, for a calibrated
+    /// one: [`Geometry::nominal`]).
     ///
     /// # Errors
     /// As [`DhChain::ik_family`].
     pub fn labelling(&self) -> Result<Labelling<T>, ClosedFormIkError> {
-        let g = Geometry::new(self);
-        Ok(Labelling::of(&g, &g.classify()?))
+        let nominal = Geometry::new(self).nominal()?;
+        Ok(Labelling::of(&nominal.geometry, &nominal.plan))
     }
 
     /// The [`Configuration`] of q, defined geometrically (see [`Labelling`]): the branch

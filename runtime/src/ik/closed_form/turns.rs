@@ -48,6 +48,31 @@ fn turn_range<T: RealField + Copy>(x: T, [lo, hi]: [T; 2]) -> Option<(T, T)> {
     (first.is_finite() && last.is_finite() && first <= last && fits(first)).then_some((first, last))
 }
 
+/// The representative of [`nearest_turn`] where `toward` is within 3π of x, found
+/// without the quotients' rounding (library calls on targets without SSE4.1): v = x + 2π k
+/// within π of `toward` by at most three steps of 2π, then, if v is outside the limits,
+/// its neighbours v ∓ 2π, the nearer first (|v + 2π k − toward| is convex in k, so the
+/// nearest allowed turn is one of them when either fits). `None` (the general path then)
+/// where `toward` is farther or neither fits.
+fn near_turn<T: RealField + Copy>(x: T, limits: Option<[T; 2]>, toward: T) -> Option<T> {
+    let (pi, two_pi) = (T::pi(), T::two_pi());
+    if !((toward - x).abs() <= pi * nalgebra::convert(3.0)) {
+        return None;
+    }
+    let mut v = x;
+    while v - toward > pi {
+        v -= two_pi;
+    }
+    while v - toward <= -pi {
+        v += two_pi;
+    }
+    if inside(limits, v) {
+        return Some(v);
+    }
+    let (near, far) = if v > toward { (v - two_pi, v + two_pi) } else { (v + two_pi, v - two_pi) };
+    [near, far].into_iter().find(|&w| inside(limits, w))
+}
+
 /// The representative x + 2π k of one joint's value within `limits` nearest `toward`
 /// (k an integer; x itself for a prismatic joint, if within them); without limits, the
 /// revolute x + 2π k nearest `toward`. `None` when no representative is within them.
@@ -60,6 +85,9 @@ fn nearest_turn<T: RealField + Copy>(x: T, kind: JointKind, limits: Option<[T; 2
     // without the quotients' rounding.
     if (toward - x).abs() <= nalgebra::convert(3.0) && inside(limits, x) {
         return Some(x);
+    }
+    if let Some(v) = near_turn(x, limits, toward) {
+        return Some(v);
     }
     let two_pi = T::two_pi();
     let k = ((toward - x) / two_pi).round();
