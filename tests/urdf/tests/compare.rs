@@ -345,8 +345,9 @@ fn prismatic_then_nearly_parallel_revolute() {
 }
 
 /// Revolute axes 1e-4 rad from parallel, skew (found by the random chains): the loader
-/// warns that the exact table "loses about 2e-12 m"; the standard convention's table
-/// loses 3e-10 m (the modified one's 1e-12).
+/// warns that the exact table "loses about 3e-11 m"; the standard convention's table
+/// lost 3e-10 m while its x was the feet's gap, rounding noise not normal to the second
+/// axis (now ±(A × B) / sine).
 #[test]
 fn nearly_parallel_skew_axes_within_the_stated_precision() {
     let text = r#"<robot name="calibrated">
@@ -357,6 +358,59 @@ fn nearly_parallel_skew_axes_within_the_stated_precision() {
     <parent link="l1"/><child link="l2"/><axis xyz="0.6646568596488518 0.0005026270492986103 0.7471485838089875"/></joint>
 </robot>"#;
     assert_agrees(text, "l2");
+}
+
+/// Axes 5.8e-4 rad apart, then parallel and coincident ones out along their far normal
+/// (772 m), then a prismatic joint 1e-4 rad from the last (found by the random chains at
+/// 2000 cases): x of the last row was the feet's gap, rounding noise amplified by
+/// 1 / sine and not normal to the prismatic axis, so the row's twist was 2.5e-7 rad off
+/// (K(q) 1.3e-6 off); x is now ±(A × B) / sine.
+#[test]
+fn far_normal_then_nearly_parallel_prismatic() {
+    let text = r#"<robot name="random">
+  <link name="base"/>
+  <link name="l1"/>
+  <link name="l2"/>
+  <link name="l3"/>
+  <link name="l4"/>
+  <link name="l5"/>
+  <joint name="j1" type="revolute">
+    <origin xyz="0 0 0" rpy="0 -1.5707963267948966 1.5707963267948966"/>
+    <parent link="base"/>
+    <child link="l1"/>
+    <axis xyz="0.0890292324755151 0 -0.8361892481444679"/>
+    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="100" velocity="1"/>
+  </joint>
+  <joint name="j2" type="revolute">
+    <origin xyz="0.4493462185439784 0 0" rpy="-1.7040808750332814 -2.588746170252938 -2.233283260563471"/>
+    <parent link="l1"/>
+    <child link="l2"/>
+    <axis xyz="-0.4664082408175079 -0.8839222528755712 -0.03383494892699107"/>
+    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="100" velocity="1"/>
+  </joint>
+  <joint name="j3" type="revolute">
+    <origin xyz="0 0 0" rpy="-1.6193537781335834 0 -1.2287668584258316"/>
+    <parent link="l2"/>
+    <child link="l3"/>
+    <axis xyz="0.6762886906090072 0.06951247718063087 -0.7333495908982064"/>
+    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="100" velocity="1"/>
+  </joint>
+  <joint name="j4" type="revolute">
+    <origin xyz="0 0 0" rpy="0 0 -1.5707963267948966"/>
+    <parent link="l3"/>
+    <child link="l4"/>
+    <axis xyz="-0.06951247718063083 0.6762886906090072 -0.7333495908982064"/>
+    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="100" velocity="1"/>
+  </joint>
+  <joint name="j5" type="prismatic">
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <parent link="l4"/>
+    <child link="l5"/>
+    <axis xyz="-0.06950609505722187 0.6763623508960269 -0.7332822601429112"/>
+    <limit lower="-0.5" upper="0.5" effort="100" velocity="1"/>
+  </joint>
+</robot>"#;
+    assert_agrees(text, "l5");
 }
 
 /// A prismatic last joint 0.1 rad from the previous axis, in a plane with it (found by

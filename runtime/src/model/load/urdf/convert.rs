@@ -160,7 +160,7 @@ fn rpy(m: &nalgebra::Matrix3<f64>) -> [f64; 3] {
 
 fn nearly_parallel(urdf: &Urdf, chain: &Chain, far: &frames::FarNormal) -> Caveat {
     let (a, b) = (&urdf.joints[chain.movable[far.axis]], &urdf.joints[chain.movable[far.axis + 1]]);
-    let kept = 4.0 * f64::EPSILON * far.distance;
+    let kept = frames::NORMAL_ROUNDING * far.distance;
     let what = if far.parallel {
         format!("taken as parallel, which moves K(q) by about {:.0e} of the arm's size, less than the {kept:.0e} m that rounding costs at their exact common normal, {:.3e} m away", far.angle, far.distance)
     } else {

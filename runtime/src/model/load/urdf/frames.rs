@@ -58,7 +58,7 @@ pub(super) struct FarNormal {
     /// How far the exact normal lies from the chain's points, m.
     pub(super) distance: f64,
     /// Whether the axes were taken as parallel (K(q) off by about angle × size) rather
-    /// than kept (K(q) off by about 4ε × distance).
+    /// than kept (K(q) off by about [`NORMAL_ROUNDING`] × distance).
     pub(super) parallel: bool,
 }
 
@@ -135,11 +135,16 @@ struct Normal {
     far: Option<FarNormal>,
 }
 
+/// What K(q) loses to rounding per metre of a far common normal's distance: tens of ε
+/// (the two cancelling terms d_i z_{i−1} of that length, each with the rounding of the
+/// rotations before it: up to 70 ε on the random chains of tests/urdf at 2000 cases).
+pub(super) const NORMAL_ROUNDING: f64 = 64.0 * f64::EPSILON;
+
 /// The common normal of A (through `on_a`) and B; x keeps within 90° of `prev_x`.
 ///
 /// Parallel axes take the normal through `on_a`. Nearly parallel ones keep their exact
-/// normal unless its rounding, about 4ε × its distance, would cost more than taking
-/// them as parallel, about sine × `scale`.
+/// normal unless its rounding, about [`NORMAL_ROUNDING`] × its distance, would cost
+/// more than taking them as parallel, about sine × `scale`.
 fn normal(on_a: Point3<f64>, a: &Axis, b: &Axis, prev_x: &Vector3<f64>, scale: f64) -> Normal {
     let cross = a.dir.cross(&b.dir);
     let sine = cross.norm();
@@ -147,23 +152,26 @@ fn normal(on_a: Point3<f64>, a: &Axis, b: &Axis, prev_x: &Vector3<f64>, scale: f
     let distance = exact.map_or(f64::INFINITY, |(fa, fb)| (fa - on_a).norm().max((fb - b.point).norm()));
     // Parallel to rounding (no direction of their cross product means anything), or
     // nearly so where the exact normal would lose more than the angle moves the chain.
-    let parallel = sine <= ROUNDING || !distance.is_finite() || sine * scale <= 4.0 * f64::EPSILON * distance;
+    let parallel = sine <= ROUNDING || !distance.is_finite() || sine * scale <= NORMAL_ROUNDING * distance;
     let far = (distance > 10.0 * scale && sine > ROUNDING).then_some(FarNormal { axis: 0, angle: sine.asin(), distance, parallel });
     let turned = Axis { dir: a.dir * a.dir.dot(&b.dir).signum(), ..*b };
     let (foot_a, foot_b) = match exact {
         Some(feet) if !parallel => feet,
         _ => (on_a, foot(&on_a, &turned)),
     };
-    // The normal's part across A; the feet's rounding grows with how far out they lie.
+    // The feet's rounding grows with how far out they lie, and for axes kept apart
+    // (not parallel) with 1 / sine: their normal is then ±(A × B) / sine, normal to both
+    // to rounding, the sign the gap's where the gap is more than that rounding (a gap
+    // of rounding noise taken as x would not be normal to B: the twist of the row off).
     let gap = foot_b - foot_a;
-    let across = gap - a.dir * gap.dot(&a.dir);
     let reach = scale.max(foot_a.coords.norm()).max(foot_b.coords.norm());
-    let x = if across.norm() > ROUNDING * reach {
-        across.normalize()
-    } else if !parallel {
-        cross / sine
+    let x = if !parallel {
+        let n = cross / sine;
+        let along = gap.dot(&n);
+        if along.abs() > ROUNDING * reach / sine { n * along.signum() } else { n }
     } else {
-        *prev_x
+        let across = gap - a.dir * gap.dot(&a.dir);
+        if across.norm() > ROUNDING * reach { across.normalize() } else { *prev_x }
     };
     let x = if x.dot(prev_x) < 0.0 { -x } else { x };
     Normal { foot_a, foot_b, x, far }
