@@ -2070,7 +2070,7 @@ impl<
         use ::denavit::__private::nalgebra::{convert, SVector};
         use ::denavit::__private::denavit_runtime::JointKind;
         use ::denavit::__private::denavit_runtime::closed_form::{
-            is_rigid, Acceptance, IkSolutions,
+            is_rigid, Acceptance, tolerance, IkSolutions,
         };
         use ::denavit::__private::denavit_runtime::trig::{
             atan2_or_zero_all, sin_cos_all,
@@ -2086,8 +2086,8 @@ impl<
         if !is_rigid(target) {
             return out;
         }
-        let eps = T::default_epsilon() * convert::<f64, T>(1000.0);
-        let axis_eps = eps.min(convert::<f64, T>(0.000001));
+        let eps = tolerance::subproblem::<T>();
+        let axis_eps = tolerance::on_axis(eps);
         let scale_sq: T = convert(1.0690526024999998);
         let lengths_sq: T = convert(0.3958295725);
         let half: T = convert(0.5);

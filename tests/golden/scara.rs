@@ -947,7 +947,7 @@ impl<
         use ::denavit::__private::nalgebra::{convert, SVector, Vector3};
         use ::denavit::__private::denavit_runtime::JointKind;
         use ::denavit::__private::denavit_runtime::closed_form::{
-            is_rigid, Acceptance, IkSolutions,
+            is_rigid, Acceptance, tolerance, IkSolutions,
         };
         use ::denavit::__private::denavit_runtime::trig::atan2_or_zero_all;
         let mut out = IkSolutions::new([
@@ -959,8 +959,8 @@ impl<
         if !is_rigid(target) {
             return out;
         }
-        let eps = T::default_epsilon() * convert::<f64, T>(1000.0);
-        let axis_eps = eps.min(convert::<f64, T>(0.000001));
+        let eps = tolerance::subproblem::<T>();
+        let axis_eps = tolerance::on_axis(eps);
         let d1: T = convert(0.246);
         let lengths_sq: T = convert(0.06624999999999999);
         let half: T = convert(0.5);

@@ -78,20 +78,15 @@ fn acceptance(model: &IkModel) -> TokenStream {
 fn solver_body(model: &IkModel, body: &Body<'_>) -> TokenStream {
     let n = Literal::usize_unsuffixed(model.kinds.len());
     let lets = body.statements();
+    // The runtime's tolerances (`closed_form::tolerance`), the same as its twin's.
     let eps = (body.reads("eps") || body.reads("axis_eps")).then(|| match model.nominal_eps() {
         Some(eps) => {
-            let (eps, thousand) = (convert(eps), convert(1000.0));
-            quote!(let eps = #eps.max(T::default_epsilon() * #thousand);)
+            let eps = convert(eps);
+            quote!(let eps = #eps.max(tolerance::subproblem::<T>());)
         }
-        None => {
-            let thousand = convert(1000.0);
-            quote!(let eps = T::default_epsilon() * #thousand;)
-        }
+        None => quote!(let eps = tolerance::subproblem::<T>();),
     });
-    let axis_eps = body.reads("axis_eps").then(|| {
-        let cap = convert(1e-6);
-        quote!(let axis_eps = eps.min(#cap);)
-    });
+    let axis_eps = body.reads("axis_eps").then(|| quote!(let axis_eps = tolerance::on_axis(eps);));
     let kinds = model.kinds.iter().map(|k| match k {
         JointKind::Revolute => quote!(JointKind::Revolute),
         JointKind::Prismatic => quote!(JointKind::Prismatic),

@@ -46,7 +46,7 @@ fn method(function: &Function) -> &'static str {
 
 /// The short names that generated bodies write, each with the module of `::denavit::__private` it
 /// is imported from by [`uses`].
-const IMPORTS: [(&str, &str); 28] = [
+const IMPORTS: [(&str, &str); 29] = [
     ("nalgebra", "convert"),
     ("nalgebra", "Matrix4"),
     ("nalgebra", "SMatrix"),
@@ -68,6 +68,7 @@ const IMPORTS: [(&str, &str); 28] = [
     ("denavit_runtime::closed_form", "Corner"),
     ("denavit_runtime::closed_form", "ElbowAxes"),
     ("denavit_runtime::closed_form", "Labelling"),
+    ("denavit_runtime::closed_form", "tolerance"),
     ("denavit_runtime::closed_form", "IkSolutions"),
     ("denavit_runtime::closed_form", "turned_into_reach"),
     ("denavit_runtime::closed_form", "worth_turning"),

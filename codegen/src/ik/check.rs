@@ -5,7 +5,7 @@
 //! the tests' to prove, on the zoo: on a degenerate table, such as a planar 2R arm with
 //! a_2 = 0, a joint is free and 0 is taken for it.)
 
-use denavit_runtime::closed_form::subproblems::on_axis;
+use denavit_runtime::closed_form::tolerance::{self, on_axis};
 use denavit_runtime::closed_form::{turned_into_reach, worth_turning, Acceptance, ClosedFormIkError, IkSolutions};
 use denavit_runtime::nalgebra::{Matrix4, SVector, Vector3};
 use denavit_runtime::sample::{self, Ranges, SplitMix64};
@@ -16,7 +16,9 @@ use crate::error::GenerateError;
 use crate::expr::Var;
 
 /// The solver's tolerance in f64, as [`Var::Eps`] is in the emitted code.
-pub(crate) const EPS: f64 = 1e3 * f64::EPSILON;
+fn eps() -> f64 {
+    tolerance::subproblem()
+}
 
 impl IkModel {
     /// The runtime acceptance of this model's task (the held joint's column out of the
@@ -44,7 +46,7 @@ impl IkModel {
         let mut kinds = [JointKind::Revolute; N];
         kinds.iter_mut().zip(&self.kinds).for_each(|(k, &m)| *k = m);
         let mut out = IkSolutions::new(kinds);
-        let eps = self.nominal_eps().unwrap_or(EPS);
+        let eps = self.nominal_eps().unwrap_or_else(eps);
         let values = self.dag.values(&|v| match v {
             Var::Target(i) => target[(usize::from(i / 4), usize::from(i % 4))],
             Var::Eps => eps,

@@ -113,7 +113,7 @@ impl<T: RealField + Copy> Acceptance<T> {
         }
         let Some(q) = self.polish(robot, target, q, fk(&q)) else { return false };
         let Some(q) = within_limits(&limits, out.kinds(), q) else { return false };
-        out.push(q, T::default_epsilon().sqrt() * nalgebra::convert(10.0))
+        out.push(q, super::tolerance::merged())
     }
 
     /// Whether the pose `k` equals `target` entry by entry within 100 ε (positions
@@ -144,7 +144,7 @@ impl<T: RealField + Copy> Acceptance<T> {
             v <= tol && w <= tol
         };
         let (tight, loose, accept) =
-            (eps * nalgebra::convert(100.0), eps.sqrt() * nalgebra::convert(100.0), (eps * nalgebra::convert(1e4)).min(nalgebra::convert(1e-5)));
+            (eps * nalgebra::convert(100.0), eps.sqrt() * nalgebra::convert(100.0), super::tolerance::reproduces());
         let mut e = self.task_error(target, &k);
         for _ in 0..4 {
             if within(&e, tight) {

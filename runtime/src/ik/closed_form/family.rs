@@ -412,7 +412,7 @@ impl<T: RealField + Copy, const N: usize> Geometry<T, N> {
         if !(scale > T::zero() && scale.is_finite()) {
             scale = T::one();
         }
-        let tol = nalgebra::convert::<f64, T>(1e-10).max(T::default_epsilon() * nalgebra::convert(100.0));
+        let tol = super::tolerance::classification();
         Self { h, c, kind: chain.joints.map(|j| j.kind), m: chain.fk(&zero), scale, tol }
     }
 

@@ -124,6 +124,7 @@ mod rigid;
 mod solutions;
 mod solver;
 pub mod subproblems;
+pub mod tolerance;
 mod turns;
 mod wrist;
 

@@ -27,7 +27,7 @@ use crate::model::table::JointKind;
 /// and the acceptance's polish moves it by a rounding error at most.
 pub(crate) fn at_zero<T: RealField + Copy>(kind: JointKind, x: T) -> bool {
     let x = if kind == JointKind::Revolute { wrap_angle(x) } else { x };
-    x.abs() <= T::default_epsilon().sqrt() * nalgebra::convert(10.0)
+    x.abs() <= super::tolerance::merged()
 }
 
 /// `q` moved toward `q_ref` along the motions that leave K(q) unchanged: for revolute
@@ -44,7 +44,7 @@ pub(crate) fn toward<K: Kinematics<T, N> + ?Sized, T: RealField + Copy, const N:
     held: Option<usize>,
 ) -> SVector<T, N> {
     let j = robot.jacobian(&q);
-    let tol = T::default_epsilon() * nalgebra::convert(100.0);
+    let tol = super::tolerance::coaxial::<T>();
     let limits = robot.joint_limits();
     let free = |i: usize| kinds[i] == JointKind::Revolute && held != Some(i);
     for i in (0..N).filter(|&i| free(i)) {
@@ -186,7 +186,7 @@ fn with_first_turned<K: Kinematics<T, N> + ?Sized, T: RealField + Copy, const N:
     let kinds = *all.kinds();
     for s in solve(&(back * target)).iter() {
         if let Some(q) = within_limits(&limits, &kinds, s + turn) {
-            all.push(q, T::default_epsilon().sqrt() * nalgebra::convert(10.0));
+            all.push(q, super::tolerance::merged());
         }
     }
     all

@@ -43,7 +43,7 @@ pub(crate) type Candidates<T, const N: usize> = heapless::Vec<(SVector<T, N>, [V
 #[inline]
 #[must_use]
 pub fn worth_turning<T: RealField + Copy>(sin2: T) -> bool {
-    let keep = (T::default_epsilon() * nalgebra::convert(1e4)).min(nalgebra::convert(1e-5));
+    let keep = super::tolerance::reproduces::<T>();
     sin2 > keep * keep
 }
 

@@ -11,7 +11,7 @@ pub fn is_rigid<T: RealField + Copy>(t: &Matrix4<T>) -> bool {
         return false;
     }
     let r: Matrix3<T> = t.fixed_view::<3, 3>(0, 0).into_owned();
-    let tol = T::default_epsilon().sqrt();
+    let tol = super::tolerance::rigid();
     let last = t.fixed_view::<1, 4>(3, 0);
     (r.tr_mul(&r) - Matrix3::identity()).amax() <= tol
         && (r.determinant() - T::one()).abs() <= tol

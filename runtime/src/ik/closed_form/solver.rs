@@ -12,7 +12,7 @@ use super::nominal::{Deviation, Nominal};
 use super::refine::{nominal_eps, relative_deviation};
 use super::rigid::is_rigid;
 use super::solutions::{Candidates, IkSolutions};
-use super::{nearest, pan_pitch_roll, parallel, planar, wrist};
+use super::{nearest, pan_pitch_roll, parallel, planar, tolerance, wrist};
 use crate::model::chain::DhChain;
 
 /// E = T K(0)⁻¹ as (R_E, t_E), for T = (r_t, p_t) and K(0) = `m`.
@@ -33,15 +33,10 @@ fn acceptance<T: RealField + Copy>(plan: &Plan<T>, scale: T) -> Acceptance<T> {
     }
 }
 
-/// The subproblems' tolerance: 1000 ε.
-fn solver_eps<T: RealField + Copy>() -> T {
-    T::default_epsilon() * nalgebra::convert(1e3)
-}
-
 /// The raw candidates of the solver of `plan` for `target` (a rigid transform); those of
 /// a pan–pitch–roll arm without the targets they reproduce.
 pub(super) fn candidates<T: RealField + Copy, const N: usize>(g: &Geometry<T, N>, plan: &Plan<T>, target: &Matrix4<T>) -> Candidates<T, N> {
-    candidates_within(g, plan, target, solver_eps())
+    candidates_within(g, plan, target, tolerance::subproblem())
 }
 
 /// [`candidates`] with the subproblems' tolerance `eps`.
@@ -164,7 +159,7 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
             // f32 the pan near axis 1 is only good to ε / distance, and so T_c's plane),
             // else the target turned into the arm's reach, if that turn is one the
             // acceptance sees.
-            for (q, [w_t, a_t, a_c], sin2) in pan_pitch_roll::solve(&g, w, *through_axis_1, target, solver_eps()) {
+            for (q, [w_t, a_t, a_c], sin2) in pan_pitch_roll::solve(&g, w, *through_axis_1, target, tolerance::subproblem()) {
                 if !accept.push(self, target, q, &mut out) && pan_pitch_roll::worth_turning(sin2) {
                     accept.push(self, &pan_pitch_roll::turned_into_reach(target, &w_t, &a_t, &a_c), q, &mut out);
                 }

@@ -29,15 +29,7 @@ pub fn normal_part<T: RealField + Copy>(k: &Vector3<T>, p: &Vector3<T>) -> Vecto
     p - k * k.dot(p)
 }
 
-/// The relative tolerance under which a vector counts as on an axis, its angle free and
-/// taken as 0: `eps`, at most 1e-6. Taking the angle as 0 leaves an error up to this in
-/// K(q), which must stay below what the acceptance keeps (min(1e4 ε, 1e-5)): in f64
-/// this is `eps` (1000 ε = 2.2e-13), in f32 1e-6 rather than 1000 ε = 1.2e-4.
-#[inline]
-#[must_use]
-pub fn on_axis<T: RealField + Copy>(eps: T) -> T {
-    eps.min(nalgebra::convert(1e-6))
-}
+pub use super::tolerance::on_axis;
 
 /// Subproblem 1: the θ that rotates p about the unit axis k onto q,
 /// θ = atan2(k · (p⊥ × q⊥), p⊥ · q⊥) (exact when k·p = k·q and |p⊥| = |q⊥|, else the

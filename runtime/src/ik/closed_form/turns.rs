@@ -10,20 +10,15 @@ use core::iter::FusedIterator;
 use nalgebra::{RealField, SVector};
 
 use super::solutions::{wrap_angle, IkSolutions, MAX_SOLUTIONS};
+use super::tolerance::limit_slack;
 use crate::model::table::JointKind;
 
-/// The slack of a limit x: 100 ε (1 + |x|), so that a solution a rounding error past its
-/// limit is within it.
-fn slack<T: RealField + Copy>(x: T) -> T {
-    T::default_epsilon() * nalgebra::convert::<f64, T>(100.0) * (T::one() + x.abs())
-}
-
-/// Whether `v` is within `limits` (with [`slack`]); any `v` without limits.
+/// Whether `v` is within `limits` (with [`limit_slack`]); any `v` without limits.
 fn inside<T: RealField + Copy>(limits: Option<[T; 2]>, v: T) -> bool {
-    limits.map_or(true, |[lo, hi]| v >= lo - slack(lo) && v <= hi + slack(hi))
+    limits.map_or(true, |[lo, hi]| v >= lo - limit_slack(lo) && v <= hi + limit_slack(hi))
 }
 
-/// The turns k (as `T`, an integer) with x + 2π k within [lo, hi] (with [`slack`]),
+/// The turns k (as `T`, an integer) with x + 2π k within [lo, hi] (with [`limit_slack`]),
 /// as the first and the last; `None` when there is none or `x` is not finite.
 fn turn_range<T: RealField + Copy>(x: T, [lo, hi]: [T; 2]) -> Option<(T, T)> {
     if !x.is_finite() {
@@ -33,13 +28,13 @@ fn turn_range<T: RealField + Copy>(x: T, [lo, hi]: [T; 2]) -> Option<(T, T)> {
     let at = |k: T| x + two_pi * k;
     let fits = |k: T| inside(Some([lo, hi]), at(k));
     // The quotients are rounded: the first and the last are moved by one where needed.
-    let mut first = ((lo - slack(lo) - x) / two_pi).ceil();
+    let mut first = ((lo - limit_slack(lo) - x) / two_pi).ceil();
     if !fits(first) && fits(first + T::one()) {
         first += T::one();
     } else if fits(first - T::one()) {
         first -= T::one();
     }
-    let mut last = ((hi + slack(hi) - x) / two_pi).floor();
+    let mut last = ((hi + limit_slack(hi) - x) / two_pi).floor();
     if !fits(last) && fits(last - T::one()) {
         last -= T::one();
     } else if fits(last + T::one()) {
