@@ -8,7 +8,7 @@ pub use denavit_runtime::*;
 /// What a program that uses robots needs, in one import: `use denavit::prelude::*;`.
 ///
 /// The traits whose methods the `#[robot]` structs and [`DhChain`] have
-/// ([`Kinematics`], [`Dynamics`]: without them in scope `Robot.fk(&q)` is "no method
+/// ([`Kinematics`], [`Dynamics`], [`DynamicsDerivatives`]: without them in scope `Robot.fk(&q)` is "no method
 /// named `fk`"; [`ClosedFormIk`] and [`ClosedFormIkFree`](crate::closed_form::ClosedFormIkFree) for `ik_all`, `ik_nearest`,
 /// `ik_all_free`), the attribute, the table and chain types, the IK options, and the
 /// nalgebra types of their signatures: `SVector<T, N>` for q, q̇, q̈ and τ, `Matrix4` for
@@ -38,7 +38,7 @@ pub use denavit_runtime::*;
 pub mod prelude {
     pub use crate::nalgebra::{Isometry3, Matrix4, Point3, Rotation3, SMatrix, SVector, UnitQuaternion, Vector3};
     pub use crate::closed_form::ClosedFormIkFree;
-    pub use crate::{robot, ClosedFormIk, DhChain, DhTable, Dynamics, IkOptions, Kinematics, Task};
+    pub use crate::{robot, ClosedFormIk, DhChain, DhTable, Dynamics, DynamicsDerivatives, IkOptions, Kinematics, Task};
 }
 
 /// What generated code names; not a public API.

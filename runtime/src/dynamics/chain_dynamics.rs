@@ -7,11 +7,11 @@
 //! [`Dynamics::try_forward_dynamics`] returns [`SingularMassMatrix`](crate::DynamicsError::SingularMassMatrix)
 //! (`forward_dynamics` NaN): never a panic.
 
-use nalgebra::{RealField, SMatrix, SVector};
+use nalgebra::{Cholesky, Const, RealField, SMatrix, SVector};
 
-use super::forward::{pivot_is_positive, solve_checked, DynamicsError};
-use super::interface::Dynamics;
-use super::{crba, lagrange, rnea};
+use super::forward::{cholesky_checked, pivot_is_positive, DynamicsError};
+use super::interface::{Dynamics, DynamicsDerivatives, ForwardPartials, Partials};
+use super::{crba, derivatives, lagrange, rnea};
 use crate::model::chain::DhChain;
 
 impl<T: RealField + Copy, const N: usize> Dynamics<T, N> for DhChain<T, N> {
@@ -48,8 +48,44 @@ impl<T: RealField + Copy, const N: usize> Dynamics<T, N> for DhChain<T, N> {
         qd: &SVector<T, N>,
         tau: &SVector<T, N>,
     ) -> Result<SVector<T, N>, DynamicsError> {
-        let (d, scales) = crba::mass_matrix_and_scales(self, q);
-        let significant = |j: usize| pivot_is_positive(N, d[(j, j)], scales[j]);
-        solve_checked(&d, significant, || tau - self.bias(q, qd))
+        checked_cholesky(self, q).map(|chol| chol.solve(&(tau - self.bias(q, qd))))
     }
+}
+
+impl<T: RealField + Copy, const N: usize> DynamicsDerivatives<T, N> for DhChain<T, N> {
+    /// (∂τ/∂q, ∂τ/∂q̇) by tangent passes of the Newton–Euler recursion
+    /// ([`derivatives::inverse_dynamics_derivatives`]).
+    fn inverse_dynamics_derivatives(&self, q: &SVector<T, N>, qd: &SVector<T, N>, qdd: &SVector<T, N>) -> Partials<T, N> {
+        derivatives::inverse_dynamics_derivatives(self, q, qd, qdd, &self.gravity)
+    }
+
+    /// D⁻¹ from the Cholesky factorisation D = L Lᵀ that [`Dynamics::try_forward_dynamics`]
+    /// makes and tests (the same pivot and scale tests).
+    fn try_mass_matrix_inverse(&self, q: &SVector<T, N>) -> Result<SMatrix<T, N, N>, DynamicsError> {
+        checked_cholesky(self, q).map(|chol| chol.inverse())
+    }
+
+    /// −D⁻¹ ∂τ/∂q, −D⁻¹ ∂τ/∂q̇ and D⁻¹ from one tested factorisation of D, ∂τ/∂q and ∂τ/∂q̇
+    /// of [`derivatives::inverse_dynamics_derivatives`] at q̈ = D⁻¹ (τ − C q̇ − G).
+    fn try_forward_dynamics_derivatives(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        tau: &SVector<T, N>,
+    ) -> Result<ForwardPartials<T, N>, DynamicsError> {
+        let chol = checked_cholesky(self, q)?;
+        let qdd = chol.solve(&(tau - self.bias(q, qd)));
+        let (dq, dqd) = self.inverse_dynamics_derivatives(q, qd, &qdd);
+        Ok((-chol.solve(&dq), -chol.solve(&dqd), chol.inverse()))
+    }
+}
+
+/// D = L Lᵀ tested as in `try_forward_dynamics`: each pivot against its diagonal entry, and
+/// each D_jj above the rounding of its world-frame sum.
+fn checked_cholesky<T: RealField + Copy, const N: usize>(
+    chain: &DhChain<T, N>,
+    q: &SVector<T, N>,
+) -> Result<Cholesky<T, Const<N>>, DynamicsError> {
+    let (d, scales) = crba::mass_matrix_and_scales(chain, q);
+    cholesky_checked(&d, |j| pivot_is_positive(N, d[(j, j)], scales[j]))
 }

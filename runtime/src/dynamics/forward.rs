@@ -2,7 +2,7 @@
 //! positive beyond rounding ([`pivot_is_positive`], the test the generated code makes
 //! too), and [`DynamicsError`] when they are not.
 
-use nalgebra::{RealField, SMatrix, SVector};
+use nalgebra::{Cholesky, Const, RealField, SMatrix, SVector};
 
 /// Why a dynamics computation has no answer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -47,20 +47,32 @@ pub fn pivot_is_positive<T: RealField + Copy>(n: usize, pivot: T, d_jj: T) -> bo
     pivot > T::default_epsilon() * nalgebra::convert::<f64, T>((n + 1) as f64) * d_jj.abs()
 }
 
-/// x = D⁻¹ b by Cholesky factorisation D = L Lᵀ, `b` computed only for a D that passes:
-/// every pivot L_jj² [`pivot_is_positive`] against D_jj, and `significant(j)` for every j.
+/// The Cholesky factorisation D = L Lᵀ of a D that passes: every pivot L_jj²
+/// [`pivot_is_positive`] against D_jj, and `significant(j)` for every j.
 ///
 /// # Errors
 /// [`DynamicsError::SingularMassMatrix`] otherwise.
+pub(crate) fn cholesky_checked<T: RealField + Copy, const N: usize>(
+    d: &SMatrix<T, N, N>,
+    significant: impl Fn(usize) -> bool,
+) -> Result<Cholesky<T, Const<N>>, DynamicsError> {
+    let chol = d.cholesky().ok_or(DynamicsError::SingularMassMatrix)?;
+    let l = chol.l_dirty();
+    match (0..N).all(|j| pivot_is_positive(N, l[(j, j)] * l[(j, j)], d[(j, j)]) && significant(j)) {
+        true => Ok(chol),
+        false => Err(DynamicsError::SingularMassMatrix),
+    }
+}
+
+/// x = D⁻¹ b by the factorisation of [`cholesky_checked`], `b` computed only for a D
+/// that passes.
+///
+/// # Errors
+/// [`DynamicsError::SingularMassMatrix`] when D does not pass.
 pub(crate) fn solve_checked<T: RealField + Copy, const N: usize>(
     d: &SMatrix<T, N, N>,
     significant: impl Fn(usize) -> bool,
     b: impl FnOnce() -> SVector<T, N>,
 ) -> Result<SVector<T, N>, DynamicsError> {
-    let chol = d.cholesky().ok_or(DynamicsError::SingularMassMatrix)?;
-    let l = chol.l_dirty();
-    match (0..N).all(|j| pivot_is_positive(N, l[(j, j)] * l[(j, j)], d[(j, j)]) && significant(j)) {
-        true => Ok(chol.solve(&b())),
-        false => Err(DynamicsError::SingularMassMatrix),
-    }
+    cholesky_checked(d, significant).map(|chol| chol.solve(&b()))
 }

@@ -1,6 +1,13 @@
-//! The [`Dynamics`] trait: D(q) q̈ + C(q, q̇) q̇ + G(q) = τ.
+//! The [`Dynamics`] trait, D(q) q̈ + C(q, q̇) q̇ + G(q) = τ, and [`DynamicsDerivatives`],
+//! its derivatives.
 
 use nalgebra::{RealField, SMatrix, SVector};
+
+/// ∂τ/∂q and ∂τ/∂q̇, or ∂q̈/∂q and ∂q̈/∂q̇: two N×N matrices.
+pub type Partials<T, const N: usize> = (SMatrix<T, N, N>, SMatrix<T, N, N>);
+
+/// ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = D⁻¹: three N×N matrices.
+pub type ForwardPartials<T, const N: usize> = (SMatrix<T, N, N>, SMatrix<T, N, N>, SMatrix<T, N, N>);
 
 use super::forward::{solve_checked, DynamicsError};
 use crate::kinematics::Kinematics;
@@ -75,5 +82,85 @@ pub trait Dynamics<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
     fn forward_dynamics(&self, q: &SVector<T, N>, qd: &SVector<T, N>, tau: &SVector<T, N>) -> SVector<T, N> {
         self.try_forward_dynamics(q, qd, tau)
             .unwrap_or_else(|_| SVector::repeat(nalgebra::convert(f64::NAN)))
+    }
+}
+
+/// The derivatives of the dynamics, for linearisation (MPC, iLQR, DDP), sensitivity
+/// analysis and gradient-based trajectory optimisation:
+///
+/// - ∂τ/∂q and ∂τ/∂q̇ of inverse dynamics τ(q, q̇, q̈) (∂τ/∂q̈ is D(q));
+/// - D(q)⁻¹;
+/// - ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = D⁻¹ of forward dynamics q̈ = FD(q, q̇, τ), which follow
+///   from τ(q, q̇, FD(q, q̇, τ)) = τ: ∂q̈/∂x = −D⁻¹ ∂τ/∂x for x = q, q̇, with ∂τ/∂x taken
+///   at q̈ = FD(q, q̇, τ).
+///
+/// A trait of its own beside [`Dynamics`] rather than more methods on it: they have no
+/// default body that [`Dynamics`]' methods could give them (no exact derivative follows
+/// from D, C, G and τ as functions), and required methods on [`Dynamics`] would break
+/// every implementation outside this crate. `#[robot]` implements both wherever the table
+/// has inertial parameters for every link, with straight-line bodies from the symbolic
+/// differentiation of its Newton–Euler recursion; [`DhChain`](crate::DhChain) by the tangent
+/// Newton–Euler pass of [`derivatives`](super::derivatives), an independent algorithm the
+/// generated code is checked against.
+///
+/// D is singular on the terms of [`Dynamics::try_forward_dynamics`] (the same pivot
+/// test), and the `try_` methods return [`DynamicsError::SingularMassMatrix`] where it is;
+/// the others return NaN there, never panic.
+///
+/// ```
+/// use denavit_runtime::{DhChain, DhTable, Dynamics, DynamicsDerivatives};
+/// use denavit_runtime::nalgebra::{SMatrix, SVector};
+///
+/// let table = DhTable::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/puma560.toml")).unwrap();
+/// let puma = DhChain::<f64, 6>::from_table(&table).unwrap();
+/// let (q, qd, qdd) = (SVector::<f64, 6>::repeat(0.3), SVector::repeat(-0.2), SVector::repeat(0.5));
+/// let (dtau_dq, _dtau_dqd) = puma.inverse_dynamics_derivatives(&q, &qd, &qdd);
+/// // Column 2 against a central difference along q_2.
+/// let (h, e) = (1e-6, SVector::<f64, 6>::ith(1, 1e-6));
+/// let fd = (puma.inverse_dynamics(&(q + e), &qd, &qdd) - puma.inverse_dynamics(&(q - e), &qd, &qdd)) / (2.0 * h);
+/// assert!((fd - dtau_dq.column(1)).amax() < 1e-6);
+/// // D⁻¹ D = 1.
+/// let minv = puma.mass_matrix_inverse(&q);
+/// assert!((minv * puma.mass_matrix(&q) - SMatrix::<f64, 6, 6>::identity()).amax() < 1e-10);
+/// ```
+pub trait DynamicsDerivatives<T: RealField + Copy, const N: usize>: Dynamics<T, N> {
+    /// (∂τ/∂q, ∂τ/∂q̇) of inverse dynamics τ = D(q) q̈ + C(q, q̇) q̇ + G(q) at (q, q̇, q̈),
+    /// N×N each: entry (i, j) is ∂τ_i/∂q_j, ∂τ_i/∂q̇_j. (∂τ/∂q̈ = D(q), [`Dynamics::mass_matrix`].)
+    fn inverse_dynamics_derivatives(&self, q: &SVector<T, N>, qd: &SVector<T, N>, qdd: &SVector<T, N>) -> Partials<T, N>;
+
+    /// D(q)⁻¹, symmetric positive definite, N×N; D is factorised and tested as in
+    /// [`Dynamics::try_forward_dynamics`].
+    ///
+    /// # Errors
+    /// [`DynamicsError::SingularMassMatrix`] when D(q) is not positive definite.
+    fn try_mass_matrix_inverse(&self, q: &SVector<T, N>) -> Result<SMatrix<T, N, N>, DynamicsError>;
+
+    /// D(q)⁻¹ as [`DynamicsDerivatives::try_mass_matrix_inverse`]; every entry NaN where
+    /// D(q) is not positive definite (never a panic).
+    fn mass_matrix_inverse(&self, q: &SVector<T, N>) -> SMatrix<T, N, N> {
+        self.try_mass_matrix_inverse(q).unwrap_or_else(|_| SMatrix::repeat(nalgebra::convert(f64::NAN)))
+    }
+
+    /// (∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ) of forward dynamics q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)) at
+    /// (q, q̇, τ), N×N each: ∂q̈/∂q = −D⁻¹ ∂τ/∂q, ∂q̈/∂q̇ = −D⁻¹ ∂τ/∂q̇ with ∂τ/∂q, ∂τ/∂q̇ of
+    /// [`DynamicsDerivatives::inverse_dynamics_derivatives`] at q̈ = FD(q, q̇, τ), and
+    /// ∂q̈/∂τ = D⁻¹.
+    ///
+    /// # Errors
+    /// [`DynamicsError::SingularMassMatrix`] when D(q) is not positive definite.
+    fn try_forward_dynamics_derivatives(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        tau: &SVector<T, N>,
+    ) -> Result<ForwardPartials<T, N>, DynamicsError>;
+
+    /// [`DynamicsDerivatives::try_forward_dynamics_derivatives`]; every entry of the three
+    /// NaN where D(q) is not positive definite (never a panic).
+    fn forward_dynamics_derivatives(&self, q: &SVector<T, N>, qd: &SVector<T, N>, tau: &SVector<T, N>) -> ForwardPartials<T, N> {
+        self.try_forward_dynamics_derivatives(q, qd, tau).unwrap_or_else(|_| {
+            let nan = SMatrix::repeat(nalgebra::convert(f64::NAN));
+            (nan, nan, nan)
+        })
     }
 }

@@ -191,25 +191,14 @@ pub fn inverse_dynamics<T: RealField + Copy, const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::table::{Convention, DhTable, Joint, Transform};
-
-    fn chain(convention: Convention) -> DhChain<f64, 3> {
-        let mut t = DhTable::new("rpr", convention)
-            .with_joints([
-                Joint::revolute(0.1, 0.3, 0.2, 0.7),
-                Joint::prismatic(-0.4, 0.2, 0.1, -1.2),
-                Joint::revolute(0.0, 0.1, 0.3, 0.5),
-            ])
-            .unwrap();
-        t.base = Some(Transform { xyz: [0.1, -0.2, 0.3], rpy: [0.3, -0.2, 0.9] });
-        DhChain::from_table(&t).unwrap()
-    }
+    use crate::dynamics::test_chain::rpr;
+    use crate::model::table::Convention;
 
     /// ∂T_k/∂q_i = Δ_i T_k against central differences of the frames, both conventions.
     #[test]
     fn delta_is_the_derivative_of_the_frames() {
         for convention in [Convention::Standard, Convention::Modified] {
-            let c = chain(convention);
+            let c = rpr(convention);
             let q = SVector::from([0.4, 0.3, -0.8]);
             let t = Terms::new(&c, &q);
             let frames = c.frames(&q);

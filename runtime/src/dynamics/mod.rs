@@ -2,11 +2,13 @@
 //! and one algorithm a file: Euler–Lagrange from the pseudo-inertias ([`lagrange`]), the
 //! recursive Newton–Euler algorithm ([`rnea`]), the composite-rigid-body algorithm
 //! ([`crba`]) on the spatial vectors they share (`spatial.rs`), forward dynamics by a
-//! checked Cholesky solve ([`pivot_is_positive`], `forward.rs`), and the generic chain's
+//! checked Cholesky solve ([`pivot_is_positive`], `forward.rs`), the derivatives of
+//! inverse dynamics by tangent Newton–Euler passes ([`derivatives`]), and the generic chain's
 //! implementation by the fastest of them (`chain_dynamics.rs`).
 
 mod chain_dynamics;
 pub mod crba;
+pub mod derivatives;
 mod forward;
 mod interface;
 pub mod lagrange;
@@ -14,4 +16,32 @@ pub mod rnea;
 mod spatial;
 
 pub use forward::{pivot_is_positive, DynamicsError};
-pub use interface::Dynamics;
+pub use interface::{Dynamics, DynamicsDerivatives, ForwardPartials, Partials};
+
+/// The unit tests' chain.
+#[cfg(test)]
+mod test_chain {
+    use nalgebra::{Matrix3, Vector3};
+
+    use crate::model::table::{Convention, DhTable, Joint, Transform};
+    use crate::{DhChain, Inertial};
+
+    /// Revolute–prismatic–revolute with odd twists, a base, and inertia (products
+    /// included) on every link.
+    pub(crate) fn rpr(convention: Convention) -> DhChain<f64, 3> {
+        let mut t = DhTable::new("rpr", convention)
+            .with_joints([
+                Joint::revolute(0.1, 0.3, 0.2, 0.7),
+                Joint::prismatic(-0.4, 0.2, 0.1, -1.2),
+                Joint::revolute(0.0, 0.1, 0.3, 0.5),
+            ])
+            .unwrap();
+        for (k, j) in t.joints.iter_mut().enumerate() {
+            let m = 1.0 + k as f64;
+            let inertia = Matrix3::new(0.03, 0.001, -0.002, 0.001, 0.02, 0.0005, -0.002, 0.0005, 0.025) * m;
+            j.inertial = Some(Inertial { mass: m, com: Vector3::new(0.05, -0.02, 0.1 * m), inertia });
+        }
+        t.base = Some(Transform { xyz: [0.1, -0.2, 0.3], rpy: [0.3, -0.2, 0.9] });
+        DhChain::from_table(&t).unwrap()
+    }
+}

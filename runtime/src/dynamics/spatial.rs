@@ -3,7 +3,7 @@
 //! link is expressed in the one frame, so the DH convention and the base only enter
 //! through the link frames T_k and the joint twists.
 
-use core::ops::{Add, AddAssign, Mul};
+use core::ops::{Add, AddAssign, Mul, Sub};
 
 use nalgebra::{Matrix3, Matrix4, RealField, SVector, Vector3};
 
@@ -49,6 +49,13 @@ impl<T: RealField + Copy> Add for Spatial<T> {
     type Output = Self;
     fn add(self, o: Self) -> Self {
         Self { angular: self.angular + o.angular, linear: self.linear + o.linear }
+    }
+}
+
+impl<T: RealField + Copy> Sub for Spatial<T> {
+    type Output = Self;
+    fn sub(self, o: Self) -> Self {
+        Self { angular: self.angular - o.angular, linear: self.linear - o.linear }
     }
 }
 
