@@ -1,13 +1,14 @@
 //! Extreme but valid tables: one joint, sixteen joints ([`denavit::table::MAX_JOINTS`]),
 //! only prismatic joints, only parallel axes (a planar 6R), and joint angles of ±1e3 rad.
 //! Each expands (so it passed the expansion-time self-check) and agrees with its runtime
-//! twin `X::chain()`: K, J, D, C, G, τ and q̈ at random states and at |q_i| ≈ 1e3 rad.
+//! twin `X::chain()`: K, J, D, C, G, τ, q̈ and the derivatives ∂τ/∂q, ∂τ/∂q̇, ∂q̈/∂q, ∂q̈/∂q̇,
+//! D⁻¹ at random states and at |q_i| ≈ 1e3 rad.
 
 mod common;
 
-use common::{config, rel_error};
+use common::{central, config, five_point, rel_error};
 use denavit::nalgebra::SVector;
-use denavit::{DhChain, Dynamics, Kinematics, SplitMix64};
+use denavit::{DhChain, Dynamics, DynamicsDerivatives, Kinematics, SplitMix64};
 
 /// Random states per table.
 const SAMPLES: usize = 30;
@@ -25,9 +26,9 @@ fn kinematics_agree<const N: usize>(robot: &impl Kinematics<f64, N>, runtime: &D
     }
 }
 
-/// Kinematics and dynamics of `robot` against the runtime at (q, q̇, q̈).
+/// Kinematics, dynamics and their derivatives of `robot` against the runtime at (q, q̇, q̈).
 fn dynamics_agree<const N: usize>(
-    robot: &impl Dynamics<f64, N>,
+    robot: &impl DynamicsDerivatives<f64, N>,
     runtime: &DhChain<f64, N>,
     [q, qd, qdd]: [SVector<f64, N>; 3],
     tol: f64,
@@ -43,6 +44,14 @@ fn dynamics_agree<const N: usize>(
     let fd = robot.try_forward_dynamics(&q, &qd, &tau).unwrap_or_else(|e| panic!("forward_dynamics: {e} at {at}"));
     let fd_rt = runtime.try_forward_dynamics(&q, &qd, &tau).unwrap_or_else(|e| panic!("runtime forward_dynamics: {e} at {at}"));
     check("forward_dynamics", rel_error(&fd, &fd_rt));
+    let ((gq, gqd), (rq, rqd)) = (robot.inverse_dynamics_derivatives(&q, &qd, &qdd), runtime.inverse_dynamics_derivatives(&q, &qd, &qdd));
+    check("∂τ/∂q", rel_error(&gq, &rq));
+    check("∂τ/∂q̇", rel_error(&gqd, &rqd));
+    let generated = robot.try_forward_dynamics_derivatives(&q, &qd, &tau).unwrap_or_else(|e| panic!("forward_dynamics_derivatives: {e} at {at}"));
+    let rt = runtime.try_forward_dynamics_derivatives(&q, &qd, &tau).unwrap_or_else(|e| panic!("runtime forward_dynamics_derivatives: {e} at {at}"));
+    check("∂q̈/∂q", rel_error(&generated.0, &rt.0));
+    check("∂q̈/∂q̇", rel_error(&generated.1, &rt.1));
+    check("D⁻¹", rel_error(&generated.2, &rt.2));
 }
 
 /// Random states: q within the limits (revolute without limits in [−π, π]), q̇, q̈ in
@@ -181,5 +190,24 @@ fn sixteen_joints_agree_with_the_runtime() {
     let runtime = Sixteen::chain();
     for s in states(&runtime, 65) {
         dynamics_agree(&Sixteen, &runtime, s, 1e-10);
+    }
+}
+
+/// The runtime's derivatives of the sixteen joints against central differences of its τ and
+/// q̈ (1e-6 relative), as `dynamics_derivatives.rs` checks the zoo's.
+#[test]
+fn sixteen_joints_derivatives_are_the_differences() {
+    let runtime = Sixteen::chain();
+    for [q, qd, qdd] in states(&runtime, 67).into_iter().step_by(3) {
+        let at = q.transpose();
+        let check = |what: &str, e: f64| assert!(e <= 1e-6, "{what}: {e:e} at {at}");
+        let (dq, dqd) = runtime.inverse_dynamics_derivatives(&q, &qd, &qdd);
+        check("∂τ/∂q", rel_error(&dq, &central(&q, |q| runtime.inverse_dynamics(q, &qd, &qdd))));
+        check("∂τ/∂q̇", rel_error(&dqd, &central(&qd, |qd| runtime.inverse_dynamics(&q, qd, &qdd))));
+        let tau = runtime.inverse_dynamics(&q, &qd, &qdd);
+        let (aq, aqd, minv) = runtime.try_forward_dynamics_derivatives(&q, &qd, &tau).unwrap_or_else(|e| panic!("{e} at {at}"));
+        check("∂q̈/∂q", rel_error(&aq, &five_point(&q, |q| runtime.forward_dynamics(q, &qd, &tau))));
+        check("∂q̈/∂q̇", rel_error(&aqd, &five_point(&qd, |qd| runtime.forward_dynamics(&q, qd, &tau))));
+        check("∂q̈/∂τ", rel_error(&minv, &five_point(&tau, |tau| runtime.forward_dynamics(&q, &qd, tau))));
     }
 }

@@ -2,14 +2,14 @@
 //! with odd cases, against the runtime twin `X::chain()`: D, C, G, τ, the bias C q̇ + G
 //! and q̈ at random states, in f64 (1e-10 relative) and in f32 (1e-3 relative to the f64
 //! runtime at the same, f32-rounded, state); the lecture's properties on the generated
-//! code; and forward dynamics of a singular D as an Err. Run with `--nocapture` for the table of
-//! worst errors.
+//! code; and forward dynamics, D⁻¹ and the forward derivatives of a singular D as an Err.
+//! Run with `--nocapture` for the table of worst errors.
 
 mod common;
 
 use common::{config, Worst};
 use denavit::nalgebra::SVector;
-use denavit::{DhChain, Dynamics, DynamicsError, SplitMix64};
+use denavit::{DhChain, Dynamics, DynamicsDerivatives, DynamicsError, SplitMix64};
 
 generated_robots!();
 
@@ -141,5 +141,30 @@ fn forward_dynamics_of_a_singular_mass_matrix_is_an_error() {
         assert_eq!(RodOnAxis.try_forward_dynamics(&q32, &qd32, &tau32), singular.map(|v| v.cast()));
         assert!(RodOnAxis.forward_dynamics(&q, &qd, &tau).iter().all(|x| x.is_nan()));
         assert_eq!(runtime.try_forward_dynamics(&q, &qd, &tau), singular, "the runtime agrees");
+    }
+}
+
+#[test]
+fn a_singular_mass_matrix_has_no_inverse_nor_forward_derivatives() {
+    let runtime = RodOnAxis::chain();
+    let mut rng = SplitMix64::new(47);
+    macro_rules! singular {
+        ($e:expr, $($what:tt)*) => {
+            assert!(matches!($e, Err(DynamicsError::SingularMassMatrix)), $($what)*)
+        };
+    }
+    for _ in 0..20 {
+        let (q, qd, tau) = state(&mut rng, &runtime);
+        singular!(RodOnAxis.try_mass_matrix_inverse(&q), "generated D⁻¹");
+        singular!(runtime.try_mass_matrix_inverse(&q), "runtime D⁻¹");
+        singular!(RodOnAxis.try_forward_dynamics_derivatives(&q, &qd, &tau), "generated ∂q̈");
+        singular!(runtime.try_forward_dynamics_derivatives(&q, &qd, &tau), "runtime ∂q̈");
+        singular!(RodOnAxis.try_mass_matrix_inverse(&q.cast::<f32>()), "generated D⁻¹ f32");
+        assert!(RodOnAxis.mass_matrix_inverse(&q).iter().all(|x| x.is_nan()));
+        let (a, b, c) = runtime.forward_dynamics_derivatives(&q, &qd, &tau);
+        assert!(a.iter().chain(b.iter()).chain(c.iter()).all(|x| x.is_nan()));
+        // ∂τ/∂q and ∂τ/∂q̇ need no inverse: finite, and equal.
+        let (g, r) = (RodOnAxis.inverse_dynamics_derivatives(&q, &qd, &tau), runtime.inverse_dynamics_derivatives(&q, &qd, &tau));
+        assert!(common::rel_error(&g.0, &r.0) < 1e-12 && common::rel_error(&g.1, &r.1) < 1e-12);
     }
 }

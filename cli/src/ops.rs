@@ -20,9 +20,9 @@ pub(crate) fn run(path: &Path, as_json: bool) -> Result<String, String> {
             .collect();
         return Ok(Value::Object(map).to_string() + "\n");
     }
-    let mut out = format!("{}\n{:<18}{:>8}{:>8}{:>6}{:>6}{:>6}{:>9}{:>7}\n", table.name, "function", "add", "mul", "neg", "div", "sqrt", "sin_cos", "atan2");
+    let mut out = format!("{}\n{:<30}{:>8}{:>8}{:>6}{:>6}{:>6}{:>9}{:>7}\n", table.name, "function", "add", "mul", "neg", "div", "sqrt", "sin_cos", "atan2");
     for (name, c) in &counts {
-        let _ = writeln!(out, "{name:<18}{:>8}{:>8}{:>6}{:>6}{:>6}{:>9}{:>7}", c.add, c.mul, c.neg, c.div, c.sqrt, c.sin_cos, c.atan2);
+        let _ = writeln!(out, "{name:<30}{:>8}{:>8}{:>6}{:>6}{:>6}{:>9}{:>7}", c.add, c.mul, c.neg, c.div, c.sqrt, c.sin_cos, c.atan2);
     }
     Ok(out)
 }

@@ -10,7 +10,7 @@ use std::fmt;
 
 use denavit_runtime::nalgebra::{DMatrix, SVector};
 use denavit_runtime::sample;
-use denavit_runtime::{with_dof, DhChain, DhTable, Dynamics, Kinematics, TableError};
+use denavit_runtime::{with_dof, DhChain, DhTable, Dynamics, DynamicsDerivatives, Kinematics, TableError};
 
 use denavit_runtime::closed_form::ClosedFormIkError;
 
@@ -186,6 +186,29 @@ fn check_dynamics_n<const N: usize>(table: &DhTable, model: &DynamicsModel, tol:
         if let Ok(qdd) = chain.try_forward_dynamics(&qv, &qdv, &tauv) {
             probe.compare_conditioned("forward_dynamics", &model.forward_dynamics.qdd, &column(qdd), condition(&d))?;
         }
+        check_derivatives(&chain, model, &probe, [qv, qdv, qddv, tauv], &d)?;
+    }
+    Ok(())
+}
+
+/// The derivatives of the model against `DhChain`'s at one state: ∂τ/∂q and ∂τ/∂q̇ as
+/// [`Probe::compare`], D⁻¹ and ∂q̈/∂q, ∂q̈/∂q̇ (solves with D) within κ(D) tol.
+fn check_derivatives<const N: usize>(
+    chain: &DhChain<f64, N>,
+    model: &DynamicsModel,
+    probe: &Probe<'_>,
+    [q, qd, qdd, tau]: [SVector<f64, N>; 4],
+    d: &DMatrix<f64>,
+) -> Result<(), GenerateError> {
+    let dv = &model.derivatives;
+    let (dq, dqd) = chain.inverse_dynamics_derivatives(&q, &qd, &qdd);
+    probe.compare("inverse_dynamics_derivatives: ∂τ/∂q", &dv.dtau_dq, &dynamic(&dq))?;
+    probe.compare("inverse_dynamics_derivatives: ∂τ/∂q̇", &dv.dtau_dqd, &dynamic(&dqd))?;
+    if let Ok((dq, dqd, minv)) = chain.try_forward_dynamics_derivatives(&q, &qd, &tau) {
+        let kappa = condition(d);
+        probe.compare_conditioned("mass_matrix_inverse", &dv.mass_matrix_inverse, &dynamic(&minv), kappa)?;
+        probe.compare_conditioned("forward_dynamics_derivatives: ∂q̈/∂q", &dv.dqdd_dq, &dynamic(&dq), kappa)?;
+        probe.compare_conditioned("forward_dynamics_derivatives: ∂q̈/∂q̇", &dv.dqdd_dqd, &dynamic(&dqd), kappa)?;
     }
     Ok(())
 }
@@ -234,6 +257,19 @@ mod tests {
         m.forward_dynamics.qdd[2] = m.forward_dynamics.qdd[1];
         let msg = self_check_message(check_dynamics(&t, &m, 1e-9, 4));
         assert!(msg.starts_with("forward_dynamics[(2, 0)] differs"), "{msg}");
+    }
+
+    #[test]
+    fn wrong_derivatives_are_caught() {
+        let t = puma();
+        let mut m = dynamics::model(&t).unwrap();
+        m.derivatives.dtau_dqd[7] = m.derivatives.dtau_dqd[8];
+        let msg = self_check_message(check_dynamics(&t, &m, 1e-9, 4));
+        assert!(msg.starts_with("inverse_dynamics_derivatives: ∂τ/∂q̇[(1, 1)] differs"), "{msg}");
+        let mut m = dynamics::model(&t).unwrap();
+        m.derivatives.dqdd_dq[13] = m.derivatives.dqdd_dq[12];
+        let msg = self_check_message(check_dynamics(&t, &m, 1e-9, 4));
+        assert!(msg.starts_with("forward_dynamics_derivatives: ∂q̈/∂q[(2, 1)] differs"), "{msg}");
     }
 
     #[test]

@@ -91,19 +91,27 @@ fn used(dag: &Dag, ids: &[Id], roots: &[Id]) -> Vec<Id> {
     ids.iter().copied().filter(|id| live[id.index()]).collect()
 }
 
+/// The entries of D that a solve with roots `solve` reads through its own nodes (D_ij − …
+/// of a negated D_ij is −(…)), after D's diagonal, which the pivot test reads.
+fn d_read(model: &DynamicsModel, solve: &[Id]) -> Vec<Id> {
+    let n = model.dof;
+    let diagonal = (0..n).map(|j| model.mass_matrix[j * n + j]);
+    diagonal.chain(used(&model.dag, &model.mass_matrix, solve)).collect()
+}
+
+/// `pivN` of each pivot p_N.
+fn pivot_names(model: &DynamicsModel) -> impl Iterator<Item = (Id, String)> + '_ {
+    model.forward_dynamics.pivots.iter().enumerate().map(|(j, &p)| (p, format!("piv{}", j + 1)))
+}
+
 /// `mass_matrix` (D), `coriolis` (C), `gravity` (G), `inverse_dynamics` (τ), `bias`
 /// (C q̇ + G) and `forward_dynamics` (q̈), whose roots include the pivots and D, which its code tests.
 #[must_use]
 pub fn dynamics(model: &DynamicsModel) -> Vec<Function> {
-    let (n, fd) = (model.dof, &model.forward_dynamics);
+    let fd = &model.forward_dynamics;
     let function = |name, parts| Function { name, parts, named: Vec::new() };
-    let pivots = fd.pivots.iter().enumerate().map(|(j, &p)| (p, format!("piv{}", j + 1)));
     let qdd = fd.qdd.iter().enumerate().map(|(i, &x)| (x, format!("qdd{}", i + 1)));
-    // The solve reads D's entries and the bias through its own nodes (D_ij − … of a
-    // negated D_ij is −(…)); the pivot test reads D's diagonal.
     let solve = [fd.pivots.as_slice(), &fd.qdd].concat();
-    let diagonal = (0..n).map(|j| model.mass_matrix[j * n + j]);
-    let d_used: Vec<Id> = diagonal.chain(used(&model.dag, &model.mass_matrix, &solve)).collect();
     vec![
         function("mass_matrix", vec![part("D(q)", &model.mass_matrix)]),
         function("coriolis", vec![part("Christoffel symbols c_ijk", &used(&model.dag, &model.christoffel, &model.coriolis)), part("C(q, q̇): C_ij = Σ_k c_ijk q̇_k", &model.coriolis)]),
@@ -113,11 +121,49 @@ pub fn dynamics(model: &DynamicsModel) -> Vec<Function> {
         Function {
             name: "forward_dynamics",
             parts: vec![
-                part("D(q)", &d_used),
+                part("D(q)", &d_read(model, &solve)),
                 part("C q̇ + G", &used(&model.dag, &model.bias, &solve)),
                 part("q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ", &solve),
             ],
-            named: pivots.chain(qdd).collect(),
+            named: pivot_names(model).chain(qdd).collect(),
+        },
+    ]
+}
+
+/// `inverse_dynamics_derivatives` (∂τ/∂q, ∂τ/∂q̇), `mass_matrix_inverse` (D⁻¹) and
+/// `forward_dynamics_derivatives` (∂q̈/∂q, ∂q̈/∂q̇, D⁻¹), the last two with the pivots
+/// and D's diagonal among their roots, which their code tests.
+#[must_use]
+pub fn derivatives(model: &DynamicsModel) -> Vec<Function> {
+    let (fd, dv) = (&model.forward_dynamics, &model.derivatives);
+    let inverse = [fd.pivots.as_slice(), &dv.mass_matrix_inverse].concat();
+    let solved = [inverse.as_slice(), &dv.dqdd_dq, &dv.dqdd_dqd].concat();
+    let qdd = fd.qdd.iter().enumerate().map(|(i, &x)| (x, format!("qdd{}", i + 1)));
+    vec![
+        Function {
+            name: "inverse_dynamics_derivatives",
+            parts: vec![
+                part("∂τ/∂q, by differentiating the Newton–Euler τ", &dv.dtau_dq),
+                part("∂τ/∂q̇", &dv.dtau_dqd),
+            ],
+            named: Vec::new(),
+        },
+        Function {
+            name: "mass_matrix_inverse",
+            parts: vec![part("D(q)", &d_read(model, &inverse)), part("D⁻¹ = Lᵀ⁻¹ diag(p)⁻¹ L⁻¹, by D = L diag(p) Lᵀ", &inverse)],
+            named: pivot_names(model).collect(),
+        },
+        Function {
+            name: "forward_dynamics_derivatives",
+            parts: vec![
+                part("D(q)", &d_read(model, &solved)),
+                part("C q̇ + G", &used(&model.dag, &model.bias, &solved)),
+                part("q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ", &used(&model.dag, &[fd.pivots.as_slice(), &fd.qdd].concat(), &solved)),
+                part("D⁻¹", &inverse),
+                part("∂q̈/∂q = −D⁻¹ ∂τ/∂q at q̈", &dv.dqdd_dq),
+                part("∂q̈/∂q̇ = −D⁻¹ ∂τ/∂q̇ at q̈", &dv.dqdd_dqd),
+            ],
+            named: pivot_names(model).chain(qdd).collect(),
         },
     ]
 }

@@ -28,7 +28,7 @@ fn counts(models: &Models) -> Vec<(&'static str, OpCounts)> {
     let k = &models.kinematics;
     let mut out: Vec<_> = functions::kinematics(k).iter().map(|f| (f.name, f.count(&k.dag))).collect();
     if let Some(d) = &models.dynamics {
-        out.extend(functions::dynamics(d).iter().map(|f| (f.name, f.count(&d.dag))));
+        out.extend(functions::dynamics(d).iter().chain(&functions::derivatives(d)).map(|f| (f.name, f.count(&d.dag))));
     }
     if let Ok(ik) = &models.ik {
         out.push(("ik_all", ik.function().count(&ik.dag)));
@@ -45,10 +45,11 @@ pub fn generate(table: &DhTable, ident: &Ident) -> Result<Generated, GenerateErr
     let models = checked_models(table)?;
     let kinematics = emit::kinematics_impl(table, &models.kinematics, ident);
     let dynamics = models.dynamics.as_ref().map(|d| emit::dynamics_impl(d, ident));
+    let derivatives = models.dynamics.as_ref().map(|d| emit::derivatives_impl(d, ident));
     let mut items = kinematics.items;
     let mut sections = kinematics.sections;
     let ik = models.ik.as_ref().ok().map(|m| emit::ik_impl(m, &models.kinematics, ident));
-    for emitted in dynamics.into_iter().chain(ik) {
+    for emitted in dynamics.into_iter().chain(derivatives).chain(ik) {
         items.extend(emitted.items);
         sections.extend(emitted.sections);
     }

@@ -17,7 +17,7 @@ fn robot(name: &str) -> DhTable {
 }
 
 /// (robot, function, [add, mul, neg, div, sqrt, sin_cos, atan2]) as reached.
-const PINNED: [(&str, &str, [usize; 7]); 47] = [
+const PINNED: [(&str, &str, [usize; 7]); 59] = [
     // closed-form IK: the straight-line code of every candidate, with the cosines and
     // sines its K(q) check takes
     ("scara", "ik_all", [33, 51, 2, 3, 4, 0, 5]),
@@ -67,6 +67,19 @@ const PINNED: [(&str, &str, [usize; 7]); 47] = [
     ("iiwa7", "inverse_dynamics", [175, 240, 0, 0, 0, 6, 0]),
     ("iiwa7", "bias", [161, 233, 2, 0, 0, 6, 0]),
     ("iiwa7", "forward_dynamics", [364, 502, 0, 7, 0, 6, 0]),
+    // the derivatives: τ differentiated on the DAG, solves with the LDLᵀ factors
+    ("scara", "inverse_dynamics_derivatives", [19, 31, 2, 0, 0, 1, 0]),
+    ("scara", "mass_matrix_inverse", [11, 17, 2, 3, 0, 1, 0]),
+    ("scara", "forward_dynamics_derivatives", [57, 89, 5, 3, 0, 1, 0]),
+    ("puma560", "inverse_dynamics_derivatives", [704, 949, 6, 0, 0, 5, 0]),
+    ("puma560", "mass_matrix_inverse", [170, 225, 6, 6, 0, 4, 0]),
+    ("puma560", "forward_dynamics_derivatives", [1299, 1657, 16, 6, 0, 5, 0]),
+    ("ur5", "inverse_dynamics_derivatives", [692, 879, 4, 0, 0, 5, 0]),
+    ("ur5", "mass_matrix_inverse", [172, 231, 5, 6, 0, 5, 0]),
+    ("ur5", "forward_dynamics_derivatives", [1322, 1627, 16, 6, 0, 5, 0]),
+    ("iiwa7", "inverse_dynamics_derivatives", [1442, 2033, 24, 0, 0, 6, 0]),
+    ("iiwa7", "mass_matrix_inverse", [245, 332, 8, 7, 0, 5, 0]),
+    ("iiwa7", "forward_dynamics_derivatives", [2353, 3106, 20, 7, 0, 6, 0]),
 ];
 
 #[test]

@@ -157,7 +157,7 @@ fn puma_counts() {
     let names: Vec<_> = op_counts(&t).unwrap().into_iter().map(|(n, _)| n).collect();
     assert_eq!(
         names,
-        ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd", "mass_matrix", "coriolis", "gravity", "inverse_dynamics", "bias", "forward_dynamics", "ik_all"]
+        ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd", "mass_matrix", "coriolis", "gravity", "inverse_dynamics", "bias", "forward_dynamics", "inverse_dynamics_derivatives", "mass_matrix_inverse", "forward_dynamics_derivatives", "ik_all"]
     );
     let d = count_of(&t, "mass_matrix");
     assert!(d.mul <= 112 && d.add <= 90, "{d:?}");
@@ -169,6 +169,15 @@ fn puma_counts() {
     assert!(tau.mul <= 194 && tau.add <= 145, "{tau:?}");
     let fd = count_of(&t, "forward_dynamics");
     assert!(fd.mul <= 381 && fd.div == 6 && fd.sqrt == 0, "{fd:?}");
+    // The derivatives share τ's subexpressions: ∂τ/∂q and ∂τ/∂q̇ (2N = 12 directions) cost
+    // less than 6 τ; D⁻¹ and the forward derivatives divide only by the pivots.
+    let ops = |c: OpCounts| c.add + c.mul + c.neg;
+    let dtau = count_of(&t, "inverse_dynamics_derivatives");
+    assert!(ops(dtau) < 6 * ops(tau) && dtau.div == 0, "{dtau:?}");
+    let minv = count_of(&t, "mass_matrix_inverse");
+    assert!(minv.div == 6 && minv.sqrt == 0, "{minv:?}");
+    let dfd = count_of(&t, "forward_dynamics_derivatives");
+    assert!(ops(dfd) < ops(dtau) + ops(minv) + 2 * ops(fd) && dfd.div == 6, "{dfd:?}");
 }
 
 #[test]

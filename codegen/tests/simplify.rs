@@ -186,3 +186,20 @@ fn a_constant_minus_its_multiple_keeps_the_product() {
     // k − k·x, not k·(1 − x): the same cost, and k·x can be shared.
     assert_simplifies("(* 3 (- 1 (sin q1)))", "(- 3 (* 3 (sin q1)))");
 }
+
+#[test]
+fn substitution_replaces_a_variable_and_folds() {
+    let mut dag = Dag::new();
+    let e = dag.parse("(+ (* qdd1 (sin q1)) (* qdd2 qd1))").unwrap();
+    let (x, zero) = (dag.parse("(cos q2)").unwrap(), dag.parse("0").unwrap());
+    let with = |v: Var| match v {
+        Var::Qdd(0) => Some(x),
+        Var::Qdd(1) => Some(zero),
+        _ => None,
+    };
+    let got = dag.substitute(&[e], &with);
+    assert_eq!(dag.print(got[0]), "(* (sin q1) (cos q2))");
+    // A root without the variables is itself.
+    let q1 = dag.parse("(sin q1)").unwrap();
+    assert_eq!(dag.substitute(&[q1], &with), [q1]);
+}

@@ -1,7 +1,7 @@
 //! What the integration tests share: the robot zoo and deterministic random numbers.
 #![allow(dead_code, unreachable_pub)]
 
-use denavit::nalgebra::SVector;
+use denavit::nalgebra::{SMatrix, SVector};
 use denavit::{sample, DhChain, DhTable, SplitMix64};
 
 /// Calls `$body` as a generic function `fn<const N: usize>(name: &str, chain: DhChain<f64, N>)`
@@ -62,6 +62,28 @@ pub fn rel_error<const R: usize, const C: usize>(
     b: &denavit::nalgebra::SMatrix<f64, R, C>,
 ) -> f64 {
     (a - b).amax() / (1.0 + b.amax())
+}
+
+/// The difference quotient Σ_k w_k f(x + k h e_j) / h of each column j.
+pub fn difference<const N: usize>(x: &SVector<f64, N>, f: impl Fn(&SVector<f64, N>) -> SVector<f64, N>, h: f64, stencil: &[(f64, f64)]) -> SMatrix<f64, N, N> {
+    let mut m = SMatrix::<f64, N, N>::zeros();
+    for j in 0..N {
+        let at = |k: f64| f(&(x + SVector::<f64, N>::from_fn(|r, _| if r == j { k * h } else { 0.0 })));
+        m.set_column(j, &(stencil.iter().fold(SVector::zeros(), |acc, &(k, w)| acc + at(k) * w) / h));
+    }
+    m
+}
+
+/// The central difference (f(x + h e_j) − f(x − h e_j)) / 2h, h = 1e-6.
+pub fn central<const N: usize>(x: &SVector<f64, N>, f: impl Fn(&SVector<f64, N>) -> SVector<f64, N>) -> SMatrix<f64, N, N> {
+    difference(x, f, 1e-6, &[(1.0, 0.5), (-1.0, -0.5)])
+}
+
+/// The five-point central difference (−f(x + 2h) + 8 f(x + h) − 8 f(x − h) + f(x − 2h)) / 12h,
+/// h = 1e-4: error O(h⁴) from truncation and ε κ(D) |q̈| / h from rounding, where for forward
+/// dynamics (a solve with D) the two-point difference at 1e-6 leaves errors near 1e-6.
+pub fn five_point<const N: usize>(x: &SVector<f64, N>, f: impl Fn(&SVector<f64, N>) -> SVector<f64, N>) -> SMatrix<f64, N, N> {
+    difference(x, f, 1e-4, &[(-2.0, 1.0 / 12.0), (-1.0, -8.0 / 12.0), (1.0, 8.0 / 12.0), (2.0, -1.0 / 12.0)])
 }
 
 /// The worst relative error ([`rel_error`]) of each compared function of one robot,

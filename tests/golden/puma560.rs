@@ -42,6 +42,9 @@
 /// | `inverse_dynamics` | 142 | 194 | 0 | 0 | 0 | 5 | 0 |
 /// | `bias` | 122 | 182 | 1 | 0 | 0 | 5 | 0 |
 /// | `forward_dynamics` | 273 | 373 | 0 | 6 | 0 | 5 | 0 |
+/// | `inverse_dynamics_derivatives` | 704 | 949 | 6 | 0 | 0 | 5 | 0 |
+/// | `mass_matrix_inverse` | 170 | 225 | 6 | 6 | 0 | 4 | 0 |
+/// | `forward_dynamics_derivatives` | 1299 | 1657 | 16 | 6 | 0 | 5 | 0 |
 /// | `ik_all` | 246 | 452 | 78 | 24 | 35 | 8 | 30 |
 pub struct Puma560;
 #[allow(clippy::approx_constant, clippy::unreadable_literal)]
@@ -2054,6 +2057,1972 @@ impl<
         ::core::result::Result::Ok(
             SVector::<T, 6>::from_column_slice(&[qdd1, qdd2, qdd3, qdd4, qdd5, qdd6]),
         )
+    }
+}
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+impl<
+    T: ::denavit::__private::nalgebra::RealField + Copy,
+> ::denavit::__private::denavit_runtime::DynamicsDerivatives<T, 6> for Puma560 {
+    /// (∂τ/∂q, ∂τ/∂q̇) at (q, q̇, q̈), N×N each, entry (i, j) = ∂τ_i/∂q_j, ∂τ_i/∂q̇_j: the customized Newton–Euler τ differentiated symbolically at expansion (∂τ/∂q̈ is D(q)).
+    ///
+    /// Straight-line code: 949 mul, 704 add, 6 neg, 0 div, 0 sqrt, 5 sin_cos.
+    #[inline]
+    fn inverse_dynamics_derivatives(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 6>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 6>,
+        qdd: &::denavit::__private::nalgebra::SVector<T, 6>,
+    ) -> (
+        ::denavit::__private::nalgebra::SMatrix<T, 6, 6>,
+        ::denavit::__private::nalgebra::SMatrix<T, 6, 6>,
+    ) {
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(9.81);
+        let k2: T = convert(-0.0070992);
+        let k3: T = convert(-0.6903913435000002);
+        let k4: T = convert(-1.601861202);
+        let k5: T = convert(-0.023751);
+        let k6: T = convert(1.7481140020000003);
+        let d3: T = convert(0.15005);
+        let a2_d4: T = convert(0.4318);
+        let k7: T = convert(-0.011273199000000001);
+        let k8: T = convert(0.32511984550000006);
+        let k9: T = convert(-0.0047376);
+        let k10: T = convert(0.35865007050000003);
+        let a3: T = convert(0.0203);
+        let k11: T = convert(0.0002999999999999999);
+        let k12: T = convert(0.0015999999999999999);
+        let k13: T = convert(0.0028799999999999997);
+        let k14: T = convert(0.00024216);
+        let k15: T = convert(0.00064216);
+        let k16: T = convert(0.00004);
+        let k17: T = convert(0.8913300000000002);
+        let k18: T = convert(0.025374999999999998);
+        let two: T = convert(2.0);
+        let two_a2_d4: T = convert(0.8636);
+        let two_a3: T = convert(0.0406);
+        let k19: T = convert(0.3848762940000001);
+        let k20: T = convert(0.010956925);
+        let k21: T = convert(0.050749999999999997);
+        let k22: T = convert(1.7826600000000004);
+        let k23: T = convert(0.0057599999999999995);
+        let k24: T = convert(37.2347379);
+        let k25: T = convert(1.024164);
+        let k26: T = convert(-0.00064216);
+        let k27: T = convert(0.6903913435000002);
+        let k28: T = convert(0.023751);
+        let two_d3: T = convert(0.3001);
+        let k29: T = convert(0.7697525880000002);
+        let k30: T = convert(0.02191385);
+        // sin and cos of the joint angles
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            q[5],
+        ]);
+        // ∂τ/∂q, by differentiating the Newton–Euler τ
+        let t1 = k1 * s2;
+        let t2 = k1 * c2;
+        let t3 = s2 * qd[0];
+        let t4 = c2 * qd[0];
+        let t5 = s2 * qdd[0];
+        let t6 = c2 * qdd[0];
+        let t7 = qd[1] * t4;
+        let t8 = qd[1] * t3;
+        let t9 = t5 + t7;
+        let t10 = t6 - t8;
+        let t11 = t4 * t4;
+        let t12 = t3 * t4;
+        let t13 = t7 + t9;
+        let t14 = k2 * t10;
+        let t15 = k2 * t9;
+        let t16 = k2 * t4;
+        let t17 = k3 * qd[1];
+        let t18 = t17 + (k4 * t3 + t16);
+        let t19 = k2 * t3;
+        let t20 = k5 * qd[1];
+        let t21 = t19 + t20;
+        let t22 = k6 * qd[1] + (k3 * t3 + k5 * t4);
+        let t23 = t4 * t22;
+        let t24 = t3 * t22;
+        let t25 = d3 * t6;
+        let t26 = d3 * t5;
+        let t27 = a2_d4 * (t8 - t10) - d3 * (qd[0] * qd[0]);
+        let t28 = t1 + (t25 - a2_d4 * (t11 + qd[1] * qd[1]));
+        let t29 = t2 + (a2_d4 * (qdd[1] + t12) - t26);
+        let t30 = c3 * t28 + s3 * t29;
+        let t31 = c3 * t29 - s3 * t28;
+        let t32 = c3 * t3 + s3 * t4;
+        let t33 = c3 * t4 - s3 * t3;
+        let t34 = qd[1] + qd[2];
+        let t35 = c3 * t9 + s3 * t10 + qd[2] * t33;
+        let t36 = c3 * t10 - s3 * t9 - qd[2] * t32;
+        let t37 = qdd[1] + qdd[2];
+        let t38 = t32 * t32;
+        let t39 = t33 * t33;
+        let t40 = t34 * t34;
+        let t41 = t39 + t40;
+        let t42 = t32 * t33;
+        let t43 = t42 - t37;
+        let t44 = t37 + t42;
+        let t45 = t38 + t40;
+        let t46 = t32 * t34 - t36;
+        let t47 = t35 + t33 * t34;
+        let t48 = k7 * t36;
+        let t49 = k7 * t35;
+        let t50 = k7 * t33;
+        let t51 = k8 * t32 + t50;
+        let t52 = k7 * t32;
+        let t53 = k9 * t34;
+        let t54 = t52 + t53;
+        let t55 = k9 * t33 + k10 * t34;
+        let t56 = t33 * t55;
+        let t57 = t32 * t55;
+        let t58 = t30 + (a2_d4 * t43 - a3 * t41);
+        let t59 = t31 + (a3 * t44 - a2_d4 * t45);
+        let t60 = t27 + (a3 * t46 + a2_d4 * t47);
+        let t61 = c4 * t58 - s4 * t60;
+        let t62 = s4 * t58 + c4 * t60;
+        let t63 = c4 * t32 - s4 * t34;
+        let t64 = s4 * t32 + c4 * t34;
+        let t65 = qd[3] + t33;
+        let t66 = c4 * t35 - s4 * t37 - qd[3] * t64;
+        let t67 = s4 * t35 + c4 * t37 + qd[3] * t63;
+        let t68 = qdd[3] + t36;
+        let t69 = k11 * t63;
+        let t70 = k12 * t65;
+        let t71 = t64 * t70;
+        let t72 = t63 * t70;
+        let t73 = c5 * t63 + s5 * t65;
+        let t74 = c5 * t65 - s5 * t63;
+        let t75 = qd[4] + t64;
+        let t76 = c5 * t66 + s5 * t68 + qd[4] * t74;
+        let t77 = c5 * t68 - s5 * t66 - qd[4] * t73;
+        let t78 = qdd[4] + t67;
+        let t79 = t73 * t73;
+        let t80 = t73 * t74;
+        let t81 = k13 * (t80 - t78);
+        let t82 = k13 * (t79 + t75 * t75);
+        let t83 = k13 * (t76 + t74 * t75);
+        let t84 = k14 * t73;
+        let t85 = k15 * t75;
+        let t86 = t74 * t85;
+        let t87 = t73 * t85;
+        let t88 = c6 * t73 - s6 * t75;
+        let t89 = s6 * t73 + c6 * t75;
+        let t90 = k16 * (qd[5] + t74);
+        let t91 = t89 * t90;
+        let t92 = t88 * t90;
+        let t93 = k13 * t62 + (k14 * t76 + t86) + (s6 * t92 - c6 * t91);
+        let t94 = t75 * t84 - t87 + k16 * (qdd[5] + t77);
+        let t95 = c5 * t81;
+        let t96 = s5 * t82;
+        let t97 = t95 + t96;
+        let t98 = s5 * t81;
+        let t99 = c5 * t82;
+        let t100 = c5 * t93;
+        let t101 = s5 * t94;
+        let t102 = s5 * t93;
+        let t103 = c5 * t94;
+        let t104 = k11 * t66 - t71 + (t100 - t101);
+        let t105 = t65 * t69 - t72
+            - (k15 * t78 - t74 * t84 - k13 * (c5 * t61 + s5 * t59)
+                + (s6 * t91 + c6 * t92));
+        let t106 = c4 * t97;
+        let t107 = s4 * t83;
+        let t108 = s4 * t97;
+        let t109 = c4 * t83;
+        let t110 = t109 - t108;
+        let t111 = c4 * t104;
+        let t112 = s4 * t105;
+        let t113 = a2_d4 * t110
+            + (k17 * t27 + (k8 * t35 + t48 + (t56 - t34 * t54)) + (t111 - t112));
+        let t114 = t49 + k9 * t37 + (t34 * t51 - t57) - k18 * t27
+            + (k12 * t68 + t64 * t69 + (t102 + t103)) - a3 * t110;
+        let t115 = k17 * t43 - k18 * t41 + (t106 + t107);
+        let t116 = k18 * t44 - k17 * t45 + (t98 - t99);
+        let t117 = c3 * t115;
+        let t118 = s3 * t116;
+        let t119 = s3 * t115;
+        let t120 = c3 * t116;
+        let t121 = c3 * t113;
+        let t122 = s3 * t114;
+        let t123 = s3 * t113;
+        let t124 = c3 * t114;
+        let t125 = k3 * t4 - k5 * t3;
+        let t126 = s4 * t33;
+        let t127 = c4 * t36 - qd[3] * t126;
+        let t128 = c5 * t32;
+        let t129 = c4 * t33;
+        let t130 = t128 + s5 * t129;
+        let t131 = c5 * t127 - s5 * t35 - qd[4] * t130;
+        let t132 = k13 * (t131 + (t74 * t126 - t75 * t130));
+        let t133 = s5 * t32;
+        let t134 = c5 * t129 - t133;
+        let t135 = s4 * t36 + qd[3] * t129;
+        let t136 = k13 * (t74 * t134 - t73 * t130 - t135);
+        let t137 = k13 * (two * (t73 * t134) + two * (t75 * t126));
+        let t138 = c5 * t136 + s5 * t137;
+        let t139 = c4 * t132 - s4 * t138;
+        let t140 = a2_d4 * t139;
+        let t141 = k9 * t32;
+        let t142 = k8 * t36 - t49 - (t57 + t33 * t141 + t34 * t50);
+        let t143 = k12 * t32;
+        let t144 = k11 * t127 - (t70 * t126 - t64 * t143);
+        let t145 = t2 + (two_a2_d4 * t12 - t26);
+        let t146 = a2_d4 * (t11 - t3 * t3) - t25 - t1;
+        let t147 = c3 * t145 + s3 * t146;
+        let t148 = t39 - t38;
+        let t149 = a2_d4 * t148 + two_a3 * t42;
+        let t150 = t147 + t149;
+        let t151 = a3 * t47 - a2_d4 * t46;
+        let t152 = a2_d4 * t13 + t151;
+        let t153 = k15 * t126;
+        let t154 = k14 * t131 + (t74 * t153 - t85 * t130);
+        let t155 = k16 * t130;
+        let t156 = t90 * (c6 * t134 - s6 * t126) - t88 * t155;
+        let t157 = t90 * (s6 * t134 + c6 * t126) - t89 * t155;
+        let t158 = s6 * t156 - c6 * t157;
+        let t159 = k13 * (s4 * t150 + c4 * t152) + t154 + t158;
+        let t160 = k14 * t134;
+        let t161 = k16 * (c5 * t35 + s5 * t127 + qd[4] * t134);
+        let t162 = -t161;
+        let t163 = t84 * t126 + t75 * t160 - (t85 * t134 + t73 * t153) - t161;
+        let t164 = s5 * t163;
+        let t165 = t144 + (c5 * t159 - t164);
+        let t166 = k11 * t129;
+        let t167 = t65 * t166 - t32 * t69 - (t70 * t129 - t63 * t143);
+        let t168 = k15 * t135 - (t74 * t160 - t84 * t130);
+        let t169 = c3 * t146 - s3 * t145;
+        let t170 = a3 * t148 - two_a2_d4 * t42;
+        let t171 = s6 * t157 + c6 * t156;
+        let t172 = t168 - k13 * (c5 * (c4 * t150 - s4 * t152) + s5 * (t169 + t170))
+            + t171;
+        let t173 = t167 - t172;
+        let t174 = t140 + (k19 * t13 + t142 + (c4 * t165 - s4 * t173));
+        let t175 = k8 * t33 - t52;
+        let t176 = t48 + (t34 * t175 - (t56 - t32 * t141));
+        let t177 = t69 * t126 + t64 * t166 - k12 * t35;
+        let t178 = c5 * t163;
+        let t179 = t177 + (s5 * t159 + t178);
+        let t180 = a3 * t139;
+        let t181 = t176 - k20 * t13 + t179 - t180;
+        let t182 = c4 * t138 + s4 * t132;
+        let t183 = k17 * t148 + k21 * t42 + t182;
+        let t184 = s3 * t183;
+        let t185 = s5 * t136 - c5 * t137;
+        let t186 = k18 * t148 - k22 * t42 + t185;
+        let t187 = c3 * t186;
+        let t188 = t184 + t187;
+        let t189 = c3 * t183;
+        let t190 = s3 * t186;
+        let t191 = a2_d4 * (t139 + (k18 * t47 - k17 * t46));
+        let t192 = k4 * t4 - t19;
+        let t193 = c2
+            * (k3 * qdd[1] + (k4 * t9 + t14) + (t23 - qd[1] * t21) + (t121 - t122)
+                - d3 * (t119 + t120))
+            + s2
+                * (k4 * t10 - t15 + (t4 * t125 - t24 - qd[1] * t16)
+                    + (c3 * t174 - s3 * t181) - d3 * t188)
+            + (c2
+                * (d3 * (t189 - t190) - t191
+                    + (t14 + (qd[1] * t192 - (t23 + t3 * t125))
+                        + (s3 * t174 + c3 * t181)))
+                - s2
+                    * (d3 * (t117 - t118) - a2_d4 * (k18 * t46 + k17 * t47 + t110)
+                        + (t15 + k5 * qdd[1] + (qd[1] * t18 - t24) + (t123 + t124))));
+        let t194 = t31 + t149;
+        let t195 = t158 + (t154 + k13 * (s4 * t194 + c4 * t151));
+        let t196 = t144 + (c5 * t195 - t164);
+        let t197 = t171
+            + (t168 - k13 * (c5 * (c4 * t194 - s4 * t151) + s5 * (t170 - t30)));
+        let t198 = t167 - t197;
+        let t199 = t140 + (t142 + (c4 * t196 - s4 * t198));
+        let t200 = t177 + (t178 + s5 * t195);
+        let t201 = t176 + t200 - t180;
+        let t202 = t117 + t184 + (t187 - t118);
+        let t203 = s2 * (c3 * t199 - t123 - (t124 + s3 * t201) - d3 * t202)
+            + c2
+                * (d3 * (t189 - t119 - (t120 + t190)) - t191
+                    + (t121 + s3 * t199 + (c3 * t201 - t122)));
+        let t204 = s5 * t64;
+        let t205 = qd[4] * t204 - c5 * t67;
+        let t206 = k13 * (t205 + (t75 * t204 + t63 * t74));
+        let t207 = c5 * t64;
+        let t208 = k13 * (t73 * t204 - t74 * t207 - t66);
+        let t209 = k13 * (two * (t63 * t75) - two * (t73 * t207));
+        let t210 = c5 * t208 + s5 * t209;
+        let t211 = c4 * t206 - t107 - (t106 + s4 * t210);
+        let t212 = a2_d4 * t211;
+        let t213 = k15 * t63;
+        let t214 = k16 * t204;
+        let t215 = t88 * t214 - t90 * (c6 * t207 + s6 * t63);
+        let t216 = t90 * (c6 * t63 - s6 * t207) + t89 * t214;
+        let t217 = k13 * t61 + (k14 * t205 + (t85 * t204 + t74 * t213))
+            + (s6 * t215 - c6 * t216);
+        let t218 = k14 * t207;
+        let t219 = k16 * (s5 * t67 + qd[4] * t207);
+        let t220 = t63 * t84 - t75 * t218 - (t73 * t213 - t85 * t207) + t219;
+        let t221 = c5 * t217 - s5 * t220 - (t72 + k11 * t67);
+        let t222 = k11 * t64;
+        let t223 = k15 * t66 - (t84 * t204 - t74 * t218) + k13 * (c5 * t62)
+            + (s6 * t216 + c6 * t215);
+        let t224 = t71 - t65 * t222 - t223;
+        let t225 = t212 + (c4 * t221 - s4 * t104 - (c4 * t105 + s4 * t224));
+        let t226 = t63 * t69 - t64 * t222 + (s5 * t217 + c5 * t220);
+        let t227 = t226 - a3 * t211;
+        let t228 = c4 * t210 - t108 + (t109 + s4 * t206);
+        let t229 = s5 * t208 - c5 * t209;
+        let t230 = s3 * t228 + c3 * t229;
+        let t231 = s2 * (c3 * t225 - s3 * t227 - d3 * t230)
+            + c2 * (d3 * (c3 * t228 - s3 * t229) - t212 + (s3 * t225 + c3 * t227));
+        let t232 = k13 * (t73 * t75 - t77);
+        let t233 = k13 * (t74 * t74 - t79);
+        let t234 = k23 * t80;
+        let t235 = c5 * t233 - t98 + (t99 + s5 * t234);
+        let t236 = c4 * t232 + s4 * t235;
+        let t237 = a2_d4 * t236;
+        let t238 = k16 * t73;
+        let t239 = t90 * (c6 * t74) - t88 * t238;
+        let t240 = t90 * (s6 * t74) - t89 * t238;
+        let t241 = k14 * t77 - t87 + (s6 * t239 - c6 * t240);
+        let t242 = k14 * t74;
+        let t243 = k16 * t76;
+        let t244 = -t243;
+        let t245 = t75 * t242 - t86 - t243;
+        let t246 = c5 * t241 - t102 - (t103 + s5 * t245);
+        let t247 = s6 * t240 + c6 * t239
+            - (t74 * t242 - t73 * t84 + k13 * (c5 * t59 - s5 * t61));
+        let t248 = c4 * t246 + s4 * t247 - t237;
+        let t249 = t100 + s5 * t241 + (c5 * t245 - t101);
+        let t250 = t249 + a3 * t236;
+        let t251 = c4 * t235 - s4 * t232;
+        let t252 = t95 + s5 * t233 - (c5 * t234 - t96);
+        let t253 = s3 * t251 + c3 * t252;
+        let t254 = s2 * (c3 * t248 - s3 * t250 - d3 * t253)
+            + c2 * (t237 + d3 * (c3 * t251 - s3 * t252) + (s3 * t248 + c3 * t250));
+        let t255 = a3 * t185 - a2_d4 * t182;
+        let t256 = t33 * t54 + t32 * t50 - (t33 * t175 - t32 * t51) - k9 * t35;
+        let t257 = t255 + (k18 * t169 - k17 * t147 + t256 - (s4 * t165 + c4 * t173));
+        let t258 = a2_d4 * t188
+            + (k3 * t10 - k5 * t9 + (t4 * t21 + t3 * t16 - (t4 * t192 - t3 * t18))
+                - (k24 * s2 + k25 * c2) + t257);
+        let t259 = t255 + (t256 - (k18 * t30 + k17 * t31) - (s4 * t196 + c4 * t198));
+        let t260 = a2_d4 * t202 + t259;
+        let t261 = a3 * t229 - a2_d4 * t228 - (t111 + s4 * t221 + (c4 * t224 - t112));
+        let t262 = a2_d4 * t230 + t261;
+        let t263 = a3 * t252 - a2_d4 * t251 - (s4 * t246 - c4 * t247);
+        let t264 = a2_d4 * t253 + t263;
+        // ∂τ/∂q̇
+        let t265 = s4 * s5;
+        let t266 = k16 * c5;
+        let t267 = k26 * c4;
+        let t268 = k14 * s5;
+        let t269 = s2 * c3 + c2 * s3;
+        let t270 = c2 * c3 - s2 * s3;
+        let t271 = k27 * s2 + k28 * c2;
+        let t272 = k16 * t265;
+        let t273 = s4 * c5;
+        let t274 = c4 * t269;
+        let t275 = -t238;
+        let t276 = c2 * qd[1];
+        let t277 = s2 * qd[1];
+        let t278 = k2 * s2;
+        let t279 = c3 * t276 - s3 * t277 + qd[2] * t270;
+        let t280 = s4 * t269;
+        let t281 = c4 * t279 - qd[3] * t280;
+        let t282 = c3 * t277 + s3 * t276 + qd[2] * t269;
+        let t283 = c5 * t270 - s5 * t274;
+        let t284 = c5 * t281 - s5 * t282 + qd[4] * t283;
+        let t285 = k13 * (t284 + (t75 * t283 + t74 * t280));
+        let t286 = s5 * t270 + c5 * t274;
+        let t287 = s4 * t279 + qd[3] * t274;
+        let t288 = k13 * (t74 * t286 + t73 * t283 - t287);
+        let t289 = k13 * (two * (t73 * t286) + two * (t75 * t280));
+        let t290 = c5 * t288 + s5 * t289;
+        let t291 = c4 * t285 - s4 * t290;
+        let t292 = two_a2_d4 * t277 - two_d3 * qd[0];
+        let t293 = k9 * t270;
+        let t294 = k7 * t269;
+        let t295 = k12 * t270;
+        let t296 = two_a2_d4 * (c2 * t4);
+        let t297 = a2_d4 * (s2 * t4 + c2 * t3);
+        let t298 = s3 * t297 - c3 * t296;
+        let t299 = t33 * t269 + t32 * t270;
+        let t300 = t33 * t270;
+        let t301 = t298 + (a2_d4 * t299 - two_a3 * t300);
+        let t302 = t282 + t34 * t269;
+        let t303 = t279 + t34 * t270;
+        let t304 = t292 + (a3 * t302 + a2_d4 * t303);
+        let t305 = k15 * t280;
+        let t306 = k16 * t283;
+        let t307 = t90 * (c6 * t286 - s6 * t280) + t88 * t306;
+        let t308 = t90 * (s6 * t286 + c6 * t280) + t89 * t306;
+        let t309 = k13 * (s4 * t301 + c4 * t304)
+            + (k14 * t284 + (t85 * t283 + t74 * t305)) + (s6 * t307 - c6 * t308);
+        let t310 = k14 * t286;
+        let t311 = k16 * (c5 * t282 + s5 * t281 + qd[4] * t286);
+        let t312 = -t311;
+        let t313 = t84 * t280 + t75 * t310 - (t85 * t286 + t73 * t305) - t311;
+        let t314 = k11 * t281 - (t70 * t280 + t64 * t295) + (c5 * t309 - s5 * t313);
+        let t315 = k11 * t274;
+        let t316 = c3 * t297 + s3 * t296;
+        let t317 = t32 * t269;
+        let t318 = k15 * t287 - (t84 * t283 + t74 * t310)
+            - k13
+                * (c5 * (c4 * t301 - s4 * t304)
+                    + s5 * (t316 + (a3 * t299 - two_a2_d4 * t317)))
+            + (s6 * t308 + c6 * t307);
+        let t319 = t69 * t270 + t65 * t315 - (t70 * t274 + t63 * t295) - t318;
+        let t320 = a2_d4 * t291
+            + (k17 * t292
+                + (k8 * t279 - k7 * t282 + (t55 * t270 + t33 * t293 - t34 * t294))
+                + (c4 * t314 - s4 * t319));
+        let t321 = k8 * t269 + k7 * t270;
+        let t322 = t69 * t280 + t64 * t315 - k12 * t282 + (s5 * t309 + c5 * t313);
+        let t323 = k7 * t279 + (t34 * t321 - (t55 * t269 + t32 * t293)) - k18 * t292
+            + t322 - a3 * t291;
+        let t324 = c4 * t290 + s4 * t285;
+        let t325 = k17 * t299 - k21 * t300 + t324;
+        let t326 = s5 * t288 - c5 * t289;
+        let t327 = k18 * t299 - k22 * t317 + t326;
+        let t328 = s3 * t325 + c3 * t327;
+        let t329 = k4 * s2 + k2 * c2;
+        let t330 = s2
+            * (k4 * t276 - k2 * t277 + (c2 * t22 - t4 * t271 - qd[1] * t278)
+                + (c3 * t320 - s3 * t323) - d3 * t328)
+            + c2
+                * (d3 * (c3 * t325 - s3 * t327)
+                    - a2_d4 * (t291 + (k18 * t302 + k17 * t303))
+                    + (k2 * t276 + (qd[1] * t329 - (s2 * t22 - t3 * t271))
+                        + (s3 * t320 + c3 * t323)));
+        let t331 = t129 - c4 * qd[3];
+        let t332 = c5 * t331 - t133 + qd[4] * t265;
+        let t333 = k13 * (t332 + (t75 * t265 + c4 * t74));
+        let t334 = t126 - s4 * qd[3];
+        let t335 = k13 * (t73 * t265 - t74 * t273 - t334);
+        let t336 = k13 * (two * (c4 * t75) - two * (t73 * t273));
+        let t337 = c5 * t335 + s5 * t336;
+        let t338 = c4 * t333 - s4 * t337;
+        let t339 = a2_d4 * t338;
+        let t340 = t175 + (k10 * t33 - (t53 + t54));
+        let t341 = k11 * t331 - c4 * t70;
+        let t342 = two_a2_d4 * qd[1];
+        let t343 = c3 * t342;
+        let t344 = two_a3 * t34;
+        let t345 = t343 + t344;
+        let t346 = two_a3 * t32 + two_a2_d4 * t33;
+        let t347 = two_a2_d4 * t3 + t346;
+        let t348 = k14 * t332 + (t85 * t265 - t74 * t267);
+        let t349 = t88 * t272 - t90 * (c6 * t273 + c4 * s6);
+        let t350 = t90 * (c4 * c6 - s6 * t273) + t89 * t272;
+        let t351 = s6 * t349 - c6 * t350;
+        let t352 = k13 * (c4 * t347 - s4 * t345) + t348 + t351;
+        let t353 = k14 * t273;
+        let t354 = k16 * (qd[4] * t273 - (t128 + s5 * t331));
+        let t355 = c4 * t84 - t75 * t353 + (t85 * t273 + t73 * t267) + t354;
+        let t356 = s5 * t355;
+        let t357 = t341 + (c5 * t352 - t356);
+        let t358 = k11 * s4;
+        let t359 = s4 * t70 - t65 * t358;
+        let t360 = k15 * t334 - (t84 * t265 - t74 * t353);
+        let t361 = s3 * t342;
+        let t362 = two_a2_d4 * t34;
+        let t363 = s6 * t350 + c6 * t349;
+        let t364 = t360 - k13 * (s5 * (t361 - t362) - c5 * (c4 * t345 + s4 * t347))
+            + t363;
+        let t365 = t359 - t364;
+        let t366 = t339 + (k29 * t3 + t340 + (c4 * t357 - s4 * t365));
+        let t367 = t50 + (t51 - k10 * t32);
+        let t368 = c4 * t69 - t64 * t358 - t143;
+        let t369 = c5 * t355;
+        let t370 = t368 + (s5 * t352 + t369);
+        let t371 = a3 * t338;
+        let t372 = t367 - k30 * t3 + t370 - t371;
+        let t373 = c4 * t337 + s4 * t333;
+        let t374 = t373 - k21 * t34;
+        let t375 = s5 * t335 - c5 * t336;
+        let t376 = t375 - k22 * t34;
+        let t377 = s3 * t374 + c3 * t376;
+        let t378 = d3 * t377;
+        let t379 = d3 * (c3 * t374 - s3 * t376)
+            - a2_d4 * (t338 + (k21 * t32 + k22 * t33));
+        let t380 = s2 * (t192 + (k6 * t4 - (t20 + t21)) + (c3 * t366 - s3 * t372) - t378)
+            + c2 * (t379 + (t16 + (t17 + t18 - k6 * t3) + (s3 * t366 + c3 * t372)));
+        let t381 = t351 + (t348 + k13 * (c4 * t346 - s4 * t344));
+        let t382 = t341 + (c5 * t381 - t356);
+        let t383 = t363 + (t360 + k13 * (c5 * (c4 * t344 + s4 * t346) + s5 * t362));
+        let t384 = t359 - t383;
+        let t385 = t339 + (t340 + (c4 * t382 - s4 * t384));
+        let t386 = t368 + (t369 + s5 * t381);
+        let t387 = t367 + t386 - t371;
+        let t388 = s2 * (c3 * t385 - s3 * t387 - t378)
+            + c2 * (t379 + (s3 * t385 + c3 * t387));
+        let t389 = c5 * qd[4] - t207;
+        let t390 = k13 * (t389 + c5 * t75);
+        let t391 = k13 * (s5 * t74 + c5 * t73 - t63);
+        let t392 = k23 * (s5 * t73);
+        let t393 = c5 * t391 + s5 * t392;
+        let t394 = c4 * t390 - s4 * t393;
+        let t395 = a2_d4 * t394;
+        let t396 = t90 * (s5 * c6) + t88 * t266;
+        let t397 = t90 * (s5 * s6) + t89 * t266;
+        let t398 = k14 * t389 + c5 * t85 + (s6 * t396 - c6 * t397);
+        let t399 = k16 * (t204 - s5 * qd[4]);
+        let t400 = t75 * t268 - s5 * t85 + t399;
+        let t401 = c5 * t398 - s5 * t400 - (t222 + k12 * t64);
+        let t402 = t213 - (c5 * t84 + t74 * t268) + (s6 * t397 + c6 * t396);
+        let t403 = t69 - k12 * t63 - t402;
+        let t404 = t395 + (c4 * t401 - s4 * t403);
+        let t405 = s5 * t398 + c5 * t400;
+        let t406 = t405 - a3 * t394;
+        let t407 = c4 * t393 + s4 * t390;
+        let t408 = s5 * t391 - c5 * t392;
+        let t409 = s3 * t407 + c3 * t408;
+        let t410 = s2 * (c3 * t404 - s3 * t406 - d3 * t409)
+            + c2 * (d3 * (c3 * t407 - s3 * t408) - t395 + (s3 * t404 + c3 * t406));
+        let t411 = k23 * t74;
+        let t412 = k23 * t75;
+        let t413 = s5 * t412;
+        let t414 = c4 * t411 - s4 * t413;
+        let t415 = a2_d4 * t414;
+        let t416 = s6 * t90;
+        let t417 = c6 * t90;
+        let t418 = t242 + k15 * t74 - (s6 * t416 + c6 * t417);
+        let t419 = t84 - k15 * t73 - t238;
+        let t420 = c5 * t418 - s5 * t419;
+        let t421 = s6 * t417 - c6 * t416;
+        let t422 = t415 + (c4 * t420 + s4 * t421);
+        let t423 = s5 * t418 + c5 * t419;
+        let t424 = t423 - a3 * t414;
+        let t425 = c4 * t413 + s4 * t411;
+        let t426 = c5 * t412;
+        let t427 = s3 * t425 - c3 * t426;
+        let t428 = s2 * (c3 * t422 - s3 * t424 - d3 * t427)
+            + c2 * (d3 * (c3 * t425 + s3 * t426) - t415 + (s3 * t422 + c3 * t424));
+        let t429 = k16 * t88;
+        let t430 = k16 * t89;
+        let t431 = s6 * t429 - c6 * t430;
+        let t432 = c5 * t431;
+        let t433 = s6 * t430 + c6 * t429;
+        let t434 = c4 * t432 + s4 * t433;
+        let t435 = s5 * t431;
+        let t436 = s2 * (c3 * t434 - s3 * t435) + c2 * (s3 * t434 + c3 * t435);
+        let t437 = a3 * t326 - a2_d4 * t324
+            + (k18 * t316 - k17 * t298
+                + (t54 * t269 + t32 * t294 - (t51 * t270 + t33 * t321) - k9 * t282)
+                - (s4 * t314 + c4 * t319));
+        let t438 = a2_d4 * t328
+            + (k3 * t276 - k5 * t277 + (s2 * t21 + t3 * t278 - (c2 * t18 + t4 * t329))
+                + t437);
+        let t439 = a2_d4 * t377;
+        let t440 = a3 * t375 - a2_d4 * t373;
+        let t441 = t440 + (k18 * t361 + k17 * t343 - (s4 * t357 + c4 * t365));
+        let t442 = t439 + t441;
+        let t443 = t440 - (s4 * t382 + c4 * t384);
+        let t444 = t439 + t443;
+        let t445 = a3 * t408 - a2_d4 * t407 - (s4 * t401 + c4 * t403);
+        let t446 = a2_d4 * t409 + t445;
+        let t447 = a3 * t426 + a2_d4 * t425 + (s4 * t420 - c4 * t421);
+        let t448 = -t447;
+        let t449 = a2_d4 * t427 - t447;
+        let t450 = -(s4 * t432 - c4 * t433);
+        (
+            SMatrix::<
+                T,
+                6,
+                6,
+            >::from_row_slice(
+                &[
+                    T::zero(),
+                    t193,
+                    t203,
+                    t231,
+                    t254,
+                    T::zero(),
+                    T::zero(),
+                    t258,
+                    t260,
+                    t262,
+                    t264,
+                    T::zero(),
+                    T::zero(),
+                    t257,
+                    t259,
+                    t261,
+                    t263,
+                    T::zero(),
+                    T::zero(),
+                    t179,
+                    t200,
+                    t226,
+                    t249,
+                    T::zero(),
+                    T::zero(),
+                    t172,
+                    t197,
+                    t223,
+                    t247,
+                    T::zero(),
+                    T::zero(),
+                    t162,
+                    t162,
+                    t219,
+                    t244,
+                    T::zero(),
+                ],
+            ),
+            SMatrix::<
+                T,
+                6,
+                6,
+            >::from_row_slice(
+                &[
+                    t330,
+                    t380,
+                    t388,
+                    t410,
+                    t428,
+                    t436,
+                    t438,
+                    t442,
+                    t444,
+                    t446,
+                    t449,
+                    t450,
+                    t437,
+                    t441,
+                    t443,
+                    t445,
+                    t448,
+                    t450,
+                    t322,
+                    t370,
+                    t386,
+                    t405,
+                    t423,
+                    t435,
+                    t318,
+                    t364,
+                    t383,
+                    t402,
+                    t421,
+                    t433,
+                    t312,
+                    t354,
+                    t354,
+                    t399,
+                    t275,
+                    T::zero(),
+                ],
+            ),
+        )
+    }
+    /// D(q)⁻¹ column by column, D⁻¹ e_j, by the unrolled D = L diag(p) Lᵀ of `try_forward_dynamics` (each entry below the diagonal computed once, mirrored); `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.
+    ///
+    /// Straight-line code: 225 mul, 170 add, 6 neg, 6 div, 0 sqrt, 4 sin_cos.
+    #[inline]
+    fn try_mass_matrix_inverse(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 6>,
+    ) -> ::core::result::Result<
+        ::denavit::__private::nalgebra::SMatrix<T, 6, 6>,
+        ::denavit::__private::denavit_runtime::DynamicsError,
+    > {
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::DynamicsError;
+        use ::denavit::__private::denavit_runtime::dynamics::pivot_is_positive;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(0.00004);
+        let k2: T = convert(-0.0028799999999999997);
+        let k3: T = convert(-0.00064216);
+        let a2_d4: T = convert(0.4318);
+        let a3: T = convert(0.0203);
+        let k4: T = convert(-0.00005846399999999999);
+        let d3: T = convert(0.15005);
+        let k5: T = convert(0.00024216);
+        let k6: T = convert(0.0002999999999999999);
+        let k7: T = convert(0.0015999999999999999);
+        let k8: T = convert(0.0012435839999999998);
+        let neg_a3: T = convert(-0.0203);
+        let k9: T = convert(0.025374999999999998);
+        let k10: T = convert(0.8913300000000002);
+        let k11: T = convert(0.32511984550000006);
+        let k12: T = convert(-0.011273199000000001);
+        let k13: T = convert(-0.0047376);
+        let k14: T = convert(0.35865007050000003);
+        let k15: T = convert(-0.0070992);
+        let k16: T = convert(1.7481140020000003);
+        let k17: T = convert(-0.6903913435000002);
+        let k18: T = convert(-0.023751);
+        let k19: T = convert(3.1535422856250004);
+        let k20: T = convert(-1.601861202);
+        let k21: T = convert(0.00064216);
+        // sin and cos of the joint angles
+        let ([s2, s3, s4, s5], [c2, c3, c4, c5]) = sin_cos_all([q[1], q[2], q[3], q[4]]);
+        // D(q)
+        let t1 = k1 * s5;
+        let t2 = k1 * c5;
+        let t3 = c4 * t1;
+        let t4 = s4 * t1;
+        let t5 = c2 * (c3 * t2 - s3 * t3) - s2 * (c3 * t3 + s3 * t2);
+        let t6 = k2 * c5;
+        let t7 = k2 * s5;
+        let t8 = c4 * t6;
+        let t9 = s4 * t6;
+        let t10 = k3 * s4;
+        let t11 = k3 * c4;
+        let t12 = a2_d4 * t9;
+        let t13 = a3 * t9;
+        let t14 = t10 + t12;
+        let t15 = k4 * s5 - a2_d4 * t8 - t11;
+        let t16 = s3 * t8 + c3 * t7;
+        let t17 = t15 + a2_d4 * t16;
+        let t18 = c2 * (c3 * t13 - s3 * t14 + (t12 + d3 * (c3 * t8 - s3 * t7)))
+            - s2 * (c3 * t14 + s3 * t13 + d3 * t16);
+        let t19 = k5 * c5;
+        let t20 = s5 * t19 - c5 * t1;
+        let t21 = k6 + (c5 * t19 + s5 * t1);
+        let t22 = k7 + (s5 * (k5 * s5) + c5 * t2);
+        let t23 = s4 * t7;
+        let t24 = c4 * t7;
+        let t25 = c4 * t20;
+        let t26 = a2_d4 * t24;
+        let t27 = a3 * t24;
+        let t28 = a2_d4 * t23;
+        let t29 = t25 - t26;
+        let t30 = t22 + t27;
+        let t31 = t28 - s4 * t20;
+        let t32 = s3 * t23;
+        let t33 = t31 - a2_d4 * t32;
+        let t34 = s2 * (c3 * t29 - s3 * t30 + d3 * t32)
+            + c2 * (s3 * t29 + c3 * t30 + (t26 - d3 * (c3 * t23)));
+        let t35 = c4 * t21;
+        let t36 = k8 * c5;
+        let t37 = t27 + t36;
+        let t38 = s4 * t35 + c4 * t10 + neg_a3 * t23;
+        let t39 = t27 + t30;
+        let t40 = k9 + t24;
+        let t41 = k10 - t6;
+        let t42 = k11 + (t36 + (c4 * t35 - s4 * t10 + t36));
+        let t43 = k12 + (t25 + k4 * c5 - t26);
+        let t44 = k13 + t31;
+        let t45 = k14 + (t37 + (s4 * (s4 * t21) - c4 * t11 + t37));
+        let t46 = c3 * t41 + s3 * t40;
+        let t47 = c3 * t40 - s3 * t41;
+        let t48 = c3 * t38 + s3 * t44;
+        let t49 = d3 * t47;
+        let t50 = a2_d4 * t47;
+        let t51 = c3 * t44 - s3 * t38 - d3 * t46;
+        let t52 = t45 + t50;
+        let t53 = c2 * t51 - s2 * (t48 + t49);
+        let t54 = s3 * t43;
+        let t55 = c3 * t42 - t54;
+        let t56 = c3 * t43;
+        let t57 = t56 - s3 * t39;
+        let t58 = d3 * t23;
+        let t59 = t58 - t50;
+        let t60 = k15 + (s3 * t55 + c3 * t57 - a2_d4 * t46);
+        let t61 = k16 + (t50 + t52);
+        let t62 = s2 * (k17 + (t28 - t48 - t49)) + c2 * (k18 + t51);
+        let piv1 = k19
+            + (s2 * (c2 * t60 + s2 * (k20 + (c3 * t55 - s3 * t57 - t58 - t58)))
+                + c2
+                    * (s2 * t60
+                        + c2
+                            * (s3 * (t56 + s3 * t42) + c3 * (t54 + c3 * t39) - t59
+                                - t59)));
+        // D⁻¹ = Lᵀ⁻¹ diag(p)⁻¹ L⁻¹, by D = L diag(p) Lᵀ
+        let t63 = T::one() / piv1;
+        let t64 = t62 * t63;
+        let t65 = t53 * t63;
+        let t66 = t34 * t63;
+        let t67 = t18 * t63;
+        let t68 = t5 * t63;
+        let piv2 = t61 - t62 * t64;
+        let t69 = T::one() / piv2;
+        let t70 = t52 - t53 * t64;
+        let t71 = t69 * t70;
+        let t72 = t33 - t34 * t64;
+        let t73 = t69 * t72;
+        let t74 = t17 - t18 * t64;
+        let t75 = t69 * t74;
+        let t76 = t4 - t5 * t64;
+        let t77 = t69 * t76;
+        let piv3 = t45 - t53 * t65 - t70 * t71;
+        let t78 = T::one() / piv3;
+        let t79 = t31 - t34 * t65 - t71 * t72;
+        let t80 = t78 * t79;
+        let t81 = t15 - t18 * t65 - t71 * t74;
+        let t82 = t78 * t81;
+        let t83 = t4 - t5 * t65 - t71 * t76;
+        let t84 = t78 * t83;
+        let piv4 = t22 - t34 * t66 - t72 * t73 - t79 * t80;
+        let t85 = T::one() / piv4;
+        let t86 = t18 * t66 + t73 * t74 + t80 * t81;
+        let t87 = t85 * t86;
+        let t88 = t2 - t5 * t66 - t73 * t76 - t80 * t83;
+        let t89 = t85 * t88;
+        let piv5 = k21 - t18 * t67 - t74 * t75 - t81 * t82 - t86 * t87;
+        let t90 = T::one() / piv5;
+        let t91 = t87 * t88 - (t5 * t67 + t75 * t76 + t82 * t83);
+        let t92 = t90 * t91;
+        let piv6 = k1 - t5 * t68 - t76 * t77 - t83 * t84 - t88 * t89 - t91 * t92;
+        let t93 = T::one() / piv6;
+        let t94 = t64 * t71 - t65;
+        let t95 = t64 * t73 - t66 - t80 * t94;
+        let t96 = t64 * t75 - t67 - t82 * t94 + t87 * t95;
+        let t97 = t93 * (t64 * t77 - t68 - t84 * t94 - t89 * t95 - t92 * t96);
+        let t98 = t90 * t96 - t92 * t97;
+        let t99 = t85 * t95 + t87 * t98 - t89 * t97;
+        let t100 = t78 * t94 - t80 * t99 - t82 * t98 - t84 * t97;
+        let t101 = t64 * t69 + t71 * t100 + t73 * t99 + t75 * t98 + t77 * t97;
+        let t102 = -t101;
+        let t103 = t63 + t64 * t101 - t65 * t100 - t66 * t99 - t67 * t98 - t68 * t97;
+        let t104 = t71 * t80 - t73;
+        let t105 = t71 * t82 - t75 + t87 * t104;
+        let t106 = t93 * (t71 * t84 - t77 - t89 * t104 - t92 * t105);
+        let t107 = t90 * t105 - t92 * t106;
+        let t108 = t85 * t104 + t87 * t107 - t89 * t106;
+        let t109 = t71 * t78 + t80 * t108 + t82 * t107 + t84 * t106;
+        let t110 = -t109;
+        let t111 = t69 + t71 * t109 - t73 * t108 - t75 * t107 - t77 * t106;
+        let t112 = t82 + t80 * t87;
+        let t113 = t93 * (t80 * t89 - t84 + t92 * t112);
+        let t114 = t90 * t112 + t92 * t113;
+        let t115 = -t114;
+        let t116 = t80 * t85 + t87 * t114 + t89 * t113;
+        let t117 = -t116;
+        let t118 = t78 + t80 * t116 + t82 * t114 - t84 * t113;
+        let t119 = t93 * (t89 + t87 * t92);
+        let t120 = -t119;
+        let t121 = t87 * t90 + t92 * t119;
+        let t122 = t85 + t87 * t121 + t89 * t119;
+        let t123 = t92 * t93;
+        let t124 = -t123;
+        let t125 = t90 + t92 * t123;
+        let positive = pivot_is_positive::<T>;
+        if !(positive(6, piv1, piv1) && positive(6, piv2, t61) && positive(6, piv3, t45)
+            && positive(6, piv4, t22) && positive(6, piv5, k21) && positive(6, piv6, k1))
+        {
+            return ::core::result::Result::Err(DynamicsError::SingularMassMatrix);
+        }
+        ::core::result::Result::Ok(
+            SMatrix::<
+                T,
+                6,
+                6,
+            >::from_row_slice(
+                &[
+                    t103,
+                    t102,
+                    t100,
+                    t99,
+                    t98,
+                    t97,
+                    t102,
+                    t111,
+                    t110,
+                    t108,
+                    t107,
+                    t106,
+                    t100,
+                    t110,
+                    t118,
+                    t117,
+                    t115,
+                    t113,
+                    t99,
+                    t108,
+                    t117,
+                    t122,
+                    t121,
+                    t120,
+                    t98,
+                    t107,
+                    t115,
+                    t121,
+                    t125,
+                    t124,
+                    t97,
+                    t106,
+                    t113,
+                    t120,
+                    t124,
+                    t93,
+                ],
+            ),
+        )
+    }
+    /// (∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ) of q̈ = FD(q, q̇, τ): −D⁻¹ ∂τ/∂q and −D⁻¹ ∂τ/∂q̇ with the symbolic ∂τ/∂q, ∂τ/∂q̇ at q̈ = FD(q, q̇, τ), and D⁻¹, all by the unrolled D = L diag(p) Lᵀ; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|.
+    ///
+    /// Straight-line code: 1657 mul, 1299 add, 16 neg, 6 div, 0 sqrt, 5 sin_cos.
+    #[inline]
+    fn try_forward_dynamics_derivatives(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 6>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 6>,
+        tau: &::denavit::__private::nalgebra::SVector<T, 6>,
+    ) -> ::core::result::Result<
+        (
+            ::denavit::__private::nalgebra::SMatrix<T, 6, 6>,
+            ::denavit::__private::nalgebra::SMatrix<T, 6, 6>,
+            ::denavit::__private::nalgebra::SMatrix<T, 6, 6>,
+        ),
+        ::denavit::__private::denavit_runtime::DynamicsError,
+    > {
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::DynamicsError;
+        use ::denavit::__private::denavit_runtime::dynamics::pivot_is_positive;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(0.00004);
+        let k2: T = convert(-0.0028799999999999997);
+        let k3: T = convert(-0.00064216);
+        let a2_d4: T = convert(0.4318);
+        let a3: T = convert(0.0203);
+        let k4: T = convert(-0.00005846399999999999);
+        let d3: T = convert(0.15005);
+        let k5: T = convert(0.00024216);
+        let k6: T = convert(0.0002999999999999999);
+        let k7: T = convert(0.0015999999999999999);
+        let k8: T = convert(0.0012435839999999998);
+        let neg_a3: T = convert(-0.0203);
+        let k9: T = convert(0.025374999999999998);
+        let k10: T = convert(0.8913300000000002);
+        let k11: T = convert(0.32511984550000006);
+        let k12: T = convert(-0.011273199000000001);
+        let k13: T = convert(-0.0047376);
+        let k14: T = convert(0.35865007050000003);
+        let k15: T = convert(-0.0070992);
+        let k16: T = convert(1.7481140020000003);
+        let k17: T = convert(-0.6903913435000002);
+        let k18: T = convert(-0.023751);
+        let k19: T = convert(3.1535422856250004);
+        let k20: T = convert(-1.601861202);
+        let k21: T = convert(9.81);
+        let k22: T = convert(0.0028799999999999997);
+        let k23: T = convert(0.00064216);
+        let two_a2_d4: T = convert(0.8636);
+        let k24: T = convert(37.2347379);
+        let k25: T = convert(1.024164);
+        let two: T = convert(2.0);
+        let two_a3: T = convert(0.0406);
+        let k26: T = convert(0.0057599999999999995);
+        let k27: T = convert(0.3848762940000001);
+        let k28: T = convert(0.010956925);
+        let k29: T = convert(0.050749999999999997);
+        let k30: T = convert(1.7826600000000004);
+        let k31: T = convert(0.6903913435000002);
+        let k32: T = convert(0.023751);
+        let two_d3: T = convert(0.3001);
+        let k33: T = convert(0.7697525880000002);
+        let k34: T = convert(0.02191385);
+        // sin and cos of the joint angles
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            q[5],
+        ]);
+        // D(q)
+        let t1 = k1 * s5;
+        let t2 = k1 * c5;
+        let t3 = c4 * t1;
+        let t4 = s4 * t1;
+        let t5 = c2 * (c3 * t2 - s3 * t3) - s2 * (c3 * t3 + s3 * t2);
+        let t6 = k2 * c5;
+        let t7 = k2 * s5;
+        let t8 = c4 * t6;
+        let t9 = s4 * t6;
+        let t10 = k3 * s4;
+        let t11 = k3 * c4;
+        let t12 = a2_d4 * t9;
+        let t13 = a3 * t9;
+        let t14 = t10 + t12;
+        let t15 = k4 * s5 - a2_d4 * t8 - t11;
+        let t16 = s3 * t8 + c3 * t7;
+        let t17 = t15 + a2_d4 * t16;
+        let t18 = c2 * (c3 * t13 - s3 * t14 + (t12 + d3 * (c3 * t8 - s3 * t7)))
+            - s2 * (c3 * t14 + s3 * t13 + d3 * t16);
+        let t19 = k5 * c5;
+        let t20 = k5 * s5;
+        let t21 = s5 * t19 - c5 * t1;
+        let t22 = k6 + (c5 * t19 + s5 * t1);
+        let t23 = k7 + (s5 * t20 + c5 * t2);
+        let t24 = s4 * t7;
+        let t25 = c4 * t7;
+        let t26 = c4 * t21;
+        let t27 = a2_d4 * t25;
+        let t28 = a3 * t25;
+        let t29 = a2_d4 * t24;
+        let t30 = t26 - t27;
+        let t31 = t23 + t28;
+        let t32 = t29 - s4 * t21;
+        let t33 = s3 * t24;
+        let t34 = t32 - a2_d4 * t33;
+        let t35 = s2 * (c3 * t30 - s3 * t31 + d3 * t33)
+            + c2 * (s3 * t30 + c3 * t31 + (t27 - d3 * (c3 * t24)));
+        let t36 = c4 * t22;
+        let t37 = k8 * c5;
+        let t38 = t28 + t37;
+        let t39 = s4 * t36 + c4 * t10 + neg_a3 * t24;
+        let t40 = t28 + t31;
+        let t41 = k9 + t25;
+        let t42 = k10 - t6;
+        let t43 = k11 + (t37 + (c4 * t36 - s4 * t10 + t37));
+        let t44 = k12 + (t26 + k4 * c5 - t27);
+        let t45 = k13 + t32;
+        let t46 = k14 + (t38 + (s4 * (s4 * t22) - c4 * t11 + t38));
+        let t47 = c3 * t42 + s3 * t41;
+        let t48 = c3 * t41 - s3 * t42;
+        let t49 = c3 * t39 + s3 * t45;
+        let t50 = d3 * t48;
+        let t51 = a2_d4 * t48;
+        let t52 = c3 * t45 - s3 * t39 - d3 * t47;
+        let t53 = t46 + t51;
+        let t54 = c2 * t52 - s2 * (t49 + t50);
+        let t55 = s3 * t44;
+        let t56 = c3 * t43 - t55;
+        let t57 = c3 * t44;
+        let t58 = t57 - s3 * t40;
+        let t59 = d3 * t24;
+        let t60 = t59 - t51;
+        let t61 = k15 + (s3 * t56 + c3 * t58 - a2_d4 * t47);
+        let t62 = k16 + (t51 + t53);
+        let t63 = s2 * (k17 + (t29 - t49 - t50)) + c2 * (k18 + t52);
+        let piv1 = k19
+            + (s2 * (c2 * t61 + s2 * (k20 + (c3 * t56 - s3 * t58 - t59 - t59)))
+                + c2
+                    * (s2 * t61
+                        + c2
+                            * (s3 * (t57 + s3 * t43) + c3 * (t55 + c3 * t40) - t60
+                                - t60)));
+        // C q̇ + G
+        let t64 = k21 * s2;
+        let t65 = k21 * c2;
+        let t66 = s2 * qd[0];
+        let t67 = c2 * qd[0];
+        let t68 = qd[1] * t67;
+        let t69 = qd[1] * t66;
+        let t70 = t67 * t67;
+        let t71 = t66 * t67;
+        let t72 = k15 * t67;
+        let t73 = k17 * qd[1];
+        let t74 = t73 + (k20 * t66 + t72);
+        let t75 = k15 * t66;
+        let t76 = k18 * qd[1];
+        let t77 = t75 + t76;
+        let t78 = k16 * qd[1] + (k17 * t66 + k18 * t67);
+        let t79 = t67 * t78;
+        let t80 = t79 - qd[1] * t77;
+        let t81 = t66 * t78;
+        let t82 = qd[1] * t74 - t81;
+        let t83 = a2_d4 * (t70 + qd[1] * qd[1]);
+        let t84 = d3 * (qd[0] * qd[0]);
+        let t85 = c3 * t66 + s3 * t67;
+        let t86 = c3 * t67 - s3 * t66;
+        let t87 = qd[1] + qd[2];
+        let t88 = qd[2] * t86;
+        let t89 = qd[2] * t85;
+        let t90 = t85 * t85;
+        let t91 = t86 * t86;
+        let t92 = t87 * t87;
+        let t93 = t91 + t92;
+        let t94 = t85 * t86;
+        let t95 = t85 * t87;
+        let t96 = t90 + t92;
+        let t97 = t86 * t87;
+        let t98 = k9 * t93;
+        let t99 = k10 * t96;
+        let t100 = k12 * t86;
+        let t101 = k11 * t85 + t100;
+        let t102 = k12 * t85;
+        let t103 = k13 * t87;
+        let t104 = t102 + t103;
+        let t105 = k13 * t86 + k14 * t87;
+        let t106 = t86 * t105;
+        let t107 = t106 - t87 * t104;
+        let t108 = t85 * t105;
+        let t109 = t87 * t101 - t108;
+        let t110 = a3 * t93;
+        let t111 = a2_d4 * t96;
+        let t112 = c4 * t85 - s4 * t87;
+        let t113 = s4 * t85 + c4 * t87;
+        let t114 = qd[3] + t86;
+        let t115 = qd[3] * t113;
+        let t116 = qd[3] * t112;
+        let t117 = k6 * t112;
+        let t118 = k7 * t114;
+        let t119 = t113 * t118;
+        let t120 = t112 * t118;
+        let t121 = t114 * t117 - t120;
+        let t122 = t113 * t117;
+        let t123 = c5 * t112 + s5 * t114;
+        let t124 = c5 * t114 - s5 * t112;
+        let t125 = qd[4] + t113;
+        let t126 = qd[4] * t124;
+        let t127 = qd[4] * t123;
+        let t128 = t123 * t123;
+        let t129 = t123 * t124;
+        let t130 = t124 * t125;
+        let t131 = k22 * (t128 + t125 * t125);
+        let t132 = k5 * t123;
+        let t133 = k23 * t125;
+        let t134 = t124 * t133;
+        let t135 = t123 * t133;
+        let t136 = t125 * t132 - t135;
+        let t137 = t124 * t132;
+        let t138 = c6 * t123 - s6 * t125;
+        let t139 = s6 * t123 + c6 * t125;
+        let t140 = k1 * (qd[5] + t124);
+        let t141 = t139 * t140;
+        let t142 = t138 * t140;
+        let t143 = s6 * t142 - c6 * t141;
+        let t144 = s6 * t141 + c6 * t142;
+        let t145 = s5 * t131;
+        let t146 = c5 * t131;
+        let t147 = two_a2_d4 * t69 - t84;
+        let t148 = t64 - t83;
+        let t149 = t65 + a2_d4 * t71;
+        let t150 = c3 * t148 + s3 * t149;
+        let t151 = c3 * t149 - s3 * t148;
+        let t152 = t88 + (c3 * t68 - s3 * t69);
+        let t153 = t89 + (s3 * t68 + c3 * t69);
+        let t154 = t95 + t153;
+        let t155 = t97 + t152;
+        let t156 = t150 + (a2_d4 * t94 - t110);
+        let t157 = t147 + (a3 * t154 + a2_d4 * t155);
+        let t158 = c4 * t152 - t115;
+        let t159 = t116 + s4 * t152;
+        let t160 = t126 + (c5 * t158 - s5 * t153);
+        let t161 = k22 * (t129 - t159);
+        let t162 = k22 * (t130 + t160);
+        let t163 = k1 * (t127 + (s5 * t158 + c5 * t153));
+        let t164 = t143 + (k22 * (s4 * t156 + c4 * t157) + (t134 + k5 * t160));
+        let t165 = t136 - t163;
+        let t166 = t144
+            + (k23 * t159 - t137
+                - k22
+                    * (c5 * (c4 * t156 - s4 * t157) + s5 * (t151 + (a3 * t94 - t111))));
+        let t167 = t145 + c5 * t161;
+        let t168 = s5 * t161 - t146;
+        let t169 = k6 * t158 - t119 + (c5 * t164 - s5 * t165);
+        let t170 = t121 - t166;
+        let t171 = t122 - k7 * t153 + (s5 * t164 + c5 * t165);
+        let t172 = c4 * t167 + s4 * t162;
+        let t173 = c4 * t162 - s4 * t167;
+        let t174 = a2_d4 * t173
+            + (k10 * t147 + (t107 + (k11 * t152 - k12 * t153))
+                + (c4 * t169 - s4 * t170));
+        let t175 = t109 + k12 * t152 - k9 * t147 + t171 - a3 * t173;
+        let t176 = a3 * t168 - a2_d4 * t172
+            + (k9 * t151 - k10 * t150 + (t85 * t104 - t86 * t101 - k13 * t153)
+                - (s4 * t169 + c4 * t170));
+        let t177 = k10 * t94 - t98 + t172;
+        let t178 = k9 * t94 - t99 + t168;
+        let t179 = s3 * t177 + c3 * t178;
+        let t180 = a2_d4 * t179
+            + (k24 * c2 - k25 * s2 + (t66 * t77 - t67 * t74 + (k17 * t68 - k18 * t69))
+                + t176);
+        let t181 = s2
+            * (t80 + (k20 * t68 - k15 * t69) + (c3 * t174 - s3 * t175) - d3 * t179)
+            + c2
+                * (d3 * (c3 * t177 - s3 * t178) - a2_d4 * (k9 * t154 + k10 * t155 + t173)
+                    + (t82 + k15 * t68 + (s3 * t174 + c3 * t175)));
+        // q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ
+        let t182 = T::one() / piv1;
+        let t183 = t63 * t182;
+        let t184 = t54 * t182;
+        let t185 = t35 * t182;
+        let t186 = t18 * t182;
+        let t187 = t5 * t182;
+        let piv2 = t62 - t63 * t183;
+        let t188 = T::one() / piv2;
+        let t189 = t53 - t54 * t183;
+        let t190 = t188 * t189;
+        let t191 = t34 - t35 * t183;
+        let t192 = t188 * t191;
+        let t193 = t17 - t18 * t183;
+        let t194 = t188 * t193;
+        let t195 = t4 - t5 * t183;
+        let t196 = t188 * t195;
+        let piv3 = t46 - t54 * t184 - t189 * t190;
+        let t197 = T::one() / piv3;
+        let t198 = t32 - t35 * t184 - t190 * t191;
+        let t199 = t197 * t198;
+        let t200 = t15 - t18 * t184 - t190 * t193;
+        let t201 = t197 * t200;
+        let t202 = t4 - t5 * t184 - t190 * t195;
+        let t203 = t197 * t202;
+        let piv4 = t23 - t35 * t185 - t191 * t192 - t198 * t199;
+        let t204 = T::one() / piv4;
+        let t205 = t18 * t185 + t192 * t193 + t199 * t200;
+        let t206 = t204 * t205;
+        let t207 = t2 - t5 * t185 - t192 * t195 - t199 * t202;
+        let t208 = t204 * t207;
+        let piv5 = k23 - t18 * t186 - t193 * t194 - t200 * t201 - t205 * t206;
+        let t209 = T::one() / piv5;
+        let t210 = t206 * t207 - (t5 * t186 + t194 * t195 + t201 * t202);
+        let t211 = t209 * t210;
+        let piv6 = k1 - t5 * t187 - t195 * t196 - t202 * t203 - t207 * t208
+            - t210 * t211;
+        let t212 = T::one() / piv6;
+        let t213 = tau[0] - t181;
+        let t214 = tau[1] - t180 - t183 * t213;
+        let t215 = tau[2] - t176 - t184 * t213 - t190 * t214;
+        let t216 = tau[3] - t171 - t185 * t213 - t192 * t214 - t199 * t215;
+        let t217 = tau[4] - t166 - t186 * t213 - t194 * t214 - t201 * t215 + t206 * t216;
+        let qdd6 = t212
+            * (t163 + tau[5] - t187 * t213 - t196 * t214 - t203 * t215 - t208 * t216
+                - t211 * t217);
+        let qdd5 = t209 * t217 - t211 * qdd6;
+        let qdd4 = t204 * t216 + t206 * qdd5 - t208 * qdd6;
+        let qdd3 = t197 * t215 - t199 * qdd4 - t201 * qdd5 - t203 * qdd6;
+        let qdd2 = t188 * t214 - t190 * qdd3 - t192 * qdd4 - t194 * qdd5 - t196 * qdd6;
+        let qdd1 = t182 * t213 - t183 * qdd2 - t184 * qdd3 - t185 * qdd4 - t186 * qdd5
+            - t187 * qdd6;
+        // D⁻¹
+        let t218 = t183 * t190 - t184;
+        let t219 = t183 * t192 - t185 - t199 * t218;
+        let t220 = t183 * t194 - t186 - t201 * t218 + t206 * t219;
+        let t221 = t212 * (t183 * t196 - t187 - t203 * t218 - t208 * t219 - t211 * t220);
+        let t222 = t209 * t220 - t211 * t221;
+        let t223 = t204 * t219 + t206 * t222 - t208 * t221;
+        let t224 = t197 * t218 - t199 * t223 - t201 * t222 - t203 * t221;
+        let t225 = t183 * t188 + t190 * t224 + t192 * t223 + t194 * t222 + t196 * t221;
+        let t226 = -t225;
+        let t227 = t182 + t183 * t225 - t184 * t224 - t185 * t223 - t186 * t222
+            - t187 * t221;
+        let t228 = t190 * t199 - t192;
+        let t229 = t190 * t201 - t194 + t206 * t228;
+        let t230 = t212 * (t190 * t203 - t196 - t208 * t228 - t211 * t229);
+        let t231 = t209 * t229 - t211 * t230;
+        let t232 = t204 * t228 + t206 * t231 - t208 * t230;
+        let t233 = t190 * t197 + t199 * t232 + t201 * t231 + t203 * t230;
+        let t234 = -t233;
+        let t235 = t188 + t190 * t233 - t192 * t232 - t194 * t231 - t196 * t230;
+        let t236 = t201 + t199 * t206;
+        let t237 = t212 * (t199 * t208 - t203 + t211 * t236);
+        let t238 = t209 * t236 + t211 * t237;
+        let t239 = -t238;
+        let t240 = t199 * t204 + t206 * t238 + t208 * t237;
+        let t241 = -t240;
+        let t242 = t197 + t199 * t240 + t201 * t238 - t203 * t237;
+        let t243 = t212 * (t208 + t206 * t211);
+        let t244 = -t243;
+        let t245 = t206 * t209 + t211 * t243;
+        let t246 = t204 + t206 * t245 + t208 * t243;
+        let t247 = t211 * t212;
+        let t248 = -t247;
+        let t249 = t209 + t211 * t247;
+        // ∂q̈/∂q = −D⁻¹ ∂τ/∂q at q̈
+        let t250 = k17 * t67 - k18 * t66;
+        let t251 = s4 * t86;
+        let t252 = c5 * t85;
+        let t253 = c4 * t86;
+        let t254 = t252 + s5 * t253;
+        let t255 = s5 * t85;
+        let t256 = c5 * t253 - t255;
+        let t257 = k22 * (two * (t123 * t256) + two * (t125 * t251));
+        let t258 = k13 * t85;
+        let t259 = k7 * t85;
+        let t260 = t91 - t90;
+        let t261 = a2_d4 * t260 + two_a3 * t94;
+        let t262 = k23 * t251;
+        let t263 = k1 * t254;
+        let t264 = t140 * (c6 * t256 - s6 * t251) - t138 * t263;
+        let t265 = t140 * (s6 * t256 + c6 * t251) - t139 * t263;
+        let t266 = s6 * t264 - c6 * t265;
+        let t267 = k5 * t256;
+        let t268 = k6 * t253;
+        let t269 = t114 * t268 - t85 * t117 - (t118 * t253 - t112 * t259);
+        let t270 = a3 * t260 - two_a2_d4 * t94;
+        let t271 = s6 * t265 + c6 * t264;
+        let t272 = k11 * t86 - t102;
+        let t273 = k20 * t67 - t75;
+        let t274 = s5 * t113;
+        let t275 = c5 * t113;
+        let t276 = k22 * (two * (t112 * t125) - two * (t123 * t275));
+        let t277 = k23 * t112;
+        let t278 = k1 * t274;
+        let t279 = t138 * t278 - t140 * (c6 * t275 + s6 * t112);
+        let t280 = t140 * (c6 * t112 - s6 * t275) + t139 * t278;
+        let t281 = k5 * t275;
+        let t282 = k6 * t113;
+        let t283 = k22 * (t124 * t124 - t128);
+        let t284 = k26 * t129;
+        let t285 = k1 * t123;
+        let t286 = t140 * (c6 * t124) - t138 * t285;
+        let t287 = t140 * (s6 * t124) - t139 * t285;
+        let t288 = k5 * t124;
+        let t289 = s2 * qdd1;
+        let t290 = c2 * qdd1;
+        let t291 = t68 + t289;
+        let t292 = t290 - t69;
+        let t293 = t68 + t291;
+        let t294 = k15 * t292;
+        let t295 = k15 * t291;
+        let t296 = d3 * t290;
+        let t297 = d3 * t289;
+        let t298 = a2_d4 * (t69 - t292) - t84;
+        let t299 = t64 + (t296 - t83);
+        let t300 = t65 + (a2_d4 * (t71 + qdd2) - t297);
+        let t301 = c3 * t299 + s3 * t300;
+        let t302 = c3 * t300 - s3 * t299;
+        let t303 = t88 + (c3 * t291 + s3 * t292);
+        let t304 = c3 * t292 - s3 * t291 - t89;
+        let t305 = qdd3 + qdd2;
+        let t306 = t94 - t305;
+        let t307 = t94 + t305;
+        let t308 = t95 - t304;
+        let t309 = t97 + t303;
+        let t310 = k12 * t304;
+        let t311 = k12 * t303;
+        let t312 = t301 + (a2_d4 * t306 - t110);
+        let t313 = t302 + (a3 * t307 - t111);
+        let t314 = t298 + (a3 * t308 + a2_d4 * t309);
+        let t315 = c4 * t312 - s4 * t314;
+        let t316 = s4 * t312 + c4 * t314;
+        let t317 = c4 * t303 - s4 * t305 - t115;
+        let t318 = t116 + (s4 * t303 + c4 * t305);
+        let t319 = qdd4 + t304;
+        let t320 = t126 + (c5 * t317 + s5 * t319);
+        let t321 = c5 * t319 - s5 * t317 - t127;
+        let t322 = qdd5 + t318;
+        let t323 = k22 * (t129 - t322);
+        let t324 = k22 * (t130 + t320);
+        let t325 = t143 + (k22 * t316 + (t134 + k5 * t320));
+        let t326 = t136 + k1 * (qdd6 + t321);
+        let t327 = c5 * t323;
+        let t328 = t145 + t327;
+        let t329 = s5 * t323;
+        let t330 = c5 * t325;
+        let t331 = s5 * t326;
+        let t332 = s5 * t325;
+        let t333 = c5 * t326;
+        let t334 = k6 * t317 - t119 + (t330 - t331);
+        let t335 = t121 - (t144 + (k23 * t322 - t137 - k22 * (c5 * t315 + s5 * t313)));
+        let t336 = c4 * t328;
+        let t337 = s4 * t324;
+        let t338 = s4 * t328;
+        let t339 = c4 * t324;
+        let t340 = t339 - t338;
+        let t341 = c4 * t334;
+        let t342 = s4 * t335;
+        let t343 = a2_d4 * t340
+            + (k10 * t298 + (t107 + (k11 * t303 + t310)) + (t341 - t342));
+        let t344 = t109 + (t311 + k13 * t305) - k9 * t298
+            + (t122 + k7 * t319 + (t332 + t333)) - a3 * t340;
+        let t345 = k10 * t306 - t98 + (t336 + t337);
+        let t346 = k9 * t307 - t99 + (t329 - t146);
+        let t347 = c3 * t345;
+        let t348 = s3 * t346;
+        let t349 = s3 * t345;
+        let t350 = c3 * t346;
+        let t351 = c3 * t343;
+        let t352 = s3 * t344;
+        let t353 = s3 * t343;
+        let t354 = c3 * t344;
+        let t355 = c4 * t304 - qd[3] * t251;
+        let t356 = c5 * t355 - s5 * t303 - qd[4] * t254;
+        let t357 = k22 * (t124 * t251 - t125 * t254 + t356);
+        let t358 = qd[3] * t253 + s4 * t304;
+        let t359 = k22 * (t124 * t256 - t123 * t254 - t358);
+        let t360 = s5 * t257 + c5 * t359;
+        let t361 = c4 * t357 - s4 * t360;
+        let t362 = a2_d4 * t361;
+        let t363 = k11 * t304 - t311 - (t108 + t86 * t258 + t87 * t100);
+        let t364 = k6 * t355 - (t118 * t251 - t113 * t259);
+        let t365 = t65 + (two_a2_d4 * t71 - t297);
+        let t366 = a2_d4 * (t70 - t66 * t66) - t296 - t64;
+        let t367 = c3 * t365 + s3 * t366;
+        let t368 = t261 + t367;
+        let t369 = a3 * t309 - a2_d4 * t308;
+        let t370 = a2_d4 * t293 + t369;
+        let t371 = t124 * t262 - t133 * t254 + k5 * t356;
+        let t372 = t266 + (k22 * (s4 * t368 + c4 * t370) + t371);
+        let t373 = k1 * (qd[4] * t256 + (c5 * t303 + s5 * t355));
+        let t374 = t132 * t251 + t125 * t267 - (t133 * t256 + t123 * t262) - t373;
+        let t375 = s5 * t374;
+        let t376 = t364 + (c5 * t372 - t375);
+        let t377 = k23 * t358 - (t124 * t267 - t132 * t254);
+        let t378 = c3 * t366 - s3 * t365;
+        let t379 = t271
+            + (t377 - k22 * (c5 * (c4 * t368 - s4 * t370) + s5 * (t270 + t378)));
+        let t380 = t269 - t379;
+        let t381 = t362 + (k27 * t293 + t363 + (c4 * t376 - s4 * t380));
+        let t382 = t87 * t272 - (t106 - t85 * t258) + t310;
+        let t383 = t117 * t251 + t113 * t268 - k7 * t303;
+        let t384 = c5 * t374;
+        let t385 = t383 + (s5 * t372 + t384);
+        let t386 = a3 * t361;
+        let t387 = t382 - k28 * t293 + t385 - t386;
+        let t388 = c4 * t360 + s4 * t357;
+        let t389 = k10 * t260 + k29 * t94 + t388;
+        let t390 = s3 * t389;
+        let t391 = s5 * t359 - c5 * t257;
+        let t392 = k9 * t260 - k30 * t94 + t391;
+        let t393 = c3 * t392;
+        let t394 = t390 + t393;
+        let t395 = c3 * t389;
+        let t396 = s3 * t392;
+        let t397 = a2_d4 * (t361 + (k9 * t309 - k10 * t308));
+        let t398 = c2
+            * (t80 + (k17 * qdd2 + (k20 * t291 + t294)) + (t351 - t352)
+                - d3 * (t349 + t350))
+            + s2
+                * (t67 * t250 - t81 - qd[1] * t72 + (k20 * t292 - t295)
+                    + (c3 * t381 - s3 * t387) - d3 * t394)
+            + (c2
+                * (d3 * (t395 - t396) - t397
+                    + (qd[1] * t273 - (t79 + t66 * t250) + t294
+                        + (s3 * t381 + c3 * t387)))
+                - s2
+                    * (d3 * (t347 - t348) - a2_d4 * (k9 * t308 + k10 * t309 + t340)
+                        + (t82 + (t295 + k18 * qdd2) + (t353 + t354))));
+        let t399 = t261 + t302;
+        let t400 = t266 + (t371 + k22 * (s4 * t399 + c4 * t369));
+        let t401 = t364 + (c5 * t400 - t375);
+        let t402 = t271
+            + (t377 - k22 * (c5 * (c4 * t399 - s4 * t369) + s5 * (t270 - t301)));
+        let t403 = t269 - t402;
+        let t404 = t362 + (t363 + (c4 * t401 - s4 * t403));
+        let t405 = t383 + (t384 + s5 * t400);
+        let t406 = t382 + t405 - t386;
+        let t407 = t347 + t390 + (t393 - t348);
+        let t408 = s2 * (c3 * t404 - t353 - (t354 + s3 * t406) - d3 * t407)
+            + c2
+                * (d3 * (t395 - t349 - (t350 + t396)) - t397
+                    + (t351 + s3 * t404 + (c3 * t406 - t352)));
+        let t409 = qd[4] * t274 - c5 * t318;
+        let t410 = k22 * (t125 * t274 + t112 * t124 + t409);
+        let t411 = k22 * (t123 * t274 - t124 * t275 - t317);
+        let t412 = s5 * t276 + c5 * t411;
+        let t413 = c4 * t410 - t337 - (t336 + s4 * t412);
+        let t414 = a2_d4 * t413;
+        let t415 = s6 * t279 - c6 * t280
+            + (k22 * t315 + (t133 * t274 + t124 * t277 + k5 * t409));
+        let t416 = k1 * (qd[4] * t275 + s5 * t318);
+        let t417 = t112 * t132 - t125 * t281 - (t123 * t277 - t133 * t275) + t416;
+        let t418 = c5 * t415 - s5 * t417 - (t120 + k6 * t318);
+        let t419 = s6 * t280 + c6 * t279
+            + (k23 * t317 - (t132 * t274 - t124 * t281) + k22 * (c5 * t316));
+        let t420 = t119 - t114 * t282 - t419;
+        let t421 = t414 + (c4 * t418 - s4 * t334 - (c4 * t335 + s4 * t420));
+        let t422 = t112 * t117 - t113 * t282 + (s5 * t415 + c5 * t417);
+        let t423 = t422 - a3 * t413;
+        let t424 = c4 * t412 - t338 + (t339 + s4 * t410);
+        let t425 = s5 * t411 - c5 * t276;
+        let t426 = s3 * t424 + c3 * t425;
+        let t427 = s2 * (c3 * t421 - s3 * t423 - d3 * t426)
+            + c2 * (d3 * (c3 * t424 - s3 * t425) - t414 + (s3 * t421 + c3 * t423));
+        let t428 = k22 * (t123 * t125 - t321);
+        let t429 = t146 + s5 * t284 + (c5 * t283 - t329);
+        let t430 = c4 * t428 + s4 * t429;
+        let t431 = a2_d4 * t430;
+        let t432 = s6 * t286 - c6 * t287 + (k5 * t321 - t135);
+        let t433 = k1 * t320;
+        let t434 = t125 * t288 - t134 - t433;
+        let t435 = c5 * t432 - t332 - (t333 + s5 * t434);
+        let t436 = s6 * t287 + c6 * t286
+            - (t124 * t288 - t123 * t132 + k22 * (c5 * t313 - s5 * t315));
+        let t437 = c4 * t435 + s4 * t436 - t431;
+        let t438 = t330 + s5 * t432 + (c5 * t434 - t331);
+        let t439 = t438 + a3 * t430;
+        let t440 = c4 * t429 - s4 * t428;
+        let t441 = s5 * t283 + t327 - (c5 * t284 - t145);
+        let t442 = s3 * t440 + c3 * t441;
+        let t443 = s2 * (c3 * t437 - s3 * t439 - d3 * t442)
+            + c2 * (t431 + d3 * (c3 * t440 - s3 * t441) + (s3 * t437 + c3 * t439));
+        let t444 = a3 * t391 - a2_d4 * t388;
+        let t445 = t86 * t104 + t85 * t100 - (t86 * t272 - t85 * t101) - k13 * t303;
+        let t446 = t444 + (k9 * t378 - k10 * t367 + t445 - (s4 * t376 + c4 * t380));
+        let t447 = t444 + (t445 - (k9 * t301 + k10 * t302) - (s4 * t401 + c4 * t403));
+        let t448 = a3 * t425 - a2_d4 * t424 - (t341 + s4 * t418 + (c4 * t420 - t342));
+        let t449 = a3 * t441 - a2_d4 * t440 - (s4 * t435 - c4 * t436);
+        let t450 = t183 * t398
+            - (a2_d4 * t394
+                + (t67 * t77 + t66 * t72 - (t67 * t273 - t66 * t74)
+                    + (k17 * t292 - k18 * t291) - (k24 * s2 + k25 * c2) + t446));
+        let t451 = t184 * t398 - t446 - t190 * t450;
+        let t452 = t185 * t398 - t385 - t192 * t450 - t199 * t451;
+        let t453 = t186 * t398 - t379 - t194 * t450 - t201 * t451 + t206 * t452;
+        let t454 = t212
+            * (t373 + t187 * t398 - t196 * t450 - t203 * t451 - t208 * t452
+                - t211 * t453);
+        let t455 = t209 * t453 - t211 * t454;
+        let t456 = t204 * t452 + t206 * t455 - t208 * t454;
+        let t457 = t197 * t451 - t199 * t456 - t201 * t455 - t203 * t454;
+        let t458 = t188 * t450 - t190 * t457 - t192 * t456 - t194 * t455 - t196 * t454;
+        let t459 = -(t182 * t398 + t183 * t458 + t184 * t457 + t185 * t456 + t186 * t455
+            + t187 * t454);
+        let t460 = t183 * t408 - (a2_d4 * t407 + t447);
+        let t461 = t184 * t408 - t447 - t190 * t460;
+        let t462 = t185 * t408 - t405 - t192 * t460 - t199 * t461;
+        let t463 = t186 * t408 - t402 - t194 * t460 - t201 * t461 + t206 * t462;
+        let t464 = t212
+            * (t373 + t187 * t408 - t196 * t460 - t203 * t461 - t208 * t462
+                - t211 * t463);
+        let t465 = t209 * t463 - t211 * t464;
+        let t466 = t204 * t462 + t206 * t465 - t208 * t464;
+        let t467 = t197 * t461 - t199 * t466 - t201 * t465 - t203 * t464;
+        let t468 = t188 * t460 - t190 * t467 - t192 * t466 - t194 * t465 - t196 * t464;
+        let t469 = -(t182 * t408 + t183 * t468 + t184 * t467 + t185 * t466 + t186 * t465
+            + t187 * t464);
+        let t470 = t183 * t427 - (a2_d4 * t426 + t448);
+        let t471 = t184 * t427 - t448 - t190 * t470;
+        let t472 = t185 * t427 - t422 - t192 * t470 - t199 * t471;
+        let t473 = t186 * t427 - t419 - t194 * t470 - t201 * t471 + t206 * t472;
+        let t474 = t212
+            * (t187 * t427 - t416 - t196 * t470 - t203 * t471 - t208 * t472
+                - t211 * t473);
+        let t475 = t209 * t473 - t211 * t474;
+        let t476 = t204 * t472 + t206 * t475 - t208 * t474;
+        let t477 = t197 * t471 - t199 * t476 - t201 * t475 - t203 * t474;
+        let t478 = t188 * t470 - t190 * t477 - t192 * t476 - t194 * t475 - t196 * t474;
+        let t479 = -(t182 * t427 + t183 * t478 + t184 * t477 + t185 * t476 + t186 * t475
+            + t187 * t474);
+        let t480 = t183 * t443 - (a2_d4 * t442 + t449);
+        let t481 = t184 * t443 - t449 - t190 * t480;
+        let t482 = t185 * t443 - t438 - t192 * t480 - t199 * t481;
+        let t483 = t186 * t443 - t436 - t194 * t480 - t201 * t481 + t206 * t482;
+        let t484 = t212
+            * (t433 + t187 * t443 - t196 * t480 - t203 * t481 - t208 * t482
+                - t211 * t483);
+        let t485 = t209 * t483 - t211 * t484;
+        let t486 = t204 * t482 + t206 * t485 - t208 * t484;
+        let t487 = t197 * t481 - t199 * t486 - t201 * t485 - t203 * t484;
+        let t488 = t188 * t480 - t190 * t487 - t192 * t486 - t194 * t485 - t196 * t484;
+        let t489 = -(t182 * t443 + t183 * t488 + t184 * t487 + t185 * t486 + t186 * t485
+            + t187 * t484);
+        // ∂q̈/∂q̇ = −D⁻¹ ∂τ/∂q̇ at q̈
+        let t490 = s4 * s5;
+        let t491 = s2 * c3 + c2 * s3;
+        let t492 = c2 * c3 - s2 * s3;
+        let t493 = k31 * s2 + k32 * c2;
+        let t494 = k1 * t490;
+        let t495 = s4 * c5;
+        let t496 = c4 * t491;
+        let t497 = c2 * qd[1];
+        let t498 = s2 * qd[1];
+        let t499 = k15 * s2;
+        let t500 = c3 * t497 - s3 * t498 + qd[2] * t492;
+        let t501 = s4 * t491;
+        let t502 = c4 * t500 - qd[3] * t501;
+        let t503 = c3 * t498 + s3 * t497 + qd[2] * t491;
+        let t504 = c5 * t492 - s5 * t496;
+        let t505 = c5 * t502 - s5 * t503 + qd[4] * t504;
+        let t506 = k22 * (t505 + (t125 * t504 + t124 * t501));
+        let t507 = s5 * t492 + c5 * t496;
+        let t508 = s4 * t500 + qd[3] * t496;
+        let t509 = k22 * (t124 * t507 + t123 * t504 - t508);
+        let t510 = k22 * (two * (t123 * t507) + two * (t125 * t501));
+        let t511 = c5 * t509 + s5 * t510;
+        let t512 = c4 * t506 - s4 * t511;
+        let t513 = two_a2_d4 * t498 - two_d3 * qd[0];
+        let t514 = k13 * t492;
+        let t515 = k12 * t491;
+        let t516 = k7 * t492;
+        let t517 = two_a2_d4 * (c2 * t67);
+        let t518 = a2_d4 * (s2 * t67 + c2 * t66);
+        let t519 = s3 * t518 - c3 * t517;
+        let t520 = t86 * t491 + t85 * t492;
+        let t521 = t86 * t492;
+        let t522 = t519 + (a2_d4 * t520 - two_a3 * t521);
+        let t523 = t503 + t87 * t491;
+        let t524 = t500 + t87 * t492;
+        let t525 = t513 + (a3 * t523 + a2_d4 * t524);
+        let t526 = k23 * t501;
+        let t527 = k1 * t504;
+        let t528 = t140 * (c6 * t507 - s6 * t501) + t138 * t527;
+        let t529 = t140 * (s6 * t507 + c6 * t501) + t139 * t527;
+        let t530 = k22 * (s4 * t522 + c4 * t525)
+            + (k5 * t505 + (t133 * t504 + t124 * t526)) + (s6 * t528 - c6 * t529);
+        let t531 = k5 * t507;
+        let t532 = k1 * (c5 * t503 + s5 * t502 + qd[4] * t507);
+        let t533 = t132 * t501 + t125 * t531 - (t133 * t507 + t123 * t526) - t532;
+        let t534 = k6 * t502 - (t118 * t501 + t113 * t516) + (c5 * t530 - s5 * t533);
+        let t535 = k6 * t496;
+        let t536 = c3 * t518 + s3 * t517;
+        let t537 = t85 * t491;
+        let t538 = k23 * t508 - (t132 * t504 + t124 * t531)
+            - k22
+                * (c5 * (c4 * t522 - s4 * t525)
+                    + s5 * (t536 + (a3 * t520 - two_a2_d4 * t537)))
+            + (s6 * t529 + c6 * t528);
+        let t539 = t117 * t492 + t114 * t535 - (t118 * t496 + t112 * t516) - t538;
+        let t540 = a2_d4 * t512
+            + (k10 * t513
+                + (k11 * t500 - k12 * t503 + (t105 * t492 + t86 * t514 - t87 * t515))
+                + (c4 * t534 - s4 * t539));
+        let t541 = k11 * t491 + k12 * t492;
+        let t542 = t117 * t501 + t113 * t535 - k7 * t503 + (s5 * t530 + c5 * t533);
+        let t543 = k12 * t500 + (t87 * t541 - (t105 * t491 + t85 * t514)) - k9 * t513
+            + t542 - a3 * t512;
+        let t544 = c4 * t511 + s4 * t506;
+        let t545 = k10 * t520 - k29 * t521 + t544;
+        let t546 = s5 * t509 - c5 * t510;
+        let t547 = k9 * t520 - k30 * t537 + t546;
+        let t548 = s3 * t545 + c3 * t547;
+        let t549 = k20 * s2 + k15 * c2;
+        let t550 = s2
+            * (k20 * t497 - k15 * t498 + (c2 * t78 - t67 * t493 - qd[1] * t499)
+                + (c3 * t540 - s3 * t543) - d3 * t548)
+            + c2
+                * (d3 * (c3 * t545 - s3 * t547)
+                    - a2_d4 * (t512 + (k9 * t523 + k10 * t524))
+                    + (k15 * t497 + (qd[1] * t549 - (s2 * t78 - t66 * t493))
+                        + (s3 * t540 + c3 * t543)));
+        let t551 = t253 - c4 * qd[3];
+        let t552 = c5 * t551 - t255 + qd[4] * t490;
+        let t553 = k22 * (t552 + (t125 * t490 + c4 * t124));
+        let t554 = t251 - s4 * qd[3];
+        let t555 = k22 * (t123 * t490 - t124 * t495 - t554);
+        let t556 = k22 * (two * (c4 * t125) - two * (t123 * t495));
+        let t557 = c5 * t555 + s5 * t556;
+        let t558 = c4 * t553 - s4 * t557;
+        let t559 = a2_d4 * t558;
+        let t560 = t272 + (k14 * t86 - (t103 + t104));
+        let t561 = k6 * t551 - c4 * t118;
+        let t562 = two_a2_d4 * qd[1];
+        let t563 = c3 * t562;
+        let t564 = two_a3 * t87;
+        let t565 = t563 + t564;
+        let t566 = two_a3 * t85 + two_a2_d4 * t86;
+        let t567 = two_a2_d4 * t66 + t566;
+        let t568 = k5 * t552 + (t133 * t490 - t124 * t11);
+        let t569 = t138 * t494 - t140 * (c6 * t495 + c4 * s6);
+        let t570 = t140 * (c4 * c6 - s6 * t495) + t139 * t494;
+        let t571 = s6 * t569 - c6 * t570;
+        let t572 = k22 * (c4 * t567 - s4 * t565) + t568 + t571;
+        let t573 = k5 * t495;
+        let t574 = k1 * (qd[4] * t495 - (t252 + s5 * t551));
+        let t575 = c4 * t132 - t125 * t573 + (t133 * t495 + t123 * t11) + t574;
+        let t576 = s5 * t575;
+        let t577 = t561 + (c5 * t572 - t576);
+        let t578 = k6 * s4;
+        let t579 = s4 * t118 - t114 * t578;
+        let t580 = k23 * t554 - (t132 * t490 - t124 * t573);
+        let t581 = s3 * t562;
+        let t582 = two_a2_d4 * t87;
+        let t583 = s6 * t570 + c6 * t569;
+        let t584 = t580 - k22 * (s5 * (t581 - t582) - c5 * (c4 * t565 + s4 * t567))
+            + t583;
+        let t585 = t579 - t584;
+        let t586 = t559 + (k33 * t66 + t560 + (c4 * t577 - s4 * t585));
+        let t587 = t100 + (t101 - k14 * t85);
+        let t588 = c4 * t117 - t113 * t578 - t259;
+        let t589 = c5 * t575;
+        let t590 = t588 + (s5 * t572 + t589);
+        let t591 = a3 * t558;
+        let t592 = t587 - k34 * t66 + t590 - t591;
+        let t593 = c4 * t557 + s4 * t553;
+        let t594 = t593 - k29 * t87;
+        let t595 = s5 * t555 - c5 * t556;
+        let t596 = t595 - k30 * t87;
+        let t597 = s3 * t594 + c3 * t596;
+        let t598 = d3 * t597;
+        let t599 = d3 * (c3 * t594 - s3 * t596)
+            - a2_d4 * (t558 + (k29 * t85 + k30 * t86));
+        let t600 = s2
+            * (t273 + (k16 * t67 - (t76 + t77)) + (c3 * t586 - s3 * t592) - t598)
+            + c2 * (t599 + (t72 + (t73 + t74 - k16 * t66) + (s3 * t586 + c3 * t592)));
+        let t601 = t571 + (t568 + k22 * (c4 * t566 - s4 * t564));
+        let t602 = t561 + (c5 * t601 - t576);
+        let t603 = t583 + (t580 + k22 * (c5 * (c4 * t564 + s4 * t566) + s5 * t582));
+        let t604 = t579 - t603;
+        let t605 = t559 + (t560 + (c4 * t602 - s4 * t604));
+        let t606 = t588 + (t589 + s5 * t601);
+        let t607 = t587 + t606 - t591;
+        let t608 = s2 * (c3 * t605 - s3 * t607 - t598)
+            + c2 * (t599 + (s3 * t605 + c3 * t607));
+        let t609 = c5 * qd[4] - t275;
+        let t610 = k22 * (t609 + c5 * t125);
+        let t611 = k22 * (s5 * t124 + c5 * t123 - t112);
+        let t612 = k26 * (s5 * t123);
+        let t613 = c5 * t611 + s5 * t612;
+        let t614 = c4 * t610 - s4 * t613;
+        let t615 = a2_d4 * t614;
+        let t616 = t140 * (s5 * c6) + t138 * t2;
+        let t617 = t140 * (s5 * s6) + t139 * t2;
+        let t618 = k5 * t609 + c5 * t133 + (s6 * t616 - c6 * t617);
+        let t619 = k1 * (t274 - s5 * qd[4]);
+        let t620 = t125 * t20 - s5 * t133 + t619;
+        let t621 = c5 * t618 - s5 * t620 - (t282 + k7 * t113);
+        let t622 = t277 - (c5 * t132 + t124 * t20) + (s6 * t617 + c6 * t616);
+        let t623 = t117 - k7 * t112 - t622;
+        let t624 = t615 + (c4 * t621 - s4 * t623);
+        let t625 = s5 * t618 + c5 * t620;
+        let t626 = t625 - a3 * t614;
+        let t627 = c4 * t613 + s4 * t610;
+        let t628 = s5 * t611 - c5 * t612;
+        let t629 = s3 * t627 + c3 * t628;
+        let t630 = s2 * (c3 * t624 - s3 * t626 - d3 * t629)
+            + c2 * (d3 * (c3 * t627 - s3 * t628) - t615 + (s3 * t624 + c3 * t626));
+        let t631 = k26 * t124;
+        let t632 = k26 * t125;
+        let t633 = s5 * t632;
+        let t634 = c4 * t631 - s4 * t633;
+        let t635 = a2_d4 * t634;
+        let t636 = s6 * t140;
+        let t637 = c6 * t140;
+        let t638 = t288 + k23 * t124 - (s6 * t636 + c6 * t637);
+        let t639 = t132 - k23 * t123 - t285;
+        let t640 = c5 * t638 - s5 * t639;
+        let t641 = s6 * t637 - c6 * t636;
+        let t642 = t635 + (c4 * t640 + s4 * t641);
+        let t643 = s5 * t638 + c5 * t639;
+        let t644 = t643 - a3 * t634;
+        let t645 = c4 * t633 + s4 * t631;
+        let t646 = c5 * t632;
+        let t647 = s3 * t645 - c3 * t646;
+        let t648 = s2 * (c3 * t642 - s3 * t644 - d3 * t647)
+            + c2 * (d3 * (c3 * t645 + s3 * t646) - t635 + (s3 * t642 + c3 * t644));
+        let t649 = k1 * t138;
+        let t650 = k1 * t139;
+        let t651 = s6 * t649 - c6 * t650;
+        let t652 = c5 * t651;
+        let t653 = s6 * t650 + c6 * t649;
+        let t654 = c4 * t652 + s4 * t653;
+        let t655 = s5 * t651;
+        let t656 = s2 * (c3 * t654 - s3 * t655) + c2 * (s3 * t654 + c3 * t655);
+        let t657 = a3 * t546 - a2_d4 * t544
+            + (k9 * t536 - k10 * t519
+                + (t104 * t491 + t85 * t515 - (t101 * t492 + t86 * t541) - k13 * t503)
+                - (s4 * t534 + c4 * t539));
+        let t658 = a2_d4 * t597;
+        let t659 = a3 * t595 - a2_d4 * t593;
+        let t660 = t659 + (k9 * t581 + k10 * t563 - (s4 * t577 + c4 * t585));
+        let t661 = t659 - (s4 * t602 + c4 * t604);
+        let t662 = a3 * t628 - a2_d4 * t627 - (s4 * t621 + c4 * t623);
+        let t663 = a3 * t646 + a2_d4 * t645 + (s4 * t640 - c4 * t641);
+        let t664 = s4 * t652 - c4 * t653;
+        let t665 = t183 * t550
+            - (a2_d4 * t548
+                + (k17 * t497 - k18 * t498
+                    + (s2 * t77 + t66 * t499 - (c2 * t74 + t67 * t549)) + t657));
+        let t666 = t184 * t550 - t657 - t190 * t665;
+        let t667 = t185 * t550 - t542 - t192 * t665 - t199 * t666;
+        let t668 = t186 * t550 - t538 - t194 * t665 - t201 * t666 + t206 * t667;
+        let t669 = t212
+            * (t532 + t187 * t550 - t196 * t665 - t203 * t666 - t208 * t667
+                - t211 * t668);
+        let t670 = t209 * t668 - t211 * t669;
+        let t671 = t204 * t667 + t206 * t670 - t208 * t669;
+        let t672 = t197 * t666 - t199 * t671 - t201 * t670 - t203 * t669;
+        let t673 = t188 * t665 - t190 * t672 - t192 * t671 - t194 * t670 - t196 * t669;
+        let t674 = -(t182 * t550 + t183 * t673 + t184 * t672 + t185 * t671 + t186 * t670
+            + t187 * t669);
+        let t675 = t183 * t600 - (t658 + t660);
+        let t676 = t184 * t600 - t660 - t190 * t675;
+        let t677 = t185 * t600 - t590 - t192 * t675 - t199 * t676;
+        let t678 = t186 * t600 - t584 - t194 * t675 - t201 * t676 + t206 * t677;
+        let t679 = t212
+            * (t187 * t600 - t574 - t196 * t675 - t203 * t676 - t208 * t677
+                - t211 * t678);
+        let t680 = t209 * t678 - t211 * t679;
+        let t681 = t204 * t677 + t206 * t680 - t208 * t679;
+        let t682 = t197 * t676 - t199 * t681 - t201 * t680 - t203 * t679;
+        let t683 = t188 * t675 - t190 * t682 - t192 * t681 - t194 * t680 - t196 * t679;
+        let t684 = -(t182 * t600 + t183 * t683 + t184 * t682 + t185 * t681 + t186 * t680
+            + t187 * t679);
+        let t685 = t183 * t608 - (t658 + t661);
+        let t686 = t184 * t608 - t661 - t190 * t685;
+        let t687 = t185 * t608 - t606 - t192 * t685 - t199 * t686;
+        let t688 = t186 * t608 - t603 - t194 * t685 - t201 * t686 + t206 * t687;
+        let t689 = t212
+            * (t187 * t608 - t574 - t196 * t685 - t203 * t686 - t208 * t687
+                - t211 * t688);
+        let t690 = t209 * t688 - t211 * t689;
+        let t691 = t204 * t687 + t206 * t690 - t208 * t689;
+        let t692 = t197 * t686 - t199 * t691 - t201 * t690 - t203 * t689;
+        let t693 = t188 * t685 - t190 * t692 - t192 * t691 - t194 * t690 - t196 * t689;
+        let t694 = -(t182 * t608 + t183 * t693 + t184 * t692 + t185 * t691 + t186 * t690
+            + t187 * t689);
+        let t695 = t183 * t630 - (a2_d4 * t629 + t662);
+        let t696 = t184 * t630 - t662 - t190 * t695;
+        let t697 = t185 * t630 - t625 - t192 * t695 - t199 * t696;
+        let t698 = t186 * t630 - t622 - t194 * t695 - t201 * t696 + t206 * t697;
+        let t699 = t212
+            * (t187 * t630 - t619 - t196 * t695 - t203 * t696 - t208 * t697
+                - t211 * t698);
+        let t700 = t209 * t698 - t211 * t699;
+        let t701 = t204 * t697 + t206 * t700 - t208 * t699;
+        let t702 = t197 * t696 - t199 * t701 - t201 * t700 - t203 * t699;
+        let t703 = t188 * t695 - t190 * t702 - t192 * t701 - t194 * t700 - t196 * t699;
+        let t704 = -(t182 * t630 + t183 * t703 + t184 * t702 + t185 * t701 + t186 * t700
+            + t187 * t699);
+        let t705 = t183 * t648 - (a2_d4 * t647 - t663);
+        let t706 = t663 + t184 * t648 - t190 * t705;
+        let t707 = t185 * t648 - t643 - t192 * t705 - t199 * t706;
+        let t708 = t186 * t648 - t641 - t194 * t705 - t201 * t706 + t206 * t707;
+        let t709 = t212
+            * (t285 + t187 * t648 - t196 * t705 - t203 * t706 - t208 * t707
+                - t211 * t708);
+        let t710 = t209 * t708 - t211 * t709;
+        let t711 = t204 * t707 + t206 * t710 - t208 * t709;
+        let t712 = t197 * t706 - t199 * t711 - t201 * t710 - t203 * t709;
+        let t713 = t188 * t705 - t190 * t712 - t192 * t711 - t194 * t710 - t196 * t709;
+        let t714 = -(t182 * t648 + t183 * t713 + t184 * t712 + t185 * t711 + t186 * t710
+            + t187 * t709);
+        let t715 = t664 + t183 * t656;
+        let t716 = t664 + t184 * t656 - t190 * t715;
+        let t717 = t185 * t656 - t655 - t192 * t715 - t199 * t716;
+        let t718 = t186 * t656 - t653 - t194 * t715 - t201 * t716 + t206 * t717;
+        let t719 = t212
+            * (t187 * t656 - t196 * t715 - t203 * t716 - t208 * t717 - t211 * t718);
+        let t720 = t209 * t718 - t211 * t719;
+        let t721 = t204 * t717 + t206 * t720 - t208 * t719;
+        let t722 = t197 * t716 - t199 * t721 - t201 * t720 - t203 * t719;
+        let t723 = t188 * t715 - t190 * t722 - t192 * t721 - t194 * t720 - t196 * t719;
+        let t724 = -(t182 * t656 + t183 * t723 + t184 * t722 + t185 * t721 + t186 * t720
+            + t187 * t719);
+        let positive = pivot_is_positive::<T>;
+        if !(positive(6, piv1, piv1) && positive(6, piv2, t62) && positive(6, piv3, t46)
+            && positive(6, piv4, t23) && positive(6, piv5, k23) && positive(6, piv6, k1))
+        {
+            return ::core::result::Result::Err(DynamicsError::SingularMassMatrix);
+        }
+        ::core::result::Result::Ok((
+            SMatrix::<
+                T,
+                6,
+                6,
+            >::from_row_slice(
+                &[
+                    T::zero(),
+                    t459,
+                    t469,
+                    t479,
+                    t489,
+                    T::zero(),
+                    T::zero(),
+                    t458,
+                    t468,
+                    t478,
+                    t488,
+                    T::zero(),
+                    T::zero(),
+                    t457,
+                    t467,
+                    t477,
+                    t487,
+                    T::zero(),
+                    T::zero(),
+                    t456,
+                    t466,
+                    t476,
+                    t486,
+                    T::zero(),
+                    T::zero(),
+                    t455,
+                    t465,
+                    t475,
+                    t485,
+                    T::zero(),
+                    T::zero(),
+                    t454,
+                    t464,
+                    t474,
+                    t484,
+                    T::zero(),
+                ],
+            ),
+            SMatrix::<
+                T,
+                6,
+                6,
+            >::from_row_slice(
+                &[
+                    t674,
+                    t684,
+                    t694,
+                    t704,
+                    t714,
+                    t724,
+                    t673,
+                    t683,
+                    t693,
+                    t703,
+                    t713,
+                    t723,
+                    t672,
+                    t682,
+                    t692,
+                    t702,
+                    t712,
+                    t722,
+                    t671,
+                    t681,
+                    t691,
+                    t701,
+                    t711,
+                    t721,
+                    t670,
+                    t680,
+                    t690,
+                    t700,
+                    t710,
+                    t720,
+                    t669,
+                    t679,
+                    t689,
+                    t699,
+                    t709,
+                    t719,
+                ],
+            ),
+            SMatrix::<
+                T,
+                6,
+                6,
+            >::from_row_slice(
+                &[
+                    t227,
+                    t226,
+                    t224,
+                    t223,
+                    t222,
+                    t221,
+                    t226,
+                    t235,
+                    t234,
+                    t232,
+                    t231,
+                    t230,
+                    t224,
+                    t234,
+                    t242,
+                    t241,
+                    t239,
+                    t237,
+                    t223,
+                    t232,
+                    t241,
+                    t246,
+                    t245,
+                    t244,
+                    t222,
+                    t231,
+                    t239,
+                    t245,
+                    t249,
+                    t248,
+                    t221,
+                    t230,
+                    t237,
+                    t244,
+                    t248,
+                    t212,
+                ],
+            ),
+        ))
     }
 }
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]

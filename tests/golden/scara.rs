@@ -34,6 +34,9 @@
 /// | `inverse_dynamics` | 16 | 20 | 0 | 0 | 0 | 1 | 0 |
 /// | `bias` | 6 | 12 | 0 | 0 | 0 | 1 | 0 |
 /// | `forward_dynamics` | 21 | 30 | 0 | 3 | 0 | 1 | 0 |
+/// | `inverse_dynamics_derivatives` | 19 | 31 | 2 | 0 | 0 | 1 | 0 |
+/// | `mass_matrix_inverse` | 11 | 17 | 2 | 3 | 0 | 1 | 0 |
+/// | `forward_dynamics_derivatives` | 57 | 89 | 5 | 3 | 0 | 1 | 0 |
 /// | `ik_all` | 33 | 51 | 2 | 3 | 4 | 0 | 5 |
 pub struct Scara;
 #[allow(clippy::approx_constant, clippy::unreadable_literal)]
@@ -931,6 +934,364 @@ impl<
         ::core::result::Result::Ok(
             SVector::<T, 4>::from_column_slice(&[qdd1, qdd2, qdd3, qdd4]),
         )
+    }
+}
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+impl<
+    T: ::denavit::__private::nalgebra::RealField + Copy,
+> ::denavit::__private::denavit_runtime::DynamicsDerivatives<T, 4> for Scara {
+    /// (∂τ/∂q, ∂τ/∂q̇) at (q, q̇, q̈), N×N each, entry (i, j) = ∂τ_i/∂q_j, ∂τ_i/∂q̇_j: the customized Newton–Euler τ differentiated symbolically at expansion (∂τ/∂q̈ is D(q)).
+    ///
+    /// Straight-line code: 31 mul, 19 add, 2 neg, 0 div, 0 sqrt, 1 sin_cos.
+    #[inline]
+    fn inverse_dynamics_derivatives(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 4>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 4>,
+        qdd: &::denavit::__private::nalgebra::SVector<T, 4>,
+    ) -> (
+        ::denavit::__private::nalgebra::SMatrix<T, 4, 4>,
+        ::denavit::__private::nalgebra::SMatrix<T, 4, 4>,
+    ) {
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a1: T = convert(0.125);
+        let a2: T = convert(0.225);
+        let k1: T = convert(0.43500000000000005);
+        let two_a1: T = convert(0.25);
+        let two_a2: T = convert(0.45);
+        let k2: T = convert(0.8700000000000001);
+        // sin and cos of the joint angles
+        let ([s2], [c2]) = sin_cos_all([q[1]]);
+        // ∂τ/∂q, by differentiating the Newton–Euler τ
+        let t1 = a1 * (qd[0] * qd[0]);
+        let t2 = a1 * qdd[0];
+        let t3 = s2 * t2 - c2 * t1;
+        let t4 = s2 * t1 + c2 * t2;
+        let t5 = qd[0] + qd[1];
+        let t6 = qdd[0] + qdd[1];
+        let t7 = t5 * t5;
+        let t8 = a2 * t3 + k1 * t3;
+        let t9 = -t8;
+        let t10 = a1
+            * (c2 * (t3 - a2 * t7 - k1 * t7) + s2 * t4
+                - (s2 * (k1 * t6 + (t4 + a2 * t6)) + c2 * t3)) - t8;
+        // ∂τ/∂q̇
+        let t11 = two_a1 * qd[0];
+        let t12 = two_a2 * t5;
+        let t13 = k2 * t5;
+        let t14 = s2 * t11;
+        let t15 = a2 * t14 + k1 * t14;
+        let t16 = a1 * (c2 * t14 - s2 * (c2 * t11 + t12 + t13)) + t15;
+        let t17 = -(a1 * (s2 * (t12 + t13)));
+        (
+            SMatrix::<
+                T,
+                4,
+                4,
+            >::from_row_slice(
+                &[
+                    T::zero(),
+                    t10,
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    t9,
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                ],
+            ),
+            SMatrix::<
+                T,
+                4,
+                4,
+            >::from_row_slice(
+                &[
+                    t16,
+                    t17,
+                    T::zero(),
+                    T::zero(),
+                    t15,
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                ],
+            ),
+        )
+    }
+    /// D(q)⁻¹ column by column, D⁻¹ e_j, by the unrolled D = L diag(p) Lᵀ of `try_forward_dynamics` (each entry below the diagonal computed once, mirrored); `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.
+    ///
+    /// Straight-line code: 17 mul, 11 add, 2 neg, 3 div, 0 sqrt, 1 sin_cos.
+    #[inline]
+    fn try_mass_matrix_inverse(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 4>,
+    ) -> ::core::result::Result<
+        ::denavit::__private::nalgebra::SMatrix<T, 4, 4>,
+        ::denavit::__private::denavit_runtime::DynamicsError,
+    > {
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::DynamicsError;
+        use ::denavit::__private::denavit_runtime::dynamics::pivot_is_positive;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(0.13958630000000002);
+        let k2: T = convert(0.0825);
+        let k3: T = convert(0.235053);
+        let k4: T = convert(0.165);
+        let k5: T = convert(0.00009);
+        let k6: T = convert(0.000000008100000000000001);
+        // sin and cos of the joint angles
+        let ([_], [c2]) = sin_cos_all([q[1]]);
+        // D(q)
+        let t1 = k1 + k2 * c2;
+        let piv1 = k3 + k4 * c2;
+        // D⁻¹ = Lᵀ⁻¹ diag(p)⁻¹ L⁻¹, by D = L diag(p) Lᵀ
+        let t2 = T::one() / piv1;
+        let t3 = t1 * t2;
+        let t4 = k5 * t2;
+        let piv2 = k1 - t1 * t3;
+        let t5 = T::one() / piv2;
+        let t6 = k5 - k5 * t3;
+        let t7 = t5 * t6;
+        let piv4 = k5 - k6 * t2 - t6 * t7;
+        let t8 = T::one() / piv4;
+        let t9 = t8 * (t3 * t7 - t4);
+        let t10 = t3 * t5 + t7 * t9;
+        let t11 = -t10;
+        let t12 = t2 + t3 * t10 - t4 * t9;
+        let t13 = t7 * t8;
+        let t14 = -t13;
+        let t15 = t5 + t7 * t13;
+        let positive = pivot_is_positive::<T>;
+        if !(positive(4, piv1, piv1) && positive(4, piv2, k1)
+            && positive(4, T::one(), T::one()) && positive(4, piv4, k5))
+        {
+            return ::core::result::Result::Err(DynamicsError::SingularMassMatrix);
+        }
+        ::core::result::Result::Ok(
+            SMatrix::<
+                T,
+                4,
+                4,
+            >::from_row_slice(
+                &[
+                    t12,
+                    t11,
+                    T::zero(),
+                    t9,
+                    t11,
+                    t15,
+                    T::zero(),
+                    t14,
+                    T::zero(),
+                    T::zero(),
+                    T::one(),
+                    T::zero(),
+                    t9,
+                    t14,
+                    T::zero(),
+                    t8,
+                ],
+            ),
+        )
+    }
+    /// (∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ) of q̈ = FD(q, q̇, τ): −D⁻¹ ∂τ/∂q and −D⁻¹ ∂τ/∂q̇ with the symbolic ∂τ/∂q, ∂τ/∂q̇ at q̈ = FD(q, q̇, τ), and D⁻¹, all by the unrolled D = L diag(p) Lᵀ; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|.
+    ///
+    /// Straight-line code: 89 mul, 57 add, 5 neg, 3 div, 0 sqrt, 1 sin_cos.
+    #[inline]
+    fn try_forward_dynamics_derivatives(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 4>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 4>,
+        tau: &::denavit::__private::nalgebra::SVector<T, 4>,
+    ) -> ::core::result::Result<
+        (
+            ::denavit::__private::nalgebra::SMatrix<T, 4, 4>,
+            ::denavit::__private::nalgebra::SMatrix<T, 4, 4>,
+            ::denavit::__private::nalgebra::SMatrix<T, 4, 4>,
+        ),
+        ::denavit::__private::denavit_runtime::DynamicsError,
+    > {
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::DynamicsError;
+        use ::denavit::__private::denavit_runtime::dynamics::pivot_is_positive;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(0.13958630000000002);
+        let k2: T = convert(0.0825);
+        let k3: T = convert(0.235053);
+        let k4: T = convert(0.165);
+        let a1: T = convert(0.125);
+        let k5: T = convert(0.43500000000000005);
+        let a2: T = convert(0.225);
+        let k6: T = convert(0.00009);
+        let k7: T = convert(0.000000008100000000000001);
+        let two_a1: T = convert(0.25);
+        let two_a2: T = convert(0.45);
+        let k8: T = convert(0.8700000000000001);
+        // sin and cos of the joint angles
+        let ([s2], [c2]) = sin_cos_all([q[1]]);
+        // D(q)
+        let t1 = k1 + k2 * c2;
+        let piv1 = k3 + k4 * c2;
+        // C q̇ + G
+        let t2 = a1 * (qd[0] * qd[0]);
+        let t3 = c2 * t2;
+        let t4 = s2 * t2;
+        let t5 = qd[0] + qd[1];
+        let t6 = t5 * t5;
+        let t7 = k5 * t6;
+        let t8 = a2 * t6;
+        let t9 = k5 * t4 + a2 * t4;
+        let t10 = t9 + a1 * (c2 * t4 - s2 * (t7 + (t3 + t8)));
+        // q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ
+        let t11 = T::one() / piv1;
+        let t12 = t1 * t11;
+        let t13 = k6 * t11;
+        let piv2 = k1 - t1 * t12;
+        let t14 = T::one() / piv2;
+        let t15 = k6 - k6 * t12;
+        let t16 = t14 * t15;
+        let piv4 = k6 - k7 * t11 - t15 * t16;
+        let t17 = T::one() / piv4;
+        let t18 = tau[0] - t10;
+        let t19 = tau[1] - t9 - t12 * t18;
+        let qdd4 = t17 * (tau[3] - t13 * t18 - t16 * t19);
+        let qdd2 = t14 * t19 - t16 * qdd4;
+        let qdd1 = t11 * t18 - t12 * qdd2 - t13 * qdd4;
+        // D⁻¹
+        let t20 = t17 * (t12 * t16 - t13);
+        let t21 = t12 * t14 + t16 * t20;
+        let t22 = -t21;
+        let t23 = t11 + t12 * t21 - t13 * t20;
+        let t24 = t16 * t17;
+        let t25 = -t24;
+        let t26 = t14 + t16 * t24;
+        // ∂q̈/∂q = −D⁻¹ ∂τ/∂q at q̈
+        let t27 = a1 * qdd1;
+        let t28 = s2 * t27 - t3;
+        let t29 = t4 + c2 * t27;
+        let t30 = qdd2 + qdd1;
+        let t31 = a2 * t28 + k5 * t28;
+        let t32 = a1
+            * (c2 * (t28 - t8 - t7) + s2 * t29
+                - (s2 * (k5 * t30 + (t29 + a2 * t30)) + c2 * t28)) - t31;
+        let t33 = t31 + t12 * t32;
+        let t34 = t17 * (t13 * t32 - t16 * t33);
+        let t35 = t14 * t33 - t16 * t34;
+        let t36 = -(t11 * t32 + t12 * t35 + t13 * t34);
+        // ∂q̈/∂q̇ = −D⁻¹ ∂τ/∂q̇ at q̈
+        let t37 = two_a1 * qd[0];
+        let t38 = two_a2 * t5;
+        let t39 = k8 * t5;
+        let t40 = s2 * t37;
+        let t41 = a2 * t40 + k5 * t40;
+        let t42 = a1 * (c2 * t40 - s2 * (c2 * t37 + t38 + t39)) + t41;
+        let t43 = a1 * (s2 * (t38 + t39));
+        let t44 = t12 * t42 - t41;
+        let t45 = t17 * (t13 * t42 - t16 * t44);
+        let t46 = t14 * t44 - t16 * t45;
+        let t47 = -(t11 * t42 + t12 * t46 + t13 * t45);
+        let t48 = t12 * t43;
+        let t49 = t17 * (t16 * t48 - t13 * t43);
+        let t50 = t14 * t48 + t16 * t49;
+        let t51 = -t50;
+        let t52 = t11 * t43 + t12 * t50 - t13 * t49;
+        let positive = pivot_is_positive::<T>;
+        if !(positive(4, piv1, piv1) && positive(4, piv2, k1)
+            && positive(4, T::one(), T::one()) && positive(4, piv4, k6))
+        {
+            return ::core::result::Result::Err(DynamicsError::SingularMassMatrix);
+        }
+        ::core::result::Result::Ok((
+            SMatrix::<
+                T,
+                4,
+                4,
+            >::from_row_slice(
+                &[
+                    T::zero(),
+                    t36,
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    t35,
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    t34,
+                    T::zero(),
+                    T::zero(),
+                ],
+            ),
+            SMatrix::<
+                T,
+                4,
+                4,
+            >::from_row_slice(
+                &[
+                    t47,
+                    t52,
+                    T::zero(),
+                    T::zero(),
+                    t46,
+                    t51,
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    t45,
+                    t49,
+                    T::zero(),
+                    T::zero(),
+                ],
+            ),
+            SMatrix::<
+                T,
+                4,
+                4,
+            >::from_row_slice(
+                &[
+                    t23,
+                    t22,
+                    T::zero(),
+                    t20,
+                    t22,
+                    t26,
+                    T::zero(),
+                    t25,
+                    T::zero(),
+                    T::zero(),
+                    T::one(),
+                    T::zero(),
+                    t20,
+                    t25,
+                    T::zero(),
+                    t17,
+                ],
+            ),
+        ))
     }
 }
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]

@@ -20,9 +20,20 @@ pub struct ForwardDynamics {
     pub qdd: Vec<Id>,
 }
 
-/// q̈ = D⁻¹ (τ − b) for D row-major N×N and the bias b.
-pub(crate) fn forward_dynamics(dag: &mut Dag, d: &[Id], bias: &[Id]) -> ForwardDynamics {
-    let n = bias.len();
+/// D = L diag(p) Lᵀ as nodes: the pivots p_j, their inverses and L's entries below
+/// the diagonal, `l[i][j]` for i > j.
+#[derive(Clone, Debug)]
+pub(crate) struct Factor {
+    /// p_j.
+    pub(crate) pivots: Vec<Id>,
+    /// 1 / p_j.
+    inverse: Vec<Id>,
+    /// L_ij (i > j; the rest unused).
+    l: Vec<Vec<Id>>,
+}
+
+/// The unrolled factorisation D = L diag(p) Lᵀ of D row-major N×N.
+pub(crate) fn factor(dag: &mut Dag, d: &[Id], n: usize) -> Factor {
     let one = dag.constant(1.0);
     // w_ij − Σ_{k<j} w_ik L_jk from `start`, subtracted term by term.
     let reduce = |dag: &mut Dag, start: Id, w: &[Vec<Id>], l: &[Vec<Id>], i: usize, j: usize| {
@@ -43,23 +54,38 @@ pub(crate) fn forward_dynamics(dag: &mut Dag, d: &[Id], bias: &[Id]) -> ForwardD
             l[i][j] = dag.mul(w[i][j], inv);
         }
     }
+    Factor { pivots, inverse, l }
+}
+
+/// x = D⁻¹ b from the factors: L y = b, z = y / p, Lᵀ x = z, with b_i = `b(dag, i)`
+/// (built as the forward substitution reaches it).
+pub(crate) fn solve(dag: &mut Dag, f: &Factor, b: impl Fn(&mut Dag, usize) -> Id) -> Vec<Id> {
+    let n = f.pivots.len();
     let mut y: Vec<Id> = Vec::with_capacity(n);
     for i in 0..n {
-        let tau = dag.var(Var::Tau(u16::try_from(i).unwrap_or(u16::MAX)));
-        let start = dag.sub(tau, bias[i]);
+        let start = b(dag, i);
         let yi = (0..i).fold(start, |acc, k| {
-            let t = dag.mul(l[i][k], y[k]);
+            let t = dag.mul(f.l[i][k], y[k]);
             dag.sub(acc, t)
         });
         y.push(yi);
     }
-    let mut qdd = vec![one; n];
+    let mut x = y.clone();
     for i in (0..n).rev() {
-        let start = dag.mul(y[i], inverse[i]);
-        qdd[i] = (i + 1..n).fold(start, |acc, k| {
-            let t = dag.mul(l[k][i], qdd[k]);
+        let start = dag.mul(y[i], f.inverse[i]);
+        x[i] = (i + 1..n).fold(start, |acc, k| {
+            let t = dag.mul(f.l[k][i], x[k]);
             dag.sub(acc, t)
         });
     }
-    ForwardDynamics { pivots, qdd }
+    x
+}
+
+/// q̈ = D⁻¹ (τ − b) for the factors of D and the bias b.
+pub(crate) fn forward_dynamics(dag: &mut Dag, f: &Factor, bias: &[Id]) -> ForwardDynamics {
+    let rhs = |dag: &mut Dag, i: usize| {
+        let tau = dag.var(Var::Tau(u16::try_from(i).unwrap_or(u16::MAX)));
+        dag.sub(tau, bias[i])
+    };
+    ForwardDynamics { pivots: f.pivots.clone(), qdd: solve(dag, f, rhs) }
 }

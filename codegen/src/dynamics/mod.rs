@@ -10,7 +10,9 @@
 //!   symmetric D once;
 //! - C: `christoffel::christoffel_symbols` by differentiating D on the DAG, and
 //!   `christoffel::coriolis`;
-//! - q̈: `forward::forward_dynamics`, an unrolled LDLᵀ solve.
+//! - q̈: `forward::forward_dynamics`, an unrolled LDLᵀ solve;
+//! - ∂τ/∂q, ∂τ/∂q̇, D⁻¹, ∂q̈/∂q, ∂q̈/∂q̇: `derivatives::derivatives`, by differentiating
+//!   τ on the DAG and solving with the factors of forward dynamics.
 //!
 //! D, G and the Christoffel symbols are then brought to the canonical polynomial form
 //! in c_i, s_i with angle sums contracted ([`Dag::simplify_within`]) where that needs
@@ -20,6 +22,7 @@
 mod algebra;
 mod christoffel;
 mod crba;
+mod derivatives;
 mod forward;
 mod links;
 mod rnea;
@@ -28,6 +31,7 @@ use denavit_runtime::{DhTable, JointKind};
 
 use crate::expr::{Dag, Id, Var};
 use crate::settings::Settings;
+pub use derivatives::Derivatives;
 pub use forward::ForwardDynamics;
 use algebra::{mat_mul, PseudoInertia, M3, V3};
 use links::{rot_x, JointFrame};
@@ -53,6 +57,8 @@ pub struct DynamicsModel {
     pub bias: Vec<Id>,
     /// q̈ = D⁻¹ (τ − C q̇ − G).
     pub forward_dynamics: ForwardDynamics,
+    /// ∂τ/∂q, ∂τ/∂q̇, D⁻¹, ∂q̈/∂q and ∂q̈/∂q̇.
+    pub derivatives: Derivatives,
 }
 
 /// The links as rigid bodies in their joint frames, as DAG nodes: what the recursive
@@ -145,6 +151,8 @@ pub fn model(table: &DhTable) -> Option<DynamicsModel> {
     // D's own: when D's did not fit its budget, C's outgrow theirs too.
     let c = if d_fits { simpler(&mut dag, c).0 } else { c };
     let coriolis = christoffel::coriolis(&mut dag, &c, &qd);
-    let forward_dynamics = forward::forward_dynamics(&mut dag, &mass_matrix, &bias);
-    Some(DynamicsModel { dag, dof: n, mass_matrix, christoffel: c, coriolis, gravity, inverse_dynamics, bias, forward_dynamics })
+    let factor = forward::factor(&mut dag, &mass_matrix, n);
+    let forward_dynamics = forward::forward_dynamics(&mut dag, &factor, &bias);
+    let derivatives = derivatives::derivatives(&mut dag, &factor, &inverse_dynamics, &forward_dynamics.qdd);
+    Some(DynamicsModel { dag, dof: n, mass_matrix, christoffel: c, coriolis, gravity, inverse_dynamics, bias, forward_dynamics, derivatives })
 }

@@ -5,6 +5,7 @@
 //! [`crate::write::expand_file`] turns into `// ⁰T_2: rotation` lines.
 
 mod body;
+mod derivatives;
 mod ik;
 
 use denavit_runtime::DhTable;
@@ -12,6 +13,7 @@ use proc_macro2::{Delimiter, Ident, Literal, Spacing, Span, TokenStream, TokenTr
 use quote::quote;
 
 pub use body::Section;
+pub use derivatives::derivatives_impl;
 pub use ik::ik_impl;
 use body::{convert, Body};
 
@@ -37,6 +39,8 @@ pub fn markdown(counts: &[(&'static str, OpCounts)]) -> String {
 fn method(function: &Function) -> &'static str {
     match function.name {
         "forward_dynamics" => "try_forward_dynamics",
+        "mass_matrix_inverse" => "try_mass_matrix_inverse",
+        "forward_dynamics_derivatives" => "try_forward_dynamics_derivatives",
         "fk" => "fk_lanes",
         "jacobian" => "jacobian_lanes",
         "inverse_dynamics" => "inverse_dynamics_lanes",
@@ -135,6 +139,9 @@ fn purpose(name: &str) -> &'static str {
         "bias" => "The bias b = C(q, q̇) q̇ + G(q) = τ(q, q̇, 0) by the customized Newton–Euler recursion at q̈ = 0, in N·m (N at prismatic joints): the b that `try_forward_dynamics` solves D q̈ = τ − b with.",
         "fk_jacobian" => "(K(q), J(q)), as `fk` and `jacobian` return them, from one body: each `sin_cos` and every subexpression they share computed once.",
         "jacobian_dot_qd" => "J̇ q̇ = [Σ_i (ω_{i−1} + ω_i) × J_v,i q̇_i; Σ_i ω_{i−1} × ω_i], ω_i = Σ_{k≤i} J_ω,k q̇_k the angular velocity of link i: the tool point's acceleration (m/s²) and the tool frame's angular acceleration (rad/s²) at q̈ = 0, world frame.",
+        "inverse_dynamics_derivatives" => "(∂τ/∂q, ∂τ/∂q̇) at (q, q̇, q̈), N×N each, entry (i, j) = ∂τ_i/∂q_j, ∂τ_i/∂q̇_j: the customized Newton–Euler τ differentiated symbolically at expansion (∂τ/∂q̈ is D(q)).",
+        "mass_matrix_inverse" => "D(q)⁻¹ column by column, D⁻¹ e_j, by the unrolled D = L diag(p) Lᵀ of `try_forward_dynamics` (each entry below the diagonal computed once, mirrored); `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.",
+        "forward_dynamics_derivatives" => "(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ) of q̈ = FD(q, q̇, τ): −D⁻¹ ∂τ/∂q and −D⁻¹ ∂τ/∂q̇ with the symbolic ∂τ/∂q, ∂τ/∂q̇ at q̈ = FD(q, q̇, τ), and D⁻¹, all by the unrolled D = L diag(p) Lᵀ; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|.",
         _ => "q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)) in rad/s² (m/s² at prismatic joints), by an unrolled D = L diag(p) Lᵀ solve; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.",
     }
 }
@@ -299,21 +306,29 @@ fn reach(table: &DhTable) -> Option<TokenStream> {
     })
 }
 
-/// The pivot test and result of `try_forward_dynamics`: `Err(SingularMassMatrix)` unless
-/// every pivot passes the runtime's `pivot_is_positive`, p_j > (N + 1) ε |D_jj| (each
-/// against its own diagonal entry); else `Ok(q̈)`.
-fn pivot_test(body: &Body<'_>, model: &DynamicsModel) -> TokenStream {
+/// The pivot test of the functions that solve with D: `return Err(SingularMassMatrix)`
+/// unless every pivot passes the runtime's `pivot_is_positive`, p_j > (N + 1) ε |D_jj|
+/// (each against its own diagonal entry).
+fn pivot_guard(body: &Body<'_>, model: &DynamicsModel) -> TokenStream {
     let n = model.dof;
-    let fd = &model.forward_dynamics;
     let diagonal = (0..n).map(|j| body.operand(model.mass_matrix[j * n + j]));
-    let pivots = fd.pivots.iter().map(|&p| body.operand(p));
-    let qdd = fd.qdd.iter().map(|&x| body.operand(x));
+    let pivots = model.forward_dynamics.pivots.iter().map(|&p| body.operand(p));
     let nn = Literal::usize_unsuffixed(n);
     quote! {
         let positive = pivot_is_positive::<T>;
         if !(#(positive(#nn, #pivots, #diagonal))&&*) {
             return ::core::result::Result::Err(DynamicsError::SingularMassMatrix);
         }
+    }
+}
+
+/// The pivot test and result of `try_forward_dynamics`: [`pivot_guard`], then `Ok(q̈)`.
+fn pivot_test(body: &Body<'_>, model: &DynamicsModel) -> TokenStream {
+    let guard = pivot_guard(body, model);
+    let qdd = model.forward_dynamics.qdd.iter().map(|&x| body.operand(x));
+    let nn = Literal::usize_unsuffixed(model.dof);
+    quote! {
+        #guard
         ::core::result::Result::Ok(SVector::<T, #nn>::from_column_slice(&[#(#qdd),*]))
     }
 }

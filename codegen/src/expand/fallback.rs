@@ -46,6 +46,11 @@ pub(super) fn placeholder_impls(table: &DhTable, ident: &Ident) -> TokenStream {
                 fn gravity(&self, _: #q) -> #na::SVector<T, #n> { #body }
                 fn inverse_dynamics(&self, _: #q, _: #q, _: #q) -> #na::SVector<T, #n> { #body }
             }
+            impl<T: #na::RealField + Copy> #rt::DynamicsDerivatives<T, #n> for #ident {
+                fn inverse_dynamics_derivatives(&self, _: #q, _: #q, _: #q) -> #rt::dynamics::Partials<T, #n> { #body }
+                fn try_mass_matrix_inverse(&self, _: #q) -> ::core::result::Result<#na::SMatrix<T, #n, #n>, #rt::DynamicsError> { #body }
+                fn try_forward_dynamics_derivatives(&self, _: #q, _: #q, _: #q) -> ::core::result::Result<#rt::dynamics::ForwardPartials<T, #n>, #rt::DynamicsError> { #body }
+            }
         }
     });
     quote!(#kinematics #dynamics)

@@ -74,3 +74,38 @@ impl Dag {
         d
     }
 }
+
+impl Dag {
+    /// The expressions `roots` with each variable v for which `with(v)` is `Some(e)`
+    /// replaced by e: every node that depends on such a variable rebuilt through the
+    /// constructors (so folded and shared as any other), the rest kept. This evaluates a
+    /// partial derivative at a point given by other nodes, e.g. ∂τ/∂q (q̈ held fixed) at
+    /// q̈ = FD(q, q̇, τ), which differentiating τ(q, q̇, FD(…)) would not give.
+    pub fn substitute(&mut self, roots: &[Id], with: &dyn Fn(Var) -> Option<Id>) -> Vec<Id> {
+        let live = self.live(roots);
+        let mut map: Vec<Id> = (0..live.len()).map(Id::from_index).collect();
+        for (i, _) in live.iter().enumerate().filter(|(_, &l)| l) {
+            let id = Id::from_index(i);
+            let node = self.node(id);
+            let m = |x: Id| map[x.index()];
+            let changed = self.children(id).into_iter().any(|c| m(c) != c);
+            map[i] = match node {
+                Node::Var(v) => with(v).unwrap_or(id),
+                _ if !changed => id,
+                Node::Const(_) => id,
+                Node::Add(a, b) => self.add(m(a), m(b)),
+                Node::Sub(a, b) => self.sub(m(a), m(b)),
+                Node::Mul(a, b) => self.mul(m(a), m(b)),
+                Node::Div(a, b) => self.div(m(a), m(b)),
+                Node::Neg(a) => self.neg(m(a)),
+                Node::Sqrt(a) => self.sqrt(m(a)),
+                Node::Sin(a) => self.sin(m(a)),
+                Node::Cos(a) => self.cos(m(a)),
+                Node::Max0(a) => self.max0(m(a)),
+                Node::Atan2(y, x, a, b) => self.atan2(m(y), m(x), m(a), m(b)),
+                Node::Select(c, a, b) => self.select(m(c), m(a), m(b)),
+            };
+        }
+        roots.iter().map(|r| map[r.index()]).collect()
+    }
+}

@@ -56,51 +56,77 @@ fn inertia_tangent<T: RealField + Copy, const N: usize>(
     }
 }
 
-/// ∂τ/∂(direction): one tangent pass of the module's formulas at the configuration of
-/// `links`, base acceleration `a_0`.
+/// The values of the recursion at one state, which every tangent pass reads: v_k, a_k,
+/// I_k v_k and F_k = Σ_{m≥k} f_m.
+struct Values<T: RealField + Copy, const N: usize> {
+    v: [Spatial<T>; N],
+    a: [Spatial<T>; N],
+    iv: [Spatial<T>; N],
+    total: [Spatial<T>; N],
+}
+
+impl<T: RealField + Copy, const N: usize> Values<T, N> {
+    fn new(links: &WorldLinks<T, N>, qd: &SVector<T, N>, qdd: &SVector<T, N>, a_0: Spatial<T>) -> Self {
+        let zero = Spatial::zero();
+        let (mut v, mut a, mut iv, mut f) = ([zero; N], [zero; N], [zero; N], [zero; N]);
+        let (mut v_k, mut a_k) = (zero, a_0);
+        for k in 0..N {
+            let s_qd = links.twists[k] * qd[k];
+            v_k += s_qd;
+            a_k += links.twists[k] * qdd[k] + v_k.cross_motion(&s_qd);
+            let inertia = &links.inertias[k];
+            (v[k], a[k], iv[k]) = (v_k, a_k, inertia.apply(&v_k));
+            f[k] = inertia.apply(&a_k) + v_k.cross_force(&iv[k]);
+        }
+        let mut total = f;
+        for k in (0..N.saturating_sub(1)).rev() {
+            total[k] = total[k] + total[k + 1];
+        }
+        Self { v, a, iv, total }
+    }
+}
+
+/// ∂τ/∂(direction): one tangent pass of the module's formulas over the `values` of the
+/// recursion. Every tangent is zero on the links before the direction's joint j, so the
+/// forward pass starts there, and below j the backward pass only carries δF_j.
 fn tangent<T: RealField + Copy, const N: usize>(
     links: &WorldLinks<T, N>,
+    values: &Values<T, N>,
     qd: &SVector<T, N>,
     qdd: &SVector<T, N>,
-    a_0: Spatial<T>,
     direction: Direction,
 ) -> SVector<T, N> {
     let zero = Spatial::zero();
-    let (mut v, mut a, mut dv, mut da) = (zero, a_0, zero, zero);
-    // δs_k, and the force f_k of each link with its tangent δf_k.
-    let mut ds = [zero; N];
-    let mut f = [(zero, zero); N];
-    for k in 0..N {
-        let s = links.twists[k];
+    let (Direction::Position(j) | Direction::Velocity(j)) = direction;
+    let (mut dv, mut da) = (zero, zero);
+    // δs_k and δf_k.
+    let (mut ds, mut df) = ([zero; N], [zero; N]);
+    for k in j..N {
+        let (s, v) = (links.twists[k], values.v[k]);
         ds[k] = match direction {
             Direction::Position(j) if j < k => links.twists[j].cross_motion(&s),
             _ => zero,
         };
         let dqd_k = if direction == Direction::Velocity(k) { T::one() } else { T::zero() };
         let (s_qd, ds_qd) = (s * qd[k], ds[k] * qd[k] + s * dqd_k);
-        v += s_qd;
         dv += ds_qd;
-        a += s * qdd[k] + v.cross_motion(&s_qd);
         da += ds[k] * qdd[k] + dv.cross_motion(&s_qd) + v.cross_motion(&ds_qd);
-        let inertia = &links.inertias[k];
-        let iv = inertia.apply(&v);
         let d_iv = inertia_tangent(links, k, direction, &v, &dv);
-        let d_ia = inertia_tangent(links, k, direction, &a, &da);
-        f[k] = (inertia.apply(&a) + v.cross_force(&iv), d_ia + dv.cross_force(&iv) + v.cross_force(&d_iv));
+        let d_ia = inertia_tangent(links, k, direction, &values.a[k], &da);
+        df[k] = d_ia + dv.cross_force(&values.iv[k]) + v.cross_force(&d_iv);
     }
     let mut dtau = SVector::zeros();
-    let (mut total, mut d_total) = (zero, zero);
+    let mut d_total = zero;
     for k in (0..N).rev() {
-        total += f[k].0;
-        d_total += f[k].1;
-        dtau[k] = ds[k].dot(&total) + links.twists[k].dot(&d_total);
+        d_total += df[k];
+        dtau[k] = ds[k].dot(&values.total[k]) + links.twists[k].dot(&d_total);
     }
     dtau
 }
 
 /// (∂τ/∂q, ∂τ/∂q̇) of inverse dynamics τ(q, q̇, q̈) at one state, gravity g in the world
-/// frame, N×N each (column j the derivative along q_j, q̇_j): one tangent pass of the
-/// Newton–Euler recursion per column (module docs). O(N²).
+/// frame, N×N each (column j the derivative along q_j, q̇_j): one Newton–Euler pass for
+/// the values, then one tangent pass per column from joint j on (module docs). O(N²).
 #[must_use]
 pub fn inverse_dynamics_derivatives<T: RealField + Copy, const N: usize>(
     chain: &DhChain<T, N>,
@@ -110,11 +136,11 @@ pub fn inverse_dynamics_derivatives<T: RealField + Copy, const N: usize>(
     g: &Vector3<T>,
 ) -> (SMatrix<T, N, N>, SMatrix<T, N, N>) {
     let links = WorldLinks::new(chain, q);
-    let a_0 = Spatial { angular: Vector3::zeros(), linear: -g };
+    let values = Values::new(&links, qd, qdd, Spatial { angular: Vector3::zeros(), linear: -g });
     let (mut dq, mut dqd) = (SMatrix::<T, N, N>::zeros(), SMatrix::<T, N, N>::zeros());
     for j in 0..N {
-        dq.set_column(j, &tangent(&links, qd, qdd, a_0, Direction::Position(j)));
-        dqd.set_column(j, &tangent(&links, qd, qdd, a_0, Direction::Velocity(j)));
+        dq.set_column(j, &tangent(&links, &values, qd, qdd, Direction::Position(j)));
+        dqd.set_column(j, &tangent(&links, &values, qd, qdd, Direction::Velocity(j)));
     }
     (dq, dqd)
 }
