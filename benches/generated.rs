@@ -1,5 +1,5 @@
 //! Generated code against the runtime and against its `sin_cos` floor, per robot: the
-//! `Kinematics` + `Dynamics` impls that `#[robot]` emits (`<function>/generated`, and in
+//! `Kinematics` + `Dynamics` + `DynamicsDerivatives` impls that `#[robot]` emits (`<function>/generated`, and in
 //! f32 `<function>/generated_f32`), the same functions of the robot's `DhChain<f64, N>`
 //! twin `X::chain()` (`<function>/runtime`), and for fk and jacobian two floors (from
 //! `build.rs`): only the distinct `sin_cos` of the generated body, one libm `sin_cos`
@@ -25,7 +25,7 @@ mod timing;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use cycle::bench_cycled;
 use denavit::nalgebra::{RealField, SVector};
-use denavit::{robot, DhChain, DhTable, Dynamics, IkOptions, Kinematics};
+use denavit::{robot, DhChain, DhTable, DynamicsDerivatives, IkOptions, Kinematics};
 use timing::Inputs;
 
 #[robot(file = "../robots/scara.toml")]
@@ -62,7 +62,7 @@ fn apart(a: &[f64], b: &[f64]) -> f64 {
 /// Each quantity of `robot` at `x`, by name, as f64 entries. For `ik` that is K(q) − the
 /// target for the solution q, K by `chain` (0 for every q that reaches the target: a
 /// redundant arm has many), empty where the IK did not converge.
-fn quantities<T: RealField + Copy + Into<f64>, R: Dynamics<T, N>, const N: usize>(
+fn quantities<T: RealField + Copy + Into<f64>, R: DynamicsDerivatives<T, N>, const N: usize>(
     robot: &R,
     chain: &DhChain<f64, N>,
     x: &Inputs<T, N>,
@@ -71,6 +71,8 @@ fn quantities<T: RealField + Copy + Into<f64>, R: Dynamics<T, N>, const N: usize
     let target = x.target.map(Into::into);
     let reached = |q: &SVector<T, N>| (chain.fk(&SVector::from_fn(|i, _| q[i].into())) - target).as_slice().to_vec();
     let ik = robot.ik(&x.target, &x.q0, &IkOptions::default()).map_or_else(|_| Vec::new(), |s| reached(&s.q));
+    let (dtau_dq, dtau_dqd) = robot.inverse_dynamics_derivatives(&x.q, &x.qd, &x.qdd);
+    let (dqdd_dq, dqdd_dqd, minv) = robot.forward_dynamics_derivatives(&x.q, &x.qd, &x.tau);
     vec![
         ("fk", f(robot.fk(&x.q).as_slice())),
         ("jacobian", f(robot.jacobian(&x.q).as_slice())),
@@ -82,6 +84,9 @@ fn quantities<T: RealField + Copy + Into<f64>, R: Dynamics<T, N>, const N: usize
         ("inverse_dynamics", f(robot.inverse_dynamics(&x.q, &x.qd, &x.qdd).as_slice())),
         ("bias", f(robot.bias(&x.q, &x.qd).as_slice())),
         ("forward_dynamics", f(robot.forward_dynamics(&x.q, &x.qd, &x.tau).as_slice())),
+        ("inverse_dynamics_derivatives", [f(dtau_dq.as_slice()), f(dtau_dqd.as_slice())].concat()),
+        ("mass_matrix_inverse", f(robot.mass_matrix_inverse(&x.q).as_slice())),
+        ("forward_dynamics_derivatives", [f(dqdd_dq.as_slice()), f(dqdd_dqd.as_slice()), f(minv.as_slice())].concat()),
         ("ik", ik),
     ]
 }
@@ -112,7 +117,7 @@ struct Floors<A, B, C, D> {
 
 fn bench_robot<R, A, B, C, D, const N: usize>(c: &mut Criterion, name: &str, robot: &R, table: &DhTable, chain: &DhChain<f64, N>, floors: Floors<A, B, C, D>)
 where
-    R: Dynamics<f64, N> + Dynamics<f32, N>,
+    R: DynamicsDerivatives<f64, N> + DynamicsDerivatives<f32, N>,
     A: Fn(&SVector<f64, N>) -> f64,
     B: Fn(&SVector<f64, N>) -> f64,
     C: Fn(&SVector<f64, N>) -> f64,
@@ -131,6 +136,8 @@ where
     let mut group = c.benchmark_group(name);
     timing::time_all(&mut group, "generated", robot, &xs);
     timing::time_all(&mut group, "runtime", chain, &xs);
+    timing::time_derivatives(&mut group, "generated", robot, &xs);
+    timing::time_derivatives(&mut group, "runtime", chain, &xs);
     bench_cycled(&mut group, BenchmarkId::new("fk", "libm_floor"), &xs, |x| (floors.fk_libm)(&x.q));
     bench_cycled(&mut group, BenchmarkId::new("jacobian", "libm_floor"), &xs, |x| (floors.jacobian_libm)(&x.q));
     bench_cycled(&mut group, BenchmarkId::new("fk", "sin_cos_all_floor"), &xs, |x| (floors.fk_sin_cos_all)(&x.q));
@@ -139,7 +146,13 @@ where
     bench_cycled(&mut group, f32_id("fk"), &xs32, |x| Kinematics::<f32, N>::fk(robot, &x.q));
     bench_cycled(&mut group, f32_id("jacobian"), &xs32, |x| Kinematics::<f32, N>::jacobian(robot, &x.q));
     bench_cycled(&mut group, f32_id("inverse_dynamics"), &xs32, |x| {
-        Dynamics::<f32, N>::inverse_dynamics(robot, &x.q, &x.qd, &x.qdd)
+        denavit::Dynamics::<f32, N>::inverse_dynamics(robot, &x.q, &x.qd, &x.qdd)
+    });
+    bench_cycled(&mut group, f32_id("inverse_dynamics_derivatives"), &xs32, |x| {
+        DynamicsDerivatives::<f32, N>::inverse_dynamics_derivatives(robot, &x.q, &x.qd, &x.qdd)
+    });
+    bench_cycled(&mut group, f32_id("forward_dynamics_derivatives"), &xs32, |x| {
+        DynamicsDerivatives::<f32, N>::forward_dynamics_derivatives(robot, &x.q, &x.qd, &x.tau)
     });
     timing::time_batches(&mut group, "generated_f32", robot, &xs32);
     group.finish();

@@ -23,7 +23,9 @@ fn bench_robot<const N: usize>(c: &mut Criterion, file: &str) {
     let table = DhTable::from_path(&path).unwrap_or_else(|e| panic!("{e}"));
     let robot = DhChain::<f64, N>::from_table(&table).unwrap_or_else(|e| panic!("{path}: {e}"));
     let mut group = c.benchmark_group(file);
-    timing::time_all(&mut group, "runtime", &robot, &timing::Inputs::cycle(&table, &robot));
+    let xs = timing::Inputs::cycle(&table, &robot);
+    timing::time_all(&mut group, "runtime", &robot, &xs);
+    timing::time_derivatives(&mut group, "runtime", &robot, &xs);
     group.finish();
 }
 

@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 use criterion::measurement::WallTime;
 use criterion::{BenchmarkGroup, BenchmarkId};
 use denavit::nalgebra::{Matrix4, RealField, SMatrix, SVector};
-use denavit::{DhChain, DhTable, Dynamics, IkOptions, JointKind, Kinematics};
+use denavit::{DhChain, DhTable, Dynamics, DynamicsDerivatives, IkOptions, JointKind, Kinematics};
 
 use crate::cycle::{self, bench_batched, bench_cycled, CYCLE, SEED};
 
@@ -100,6 +100,21 @@ pub(crate) fn time_all<T: RealField + Copy, R: Dynamics<T, N>, const N: usize>(
     bench_cycled(group, id("forward_dynamics"), xs, |x| robot.forward_dynamics(&x.q, &x.qd, &x.tau));
     bench_cycled(group, id("ik"), xs, |x| robot.ik(&x.target, &x.q0, &options));
     time_batches(group, implementation, robot, xs);
+}
+
+/// Times inverse_dynamics_derivatives (at q, q̇, q̈), mass_matrix_inverse and
+/// forward_dynamics_derivatives (at q, q̇, τ) of `robot` as `<function>/<implementation>`
+/// in `group`, each cycled over `xs`.
+pub(crate) fn time_derivatives<T: RealField + Copy, R: DynamicsDerivatives<T, N>, const N: usize>(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    implementation: &str,
+    robot: &R,
+    xs: &[Inputs<T, N>],
+) {
+    let id = |function: &str| BenchmarkId::new(function, implementation);
+    bench_cycled(group, id("inverse_dynamics_derivatives"), xs, |x| robot.inverse_dynamics_derivatives(&x.q, &x.qd, &x.qdd));
+    bench_cycled(group, id("mass_matrix_inverse"), xs, |x| robot.mass_matrix_inverse(&x.q));
+    bench_cycled(group, id("forward_dynamics_derivatives"), xs, |x| robot.forward_dynamics_derivatives(&x.q, &x.qd, &x.tau));
 }
 
 /// Times fk_many, jacobian_many and inverse_dynamics_many of `robot` over `xs`, per
