@@ -6,11 +6,13 @@
 //
 //     benches/pinocchio/run.sh   (builds this with g++ -O3 -march=native)
 
+#include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody.hpp>
 
@@ -40,7 +42,7 @@ struct Row {
 struct State {
   VectorXd q, qd, qdd, tau, tau_id, cqd, qdd_fd;
   Matrix4d k;
-  MatrixXd j, d;
+  MatrixXd j, d, dtau_dq, dtau_dqd, dqdd_dq, dqdd_dqd, minv;
 };
 
 static pin::SE3 rows_se3(std::istream& in) {
@@ -119,6 +121,11 @@ static std::vector<State> read_states(std::istream& in, int n) {
     x.tau_id = read_vector(in, n);
     x.cqd = read_vector(in, n);
     x.qdd_fd = read_vector(in, n);
+    x.dtau_dq = read_columns(in, n, n);
+    x.dtau_dqd = read_columns(in, n, n);
+    x.dqdd_dq = read_columns(in, n, n);
+    x.dqdd_dqd = read_columns(in, n, n);
+    x.minv = read_columns(in, n, n);
   }
   return xs;
 }
@@ -143,8 +150,19 @@ static bool check(const pin::Model& model, pin::Data& data, int tool, const std:
     pin::computeCoriolisMatrix(model, data, x.q, x.qd);
     worst = std::max(worst, apart(data.C * x.qd, x.cqd));
     worst = std::max(worst, apart(pin::aba(model, data, x.q, x.qd, x.tau), x.qdd_fd));
+    pin::computeRNEADerivatives(model, data, x.q, x.qd, x.qdd);
+    worst = std::max(worst, apart(data.dtau_dq, x.dtau_dq));
+    worst = std::max(worst, apart(data.dtau_dv, x.dtau_dqd));
+    pin::computeABADerivatives(model, data, x.q, x.qd, x.tau);
+    MatrixXd minv = data.Minv.selfadjointView<Eigen::Upper>();
+    worst = std::max(worst, apart(data.ddq_dq, x.dqdd_dq));
+    worst = std::max(worst, apart(data.ddq_dv, x.dqdd_dqd));
+    worst = std::max(worst, apart(minv, x.minv));
+    pin::computeMinverse(model, data, x.q);
+    minv = data.Minv.selfadjointView<Eigen::Upper>();
+    worst = std::max(worst, apart(minv, x.minv));
   }
-  std::printf("  Pinocchio against denavit's runtime: worst %.1e (K, J, D, tau, C qd, qdd)\n", worst);
+  std::printf("  Pinocchio against denavit's runtime: worst %.1e (K, J, D, tau, C qd, qdd, dtau/dq, dtau/dqd, dqdd/dq, dqdd/dqd, Minv)\n", worst);
   return worst < 1e-9;
 }
 
@@ -198,6 +216,15 @@ int main(int argc, char** argv) {
     row("inverse_dynamics", time_ns(xs, [&](const State& x) { sink += pin::rnea(model, data, x.q, x.qd, x.qdd)[0]; }));
     row("coriolis", time_ns(xs, [&](const State& x) { sink += pin::computeCoriolisMatrix(model, data, x.q, x.qd)(0, 0); }));
     row("forward_dynamics", time_ns(xs, [&](const State& x) { sink += pin::aba(model, data, x.q, x.qd, x.tau)[0]; }));
+    row("inverse_dynamics_derivatives", time_ns(xs, [&](const State& x) {
+          pin::computeRNEADerivatives(model, data, x.q, x.qd, x.qdd);
+          sink += data.dtau_dq(0, 0) + data.dtau_dv(0, 0);
+        }));
+    row("mass_matrix_inverse", time_ns(xs, [&](const State& x) { sink += pin::computeMinverse(model, data, x.q)(0, 0); }));
+    row("forward_dynamics_derivatives", time_ns(xs, [&](const State& x) {
+          pin::computeABADerivatives(model, data, x.q, x.qd, x.tau);
+          sink += data.ddq_dq(0, 0) + data.ddq_dv(0, 0) + data.Minv(0, 0);
+        }));
     if (std::isnan(sink)) std::printf("(nan)\n");
   }
   return 0;

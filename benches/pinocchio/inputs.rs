@@ -2,7 +2,8 @@
 //! named on the command line, its DH table (standard convention, SI units) and the
 //! benchmarks' cycle of 1024 states (q within the limits, q̇, q̈ and τ as
 //! `support/timing.rs` draws them), each with the runtime twin's K(q), J(q), D(q), τ
-//! and C(q, q̇) q̇, which the C++ side checks its model against before timing.
+//! C(q, q̇) q̇, q̈ and the derivatives (∂τ/∂q, ∂τ/∂q̇, ∂q̈/∂q, ∂q̈/∂q̇, D⁻¹), which the C++
+//! side checks its model against before timing.
 //!
 //!     cargo run --release -p denavit-benches --example pinocchio_inputs -- OUT_DIR puma560 iiwa7
 
@@ -18,7 +19,7 @@ use std::path::Path;
 
 use denavit::nalgebra::Matrix4;
 use denavit::transform::transform_matrix;
-use denavit::{with_dof, Convention, DhChain, DhTable, Dynamics, JointKind, Kinematics};
+use denavit::{with_dof, Convention, DhChain, DhTable, Dynamics, DynamicsDerivatives, JointKind, Kinematics};
 
 /// Space-separated numbers.
 fn numbers<'a>(xs: impl IntoIterator<Item = &'a f64>) -> String {
@@ -52,7 +53,8 @@ fn header(table: &DhTable) -> Result<String, String> {
 
 /// `states 1024`, then per state one line: q, q̇, q̈, τ_fd (the τ of the forward-dynamics
 /// benchmark), then the runtime's K (row major), J (column major), D (column major),
-/// τ = ID(q, q̇, q̈), C q̇ and q̈ = FD(q, q̇, τ_fd).
+/// τ = ID(q, q̇, q̈), C q̇, q̈ = FD(q, q̇, τ_fd), and (column major) ∂τ/∂q, ∂τ/∂q̇ at
+/// (q, q̇, q̈), ∂q̈/∂q, ∂q̈/∂q̇ and D⁻¹ at (q, q̇, τ_fd).
 fn states<const N: usize>(table: &DhTable) -> Result<String, String> {
     let chain = DhChain::<f64, N>::from_table(table).map_err(|e| e.to_string())?;
     let xs = timing::Inputs::cycle(table, &chain);
@@ -60,6 +62,8 @@ fn states<const N: usize>(table: &DhTable) -> Result<String, String> {
     for x in &xs {
         let cqd = chain.coriolis(&x.q, &x.qd) * x.qd;
         let fd = chain.forward_dynamics(&x.q, &x.qd, &x.tau);
+        let (dtau_dq, dtau_dqd) = chain.inverse_dynamics_derivatives(&x.q, &x.qd, &x.qdd);
+        let (dqdd_dq, dqdd_dqd, minv) = chain.forward_dynamics_derivatives(&x.q, &x.qd, &x.tau);
         let parts = [
             numbers(x.q.as_slice()),
             numbers(x.qd.as_slice()),
@@ -71,6 +75,11 @@ fn states<const N: usize>(table: &DhTable) -> Result<String, String> {
             numbers(chain.inverse_dynamics(&x.q, &x.qd, &x.qdd).as_slice()),
             numbers(cqd.as_slice()),
             numbers(fd.as_slice()),
+            numbers(dtau_dq.as_slice()),
+            numbers(dtau_dqd.as_slice()),
+            numbers(dqdd_dq.as_slice()),
+            numbers(dqdd_dqd.as_slice()),
+            numbers(minv.as_slice()),
         ];
         writeln!(s, "{}", parts.join(" ")).ok();
     }
