@@ -58,13 +58,22 @@ fn every_quantity_of_the_puma_is_marked_once_in_its_function() {
         ("gravity", "G(q)"),
         ("inverse_dynamics_lanes", "τ = D q̈ + C q̇ + G, by Newton–Euler"),
         ("try_forward_dynamics", "q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ"),
+        ("inverse_dynamics_derivatives", "∂τ/∂q, by differentiating the Newton–Euler τ"),
+        ("inverse_dynamics_derivatives", "∂τ/∂q̇"),
+        ("try_mass_matrix_inverse", "D⁻¹ = Lᵀ⁻¹ diag(p)⁻¹ L⁻¹, by D = L diag(p) Lᵀ"),
+        ("try_forward_dynamics_derivatives", "∂q̈/∂q = −D⁻¹ ∂τ/∂q at q̈"),
+        ("try_forward_dynamics_derivatives", "∂q̈/∂q̇ = −D⁻¹ ∂τ/∂q̇ at q̈"),
     ];
     for (f, label) in marks {
         let body = function(&text, f);
         assert_eq!(body.matches(&format!("// {label}\n")).count(), 1, "`// {label}` in {f}: {body}");
         assert!(line_after(body, label).starts_with("let "), "{label}");
     }
-    assert_eq!(text.matches("// D(q)\n").count(), 2, "mass_matrix and try_forward_dynamics");
+    assert_eq!(
+        text.matches("// D(q)\n").count(),
+        4,
+        "mass_matrix, try_forward_dynamics, try_mass_matrix_inverse and try_forward_dynamics_derivatives"
+    );
     // The wrist centre is ⁰T_4's origin: ⁰T_5 and ⁰T_6 compute no position of their own.
     assert!(!text.contains("// ⁰T_6: position"));
 }
