@@ -354,7 +354,7 @@ impl<T: RealField + Copy> Bounds<T> {
         let (angle, length) = (to_f64(self.angle), to_f64(self.length));
         match *e {
             ClosedFormIkError::WristApart { distance, .. } | ClosedFormIkError::WristPoints { distance } => distance / length,
-            ClosedFormIkError::Shoulder { distance, angle: a } => (distance / length).min(a.sin() / angle),
+            ClosedFormIkError::Shoulder { distance, angle: a } => (distance / length).min(<f64 as nalgebra::ComplexField>::sin(a) / angle),
             ClosedFormIkError::WristOnAxis3 { .. } | ClosedFormIkError::ShoulderOnAxis3 { .. } => 0.0,
             _ => f64::INFINITY,
         }
