@@ -75,12 +75,6 @@ fn nearest_turn<T: RealField + Copy>(x: T, kind: JointKind, limits: Option<[T; 2
     if kind == JointKind::Prismatic {
         return inside(limits, x).then_some(x);
     }
-    // x itself when it is within π of `toward` (here 3, so that the quotient rounds to
-    // k = 0 whatever its rounding) and within the limits: the clamp below keeps k = 0,
-    // without the quotients' rounding.
-    if (toward - x).abs() <= nalgebra::convert(3.0) && inside(limits, x) {
-        return Some(x);
-    }
     if let Some(v) = near_turn(x, limits, toward) {
         return Some(v);
     }
