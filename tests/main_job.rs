@@ -31,7 +31,7 @@ fn the_table_is_the_lectures() {
 fn the_generated_fk_is_the_lectures_k_of_q() {
     let fk = report::fk_source();
     // The angles whose sine and cosine K(q) needs, and nothing more: q1, q1 + q2, q1 + q2 + q4.
-    for line in ["let q12 = q[0] + q[1];", "let q124 = q12 + q[3];", "sin_cos_all("] {
+    for line in ["let q12 = q[0] + q[1];", "let q124 = q12 + q[3];", "sin_cos_padded("] {
         assert!(fk.contains(line), "{line:?} not in\n{fk}");
     }
     // The position and rotation of the lecture's K(q).

@@ -435,13 +435,13 @@ impl Puma560 {
         q: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 6> {
         use ::denavit::__private::nalgebra::{convert, SMatrix};
-        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_padded;
         let a3: T = convert(0.0203);
         let a2_d4: T = convert(0.4318);
         let d3: T = convert(0.15005);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let ([s1, s2, s23, s4, s5, _], [c1, c2, c23, c4, c5, _]) = sin_cos_all([
+        let ([s1, s2, s23, s4, s5, _], [c1, c2, c23, c4, c5, _]) = sin_cos_padded([
             q[0],
             q[1],
             q23,
@@ -908,13 +908,13 @@ impl<
         qd: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
         use ::denavit::__private::nalgebra::{convert, SVector};
-        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_padded;
         let a3: T = convert(0.0203);
         let a2_d4: T = convert(0.4318);
         let d3: T = convert(0.15005);
         // sin and cos of the joint angles
         let q23 = q[1] + q[2];
-        let ([s1, s2, s23, s4, s5, _], [c1, c2, c23, c4, c5, _]) = sin_cos_all([
+        let ([s1, s2, s23, s4, s5, _], [c1, c2, c23, c4, c5, _]) = sin_cos_padded([
             q[0],
             q[1],
             q23,
@@ -1028,7 +1028,7 @@ impl Puma560 {
         qdd: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
         use ::denavit::__private::nalgebra::{convert, SVector};
-        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_padded;
         let k1: T = convert(-0.6903913435000002);
         let k2: T = convert(-1.601861202);
         let k3: T = convert(-0.0070992);
@@ -1054,7 +1054,7 @@ impl Puma560 {
         let k20: T = convert(1.024164);
         let k21: T = convert(3.1535422856250004);
         // sin and cos of the joint angles
-        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_padded([
             q[1],
             q[2],
             q[3],
@@ -1667,7 +1667,7 @@ impl<
         qd: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SVector<T, 6> {
         use ::denavit::__private::nalgebra::{convert, SVector};
-        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_padded;
         let k1: T = convert(-0.6903913435000002);
         let k2: T = convert(-1.601861202);
         let k3: T = convert(-0.0070992);
@@ -1693,7 +1693,7 @@ impl<
         let k19: T = convert(37.2347379);
         let k20: T = convert(1.024164);
         // sin and cos of the joint angles
-        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_padded([
             q[1],
             q[2],
             q[3],
@@ -1802,7 +1802,7 @@ impl<
         use ::denavit::__private::nalgebra::{convert, SVector};
         use ::denavit::__private::denavit_runtime::DynamicsError;
         use ::denavit::__private::denavit_runtime::dynamics::pivot_is_positive;
-        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_padded;
         let k1: T = convert(0.00004);
         let k2: T = convert(-0.0028799999999999997);
         let k3: T = convert(-0.00064216);
@@ -1834,7 +1834,7 @@ impl<
         let k24: T = convert(37.2347379);
         let k25: T = convert(1.024164);
         // sin and cos of the joint angles
-        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_padded([
             q[1],
             q[2],
             q[3],
@@ -2077,7 +2077,7 @@ impl<
         ::denavit::__private::nalgebra::SMatrix<T, 6, 6>,
     ) {
         use ::denavit::__private::nalgebra::{convert, SMatrix};
-        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_padded;
         let k1: T = convert(9.81);
         let k2: T = convert(-0.0070992);
         let k3: T = convert(-0.6903913435000002);
@@ -2116,7 +2116,7 @@ impl<
         let k29: T = convert(0.7697525880000002);
         let k30: T = convert(0.02191385);
         // sin and cos of the joint angles
-        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_padded([
             q[1],
             q[2],
             q[3],
@@ -2978,7 +2978,7 @@ impl<
         use ::denavit::__private::nalgebra::{convert, SMatrix};
         use ::denavit::__private::denavit_runtime::DynamicsError;
         use ::denavit::__private::denavit_runtime::dynamics::pivot_is_positive;
-        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_padded;
         let k1: T = convert(0.00004);
         let k2: T = convert(-0.0028799999999999997);
         let k3: T = convert(-0.00064216);
@@ -3022,7 +3022,7 @@ impl<
         let k33: T = convert(0.7697525880000002);
         let k34: T = convert(0.02191385);
         // sin and cos of the joint angles
-        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_padded([
             q[1],
             q[2],
             q[3],

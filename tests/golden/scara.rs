@@ -275,14 +275,14 @@ impl Scara {
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> ::denavit::__private::nalgebra::Matrix4<T> {
         use ::denavit::__private::nalgebra::{convert, Matrix4};
-        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_padded;
         let a1: T = convert(0.125);
         let a2: T = convert(0.225);
         let d1: T = convert(0.246);
         // sin and cos of the joint angles
         let q12 = q[0] + q[1];
         let q124 = q12 + q[3];
-        let ([s124, s1, s12, _], [c124, c1, c12, _]) = sin_cos_all([
+        let ([s124, s1, s12, _], [c124, c1, c12, _]) = sin_cos_padded([
             q124,
             q[0],
             q12,
@@ -389,14 +389,14 @@ impl<
         q: &::denavit::__private::nalgebra::SVector<T, 4>,
     ) -> [::denavit::__private::nalgebra::Matrix4<T>; 4] {
         use ::denavit::__private::nalgebra::{convert, Matrix4};
-        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_padded;
         let a1: T = convert(0.125);
         let a2: T = convert(0.225);
         let d1: T = convert(0.246);
         // sin and cos of the joint angles
         let q12 = q[0] + q[1];
         let q124 = q12 + q[3];
-        let ([s1, s12, s124, _], [c1, c12, c124, _]) = sin_cos_all([
+        let ([s1, s12, s124, _], [c1, c12, c124, _]) = sin_cos_padded([
             q[0],
             q12,
             q124,
@@ -529,14 +529,14 @@ impl<
         ::denavit::__private::nalgebra::SMatrix<T, 6, 4>,
     ) {
         use ::denavit::__private::nalgebra::{convert, Matrix4, SMatrix};
-        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_padded;
         let a2: T = convert(0.225);
         let a1: T = convert(0.125);
         let d1: T = convert(0.246);
         // sin and cos of the joint angles
         let q12 = q[0] + q[1];
         let q124 = q12 + q[3];
-        let ([s124, s1, s12, _], [c124, c1, c12, _]) = sin_cos_all([
+        let ([s124, s1, s12, _], [c124, c1, c12, _]) = sin_cos_padded([
             q124,
             q[0],
             q12,

@@ -396,7 +396,8 @@ impl<'a> Body<'a> {
         let lets: Vec<(TokenStream, TokenStream, String)> = front.iter().filter(|(_, id)| !is_pair(*id)).map(|&(_, id)| self.binding(id)).collect();
         let angles: Vec<Id> = angles.iter().map(|&(_, a)| a).collect();
         let call = if self.cos_sin { self.sin_cos_by_sums(&angles) } else { self.sin_cos_batch(&angles) };
-        let binding = lets.first().map_or_else(|| "sin_cos_all(".to_owned(), |(_, _, b)| b.clone());
+        let called = if call.to_string().contains("sin_cos_padded") { "sin_cos_padded(" } else { "sin_cos_all(" };
+        let binding = lets.first().map_or_else(|| called.to_owned(), |(_, _, b)| b.clone());
         self.sections.push(Section { function: method, binding, label: "sin and cos of the joint angles".to_owned() });
         for (pattern, value, _) in lets {
             self.statements.push(quote!(let #pattern = #value;));
@@ -446,14 +447,17 @@ impl<'a> Body<'a> {
 
     /// `let ([s1, s23], [c1, c23]) = trig::sin_cos_all([q[0], q23]);` of `angles` (`_`
     /// for a sine or cosine no one reads). An odd count of three or more gets its last
-    /// angle a second time, as `_`: LLVM vectorises the lanes in pairs and leaves an
-    /// odd count's polynomials scalar (the 7-joint arms' K(q) took twice as long).
+    /// angle a second time, as `_`, through `sin_cos_padded`: LLVM vectorises the lanes
+    /// in pairs and leaves an odd count's polynomials scalar (the 7-joint arms' K(q) took
+    /// twice as long); a batch's lanes evaluate the repeated angle once.
     fn sin_cos_batch(&self, angles: &[Id]) -> TokenStream {
         let used = |node| self.dag.find(node).and_then(|x| self.names.get(&x)).map_or(quote!(_), ToTokens::to_token_stream);
         let (mut s, mut c): (Vec<_>, Vec<_>) = angles.iter().map(|&a| (used(Node::Sin(a)), used(Node::Cos(a)))).unzip();
         let mut args: Vec<TokenStream> = angles.iter().map(|&a| self.operand(a)).collect();
-        if let Some(last) = args.last().filter(|_| args.len() % 2 == 1 && args.len() > 1).cloned() {
+        let padded = args.len() % 2 == 1 && args.len() > 1;
+        if let Some(last) = args.last().filter(|_| padded).cloned() {
             (s.push(quote!(_)), c.push(quote!(_)), args.push(last));
+            return quote!(let ([#(#s),*], [#(#c),*]) = sin_cos_padded([#(#args),*]););
         }
         quote!(let ([#(#s),*], [#(#c),*]) = sin_cos_all([#(#args),*]);)
     }

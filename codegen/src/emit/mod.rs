@@ -50,7 +50,7 @@ fn method(function: &Function) -> &'static str {
 
 /// The short names that generated bodies write, each with the module of `::denavit::__private` it
 /// is imported from by [`uses`].
-const IMPORTS: [(&str, &str); 29] = [
+const IMPORTS: [(&str, &str); 30] = [
     ("nalgebra", "convert"),
     ("nalgebra", "Matrix4"),
     ("nalgebra", "SMatrix"),
@@ -80,6 +80,7 @@ const IMPORTS: [(&str, &str); 29] = [
     ("denavit_runtime::table", "truncated"),
     ("denavit_runtime::trig", "atan2_or_zero_all"),
     ("denavit_runtime::trig", "sin_cos_all"),
+    ("denavit_runtime::trig", "sin_cos_padded"),
 ];
 
 /// Which of [`IMPORTS`] the tokens name as a path's first segment (not after `::`).

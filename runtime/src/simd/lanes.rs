@@ -118,6 +118,21 @@ macro_rules! lanes_of {
                 }
                 (s, c)
             }
+
+            #[inline(always)]
+            fn sin_cos_each_padded<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
+                // The repeated last angle once: these vectors run across configurations.
+                if K < 2 {
+                    return Self::sin_cos_each(x);
+                }
+                let (mut s, mut c) = ([Self::zero(); K], [Self::zero(); K]);
+                for i in 0..K - 1 {
+                    let (si, ci) = $sin_cos(x[i].0.to_array());
+                    (s[i], c[i]) = (Self(<$v>::new(si)), Self(<$v>::new(ci)));
+                }
+                (s[K - 1], c[K - 1]) = (s[K - 2], c[K - 2]);
+                (s, c)
+            }
         }
 
         impl Pack<$t, $l> for Lanes<$v> {
@@ -142,3 +157,37 @@ lanes_of!(wide::f32x8, f32, F32_LANES, f32_lanes::sin_cos_all);
 lanes_of!(wide::f64x2, f64, F64_LANES, f64_lanes::sin_cos_all);
 #[cfg(not(target_feature = "avx"))]
 lanes_of!(wide::f32x4, f32, F32_LANES, f32_lanes::sin_cos_all);
+
+#[cfg(test)]
+mod tests {
+    use super::{F64s, Pack, F64_LANES};
+    use crate::trig::{sin_cos_all, sin_cos_padded};
+
+    /// Lanes of angle `i`: a different value in each lane.
+    fn angle(i: usize) -> F64s {
+        F64s::pack(core::array::from_fn(|l| 0.3 + 1.7 * i as f64 - 2.9 * l as f64))
+    }
+
+    /// The padded call on lanes: every angle's lanes as the full call's, the repeated last
+    /// angle too (computed once, copied).
+    #[test]
+    fn padded_lanes_equal_the_full_call() {
+        let x: [F64s; 5] = core::array::from_fn(|i| angle(i.min(3)));
+        let (s, c) = sin_cos_padded(x);
+        let (s_all, c_all) = sin_cos_all(x);
+        for i in 0..5 {
+            assert_eq!((s[i].unpack(), c[i].unpack()), (s_all[i].unpack(), c_all[i].unpack()), "angle {i}");
+        }
+        let lane0 = sin_cos_all(core::array::from_fn::<f64, 5, _>(|i| x[i].unpack()[0]));
+        assert_eq!(s[4].unpack()[0], lane0.0[4]);
+        assert!(F64_LANES >= 2 && s[4].unpack()[1] != s[4].unpack()[0]);
+    }
+
+    /// One angle: nothing is repeated, nothing dropped.
+    #[test]
+    fn padded_single_angle_is_computed() {
+        let (s, c) = sin_cos_padded([angle(2)]);
+        assert_eq!((s[0].unpack(), c[0].unpack()), (sin_cos_all([angle(2)]).0[0].unpack(), sin_cos_all([angle(2)]).1[0].unpack()));
+        assert!(s[0].unpack()[0] != 0.0);
+    }
+}

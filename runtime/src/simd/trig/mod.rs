@@ -31,4 +31,4 @@ mod sin_cos;
 mod tests;
 
 pub use atan2::{atan2_all, atan2_or_zero_all};
-pub use sin_cos::{sin_cos_all, SinCos};
+pub use sin_cos::{sin_cos_all, sin_cos_padded, SinCos};

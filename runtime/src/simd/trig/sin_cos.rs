@@ -9,6 +9,13 @@
 pub trait SinCos: Copy {
     /// `(sin x_i, cos x_i)` of every angle, as [`sin_cos_all`].
     fn sin_cos_each<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]);
+
+    /// [`SinCos::sin_cos_each`] of angles whose last repeats the one before it, as
+    /// [`sin_cos_padded`].
+    #[inline(always)]
+    fn sin_cos_each_padded<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
+        Self::sin_cos_each(x)
+    }
 }
 
 /// `(sin x_i, cos x_i)` of every angle, as two arrays in the order of `x`.
@@ -27,4 +34,20 @@ pub trait SinCos: Copy {
 #[must_use]
 pub fn sin_cos_all<T: SinCos, const K: usize>(x: [T; K]) -> ([T; K], [T; K]) {
     T::sin_cos_each(x)
+}
+
+/// [`sin_cos_all`] of angles whose last, `x[K − 1]`, is `x[K − 2]` again: the generated
+/// code's padding of an odd count (three or more), because LLVM vectorises one
+/// configuration's angles in pairs and leaves an odd count's polynomials scalar. The
+/// [`Lanes`](crate::simd::lanes::Lanes) of a batch, whose vectors run across
+/// configurations rather than angles, evaluate the repeated angle once.
+///
+/// ```
+/// use denavit_runtime::trig::{sin_cos_all, sin_cos_padded};
+/// assert_eq!(sin_cos_padded([0.5_f64, -2.0, -2.0]), sin_cos_all([0.5_f64, -2.0, -2.0]));
+/// ```
+#[inline]
+#[must_use]
+pub fn sin_cos_padded<T: SinCos, const K: usize>(x: [T; K]) -> ([T; K], [T; K]) {
+    T::sin_cos_each_padded(x)
 }
