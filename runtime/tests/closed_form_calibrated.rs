@@ -163,7 +163,6 @@ proptest! {
     }
 
     #[test]
-    #[ignore = "the nominal pan-pitch-roll closed form gives candidates far from the real roots (q1 = 0 where the target is within tolerance of axis 1) and Newton from them reaches a least-squares minimum that misses (~1 pose in 150) (issue 18, open)"]
     fn calibrated_so100(v in proptest::collection::vec(-1.0f64..1.0, 24), seed: u64) {
         family_case::<5>("so100", IkFamily::PanPitchRoll, Task::full(), &v, seed)?;
     }

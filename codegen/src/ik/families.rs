@@ -410,34 +410,75 @@ pub(crate) fn three_parallel(sym: &mut Sym<'_>, axes: &Axes, p56: &[f64; 3]) -> 
 /// runtime's `pan_pitch_roll.rs`: q1 from the foot w of the tool point on axis 5 (from the
 /// roll axis with w on axis 1), the target turned into the arm's reach about w (T_c, each
 /// candidate's own target), the pitch θ and q5 by subproblem 1, the elbow by subproblem 3.
-pub(crate) fn pan_pitch_roll(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], through_axis_1: bool) -> Vec<Candidate> {
+pub(crate) fn pan_pitch_roll(sym: &mut Sym<'_>, axes: &Axes, w: &[f64; 3], through_axis_1: bool, calibrated: bool) -> Vec<Candidate> {
     let (h, c) = (&axes.h, &axes.c);
     let axis = h[1];
     let dot = |x: &[f64; 3], y: &[f64; 3]| x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
     let pose = Pose::new(sym, axes);
     let r_e = pose.r_e;
     let w_t = pose.point(sym, w);
-    let (h1, av, h5) = (sym.vec(h[0]), sym.vec(axis), sym.vec(h[4]));
+    let (h1, h5) = (sym.vec(h[0]), sym.vec(h[4]));
     let a_t = sym.mat_vec(&r_e, &h5);
     let cv = c.iter().map(|ci| sym.vec(*ci)).collect::<Vec<_>>();
     let from1 = sym.sub(&w_t, &cv[0]);
-    // w_T on axis 1 (within min(1000 ε, 1e-6) of the arm's size): the roll axis instead.
-    let off = {
-        let n = sym.normal_part(&h1, &from1);
-        let nn = sym.dot(&n, &n);
-        let eps = sym.dag.var(Var::AxisEps);
+    // w_T on axis 1 (within min(1000 ε, 1e-6) of the arm's size): the roll axis instead;
+    // for a calibrated table's nominal, within `eps` of it, the pans of both (the
+    // runtime's `pan_pitch_roll::solve`).
+    let n1 = sym.normal_part(&h1, &from1);
+    let nn = sym.dot(&n1, &n1);
+    let beyond = |sym: &mut Sym<'_>, var: Var| {
+        let eps = sym.dag.var(var);
         let size = sym.k(axes.scale);
         let e = sym.dag.mul(eps, size);
         let ee = sym.dag.mul(e, e);
         sym.dag.sub(nn, ee)
     };
-    let x = [0, 1, 2].map(|i| sym.dag.select(off, from1[i], a_t[i]));
+    let off = beyond(sym, Var::AxisEps);
     let (d_point, d_axis) = (sym.k(dot(&axis, &sub3(w, &c[0]))), sym.k(dot(&axis, &h[4])));
-    let d = sym.dag.select(off, d_point, d_axis);
+    let groups = if calibrated {
+        let near = beyond(sym, Var::Eps);
+        let near = sym.dag.neg(near);
+        vec![(from1, d_point, Some(off)), (a_t, d_axis, Some(near))]
+    } else {
+        let x = [0, 1, 2].map(|i| sym.dag.select(off, from1[i], a_t[i]));
+        vec![(x, sym.dag.select(off, d_point, d_axis), None)]
+    };
+    let mut out = Vec::new();
+    for (x, d, condition) in groups {
+        let pan = Pan { axes, w, through_axis_1, w_t: &w_t, a_t: &a_t, r_e: &r_e, condition };
+        out.extend(pans(sym, &pan, &x, d));
+    }
+    out
+}
+
+/// What the pans of one subproblem 4 of [`pan_pitch_roll`] share: w_T, a_T, R_E, and the
+/// condition under which its x is the one the pan comes from.
+struct Pan<'a> {
+    axes: &'a Axes,
+    w: &'a [f64; 3],
+    through_axis_1: bool,
+    w_t: &'a V3,
+    a_t: &'a V3,
+    r_e: &'a M3,
+    condition: Option<Id>,
+}
+
+/// The candidates of the pans h_2 · R_1ᵀ x = d: θ, q5 and the elbow of each.
+fn pans(sym: &mut Sym<'_>, pan: &Pan<'_>, x: &V3, d: Id) -> Vec<Candidate> {
+    let Pan { axes, w, through_axis_1, w_t, a_t, r_e, condition } = *pan;
+    let (h, c) = (&axes.h, &axes.c);
+    let axis = h[1];
+    let dot = |x: &[f64; 3], y: &[f64; 3]| x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+    let (av, h5) = (sym.vec(axis), sym.vec(h[4]));
+    let cv = c.iter().map(|ci| sym.vec(*ci)).collect::<Vec<_>>();
+    let (r_e, w_t, a_t) = (*r_e, *w_t, *a_t);
     let mut out = Vec::new();
     // With the plane beside axis 1, the pan whose plane needs the least rotation to hold
     // a_T: each root's condition, that its (a_T · n)² is at most the other's.
-    let roots = sym.sp4(&h[0], &av, &x, d);
+    let mut roots = sym.sp4(&h[0], &av, x, d);
+    if let Some(condition) = condition {
+        roots.iter_mut().for_each(|r| r.valid.push(condition));
+    }
     let pans = roots.map(|r1| {
         let rot1 = sym.rotation(&h[0], &r1.angle);
         let n = sym.mat_vec(&rot1, &av);

@@ -106,7 +106,7 @@ impl IkModel {
     /// calibrated table the runtime's `nominal_eps` (in f64).
     #[must_use]
     pub fn nominal_eps(&self) -> Option<f64> {
-        self.deviation.map(|d| nominal_eps(&d, self.scale, self.family))
+        self.deviation.map(|d| nominal_eps(&d, self.scale))
     }
 
     /// A calibrated table's relative deviation from its nominal table (the runtime's
@@ -145,8 +145,9 @@ fn axes<const N: usize>(g: &Geometry<f64, N>, held: Option<held::Held>) -> Axes 
     }
 }
 
-/// The candidates and task of `plan` on `axes`.
-fn solver(sym: &mut Sym<'_>, axes: &Axes, plan: &Plan<f64>) -> (Vec<Candidate>, Task) {
+/// The candidates and task of `plan` on `axes` (`calibrated`: a calibrated table's
+/// nominal, whose pan–pitch–roll pans near axis 1 come from position and roll axis both).
+fn solver(sym: &mut Sym<'_>, axes: &Axes, plan: &Plan<f64>, calibrated: bool) -> (Vec<Candidate>, Task) {
     let v = |x: &denavit_runtime::nalgebra::Vector3<f64>| [x.x, x.y, x.z];
     match plan {
         Plan::Planar { h, revolute, count, prismatic } => {
@@ -155,7 +156,7 @@ fn solver(sym: &mut Sym<'_>, axes: &Axes, plan: &Plan<f64>) -> (Vec<Candidate>, 
         }
         Plan::Wrist { w, shoulder } => (families::spherical_wrist(sym, axes, &v(w), shoulder), Task::Full),
         Plan::Parallel { p56 } => (families::three_parallel(sym, axes, &v(p56)), Task::Full),
-        Plan::PanPitchRoll { w, through_axis_1 } => (families::pan_pitch_roll(sym, axes, &v(w), *through_axis_1), Task::Full),
+        Plan::PanPitchRoll { w, through_axis_1 } => (families::pan_pitch_roll(sym, axes, &v(w), *through_axis_1, calibrated), Task::Full),
     }
 }
 
@@ -167,7 +168,7 @@ fn model_n<const N: usize>(table: &DhTable) -> Result<IkModel, ClosedFormIkError
     crate::kinematics::name_cells(&mut dag, table);
     dag.name_quantity(g.scale, "scale");
     let mut sym = Sym { dag: &mut dag, scale: g.scale };
-    let (candidates, task) = solver(&mut sym, &axes, &plan);
+    let (candidates, task) = solver(&mut sym, &axes, &plan, deviation.is_some());
     let labelling = Some(Labelling::of(&g, &plan));
     Ok(IkModel { dag, family: plan.family(), candidates, task, scale: g.scale, kinds: axes.kind, free: None, labelling, deviation })
 }
@@ -209,7 +210,7 @@ pub fn model_free(table: &DhTable, free: usize) -> Result<IkModel, ClosedFormIkE
     let mut sym = Sym { dag: &mut dag, scale: six.scale };
     let held = held::Held::new(&mut sym, &g, free, slot);
     let axes = axes(&six, Some(held));
-    let (mut candidates, task) = solver(&mut sym, &axes, &plan);
+    let (mut candidates, task) = solver(&mut sym, &axes, &plan, false);
     let q_free = sym.dag.var(crate::expr::Var::Free);
     let held_cs = held.cos_sin();
     for c in &mut candidates {

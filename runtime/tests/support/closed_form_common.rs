@@ -11,7 +11,9 @@ pub fn samples() -> usize {
     std::env::var("DENAVIT_IK_SAMPLES").ok().and_then(|s| s.parse().ok()).unwrap_or(2000)
 }
 
-/// `cases` random tables from the fixed `seed`, so that a CI run is reproducible.
+/// `cases` random tables (or `PROPTEST_CASES`, for a longer run) from the fixed `seed`,
+/// so that a CI run is reproducible.
 pub fn fixed(cases: u32, seed: u64) -> ProptestConfig {
+    let cases = std::env::var("PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(cases);
     ProptestConfig { cases, rng_seed: RngSeed::Fixed(seed), ..ProptestConfig::default() }
 }

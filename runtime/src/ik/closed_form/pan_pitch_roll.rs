@@ -34,8 +34,8 @@ use super::subproblems::{normal_part, on_axis, rotation, sp1, sp4};
 
 /// The candidates, each with (w_T, a_T, a_c) and sin² of the angle from a_T to a_c: T
 /// turned about w_T taking a_T to a_c ([`turned_into_reach`]) is what it reproduces where
-/// it misses T itself (at most 4).
-pub(crate) type Candidates<T, const N: usize> = heapless::Vec<(SVector<T, N>, [Vector3<T>; 3], T), 4>;
+/// it misses T itself (at most 4; 8 for a calibrated table's pans near axis 1).
+pub(crate) type Candidates<T, const N: usize> = heapless::Vec<(SVector<T, N>, [Vector3<T>; 3], T), 8>;
 
 /// Whether a candidate that misses the target itself is checked against the target
 /// turned into reach: when that turn's angle β is beyond what the acceptance keeps,
@@ -96,13 +96,17 @@ pub fn turned_into_reach<T: RealField + Copy>(target: &Matrix4<T>, w: &Vector3<T
 }
 
 /// Every candidate for `target`, with (w_T, a_T, a_c); `w` the foot of the tool point on
-/// axis 5, `through_axis_1` whether the arm's plane holds axis 1.
+/// axis 5, `through_axis_1` whether the arm's plane holds axis 1. `calibrated`: the
+/// nominal closed form of a calibrated table, whose pans near axis 1 (w_T within `eps`
+/// of the arm's size) come from both the position and the roll axis, since there the
+/// real arm's plane, off axis 1 by the calibration, may turn far from the nominal's.
 pub(crate) fn solve<T: RealField + Copy, const N: usize>(
     g: &Geometry<T, N>,
     w: &Vector3<T>,
     through_axis_1: bool,
     target: &Matrix4<T>,
     eps: T,
+    calibrated: bool,
 ) -> Candidates<T, N> {
     let mut out = Candidates::new();
     let (h, c) = (&g.h, &g.c);
@@ -115,18 +119,35 @@ pub(crate) fn solve<T: RealField + Copy, const N: usize>(
     let w_t = p_t + r_e * (w - p_0);
     let a_t = r_e * h[4];
     let from1 = w_t - c[0];
-    let (x, d) = if normal_part(&h[0], &from1).norm() > on_axis(eps) * g.scale {
-        (from1, axis.dot(&(w - c[0])))
-    } else {
-        (a_t, axis.dot(&h[4]))
-    };
-    let q1s = sp4(&h[0], &axis, &x, d, eps);
-    // With the plane beside axis 1, the pan whose plane needs the least rotation to hold
-    // a_T (sin² of it, (a_T · n)², least); through axis 1 both pans share one plane, and
-    // the first pan's a_c.
+    let off = normal_part(&h[0], &from1).norm();
+    let near = if calibrated { eps } else { on_axis(eps) };
+    let by_point = (off > on_axis(eps) * g.scale).then(|| (from1, axis.dot(&(w - c[0]))));
+    let by_axis = (off <= near * g.scale).then(|| (a_t, axis.dot(&h[4])));
+    for (x, d) in by_point.into_iter().chain(by_axis) {
+        let q1s = sp4(&h[0], &axis, &x, d, eps);
+        pans(g, w, through_axis_1, &q1s, [&w_t, &a_t, &(r_e * axis)], eps, &mut out);
+    }
+    out
+}
+
+/// The candidates of the pans `q1s` (the roots of one subproblem 4): the pitch θ and q5
+/// ([`sp1`]), then the elbow. With the plane beside axis 1, the pan whose plane needs
+/// the least rotation to hold a_T (sin² of it, (a_T · n)², least); through axis 1 both
+/// pans share one plane, and the first pan's a_c. `at` is (w_T, a_T, R_E h).
+fn pans<T: RealField + Copy, const N: usize>(
+    g: &Geometry<T, N>,
+    w: &Vector3<T>,
+    through_axis_1: bool,
+    q1s: &[T],
+    [w_t, a_t, r_e_h]: [&Vector3<T>; 3],
+    eps: T,
+    out: &mut Candidates<T, N>,
+) {
+    let (h, c) = (&g.h, &g.c);
+    let axis = h[1];
     let tilt = |q1: T| {
         let n = rotation(&h[0], q1) * axis;
-        n.dot(&a_t) * n.dot(&a_t)
+        n.dot(a_t) * n.dot(a_t)
     };
     let least = q1s.iter().map(|&q1| tilt(q1)).fold(T::one(), |a, b| a.min(b));
     let mut shared = None;
@@ -135,7 +156,7 @@ pub(crate) fn solve<T: RealField + Copy, const N: usize>(
         let r1 = rotation(&h[0], q1);
         let a_c = shared.unwrap_or_else(|| {
             let n = r1 * axis;
-            let a_in = a_t - n * n.dot(&a_t);
+            let a_in = a_t - n * n.dot(a_t);
             let len = a_in.norm();
             if len > on_axis(eps) {
                 a_in / len
@@ -146,18 +167,17 @@ pub(crate) fn solve<T: RealField + Copy, const N: usize>(
         if through_axis_1 {
             shared = Some(a_c);
         }
-        let turn = LeastTurn::new(&a_t, &a_c);
+        let turn = LeastTurn::new(a_t, &a_c);
         let theta = sp1(&axis, &h[4], &(r1.transpose() * a_c), eps);
         let r_theta = rotation(&axis, theta);
-        let q5 = sp1(&h[4], &axis, &(r_theta.transpose() * (r1.transpose() * turn.apply(&(r_e * axis)))), eps);
+        let q5 = sp1(&h[4], &axis, &(r_theta.transpose() * (r1.transpose() * turn.apply(r_e_h))), eps);
         let f_c4 = r1.transpose() * (w_t - c[0]) + c[0] - r_theta * (w - c[3]);
         for [q2, q3, q4] in elbow(g, theta, &f_c4, eps) {
             let mut q = SVector::<T, N>::zeros();
             for (slot, value) in q.iter_mut().zip([q1, q2, q3, q4, q5]) {
                 *slot = value;
             }
-            let _ = out.push((q, [w_t, a_t, a_c], sin2));
+            let _ = out.push((q, [*w_t, *a_t, a_c], sin2));
         }
     }
-    out
 }

@@ -9,8 +9,10 @@
 //! solves the damped normal equations (ĴᵀĴ + λ² I) δq = Ĵᵀ ê of Ĵ = W S J(q) with
 //! λ² = 100 ε (1 + tr ĴᵀĴ) (Levenberg–Marquardt, a Newton step for a regular square Ĵ).
 //! The chord method: one factorization, kept while each step shrinks the error at least
-//! 4-fold (from a candidate 1e-3 off, 1e-3 → 1e-6 → 1e-9 → …, each step one K(q)), taken
-//! anew when a step does not; on a fresh factorization a step that does not shrink the
+//! [`CHORD_GAIN`]-fold (from a candidate 1e-3 off, 1e-3 → 1e-6 → 1e-9 → …, each step one
+//! K(q)), taken anew after a step that does less (from a candidate 0.1 off, as near axis
+//! 1, the chord shrinks the error only ~6-fold a step, and Newton's own steps converge
+//! quadratically); on a fresh factorization a step that does not shrink the
 //! error is halved once, and if that does not either the start is given up (kept if it
 //! already passes the acceptance). A candidate with a revolute joint more than
 //! [`LIMIT_MARGIN`] outside its limits is dropped before any K(q).
@@ -41,7 +43,6 @@
 use nalgebra::{Cholesky, Const, Matrix4, RealField, SMatrix, SVector, Vector6};
 
 use super::accept::Acceptance;
-use super::family::IkFamily;
 use super::nominal::Deviation;
 use super::solutions::IkSolutions;
 use super::turns::within_limits;
@@ -58,19 +59,18 @@ pub const REFINE_STEPS: usize = 12;
 /// sin q5 (the limits themselves are applied to the refined solution).
 pub const LIMIT_MARGIN: f64 = 0.5;
 
-/// The subproblems' tolerance for a calibrated table of `family`'s nominal closed form:
-/// 60 d of its relative deviation d ([`relative_deviation`]), at most 3e-2 (a
-/// square-root argument is relative to the lengths it is made of, and the real reach
-/// differs from the nominal's by several axes' moves), and at least 1000 ε; for a
-/// pan–pitch–roll arm 20 d, at most 1e-2 (its pan is taken as 0 for a point within
-/// tolerance of axis 1, and the refinement is not global). A square-root argument down
-/// to −tolerance (relative) gives the double root rather than nothing: the nominal's
-/// fold is not the real arm's, and a real pair of roots may lie just beyond it
-/// ([`Acceptance::push_refined`] finds both from it).
+/// The subproblems' tolerance for a calibrated table's nominal closed form: 60 d of its
+/// relative deviation d ([`relative_deviation`]), at most 3e-2 (a square-root argument
+/// is relative to the lengths it is made of, and the real reach differs from the
+/// nominal's by several axes' moves: a stretched SO-100, its 0.12 and 0.14 m links
+/// 0.6 mm off, is 1.3e-2 beyond the nominal's reach), and at least 1000 ε. A
+/// square-root argument down to −tolerance (relative) gives the double root rather
+/// than nothing: the nominal's fold is not the real arm's, and a real pair of roots may
+/// lie just beyond it ([`Acceptance::push_refined`] finds both from it). A point counts
+/// as on an axis only within [`on_axis`](super::tolerance::on_axis), whatever this is.
 #[must_use]
-pub fn nominal_eps<T: RealField + Copy>(deviation: &Deviation, scale: T, family: IkFamily) -> T {
-    let (times, most) = if family == IkFamily::PanPitchRoll { (20.0, 1e-2) } else { (60.0, 3e-2) };
-    (relative_deviation(deviation, scale) * c(times)).min(c(most)).max(T::default_epsilon() * c(1e3))
+pub fn nominal_eps<T: RealField + Copy>(deviation: &Deviation, scale: T) -> T {
+    (relative_deviation(deviation, scale) * c(60.0)).min(c(3e-2)).max(T::default_epsilon() * c(1e3))
 }
 
 /// The relative deviation d = angle + length / scale of a calibrated table from its
@@ -79,6 +79,10 @@ pub fn nominal_eps<T: RealField + Copy>(deviation: &Deviation, scale: T, family:
 pub fn relative_deviation<T: RealField + Copy>(deviation: &Deviation, scale: T) -> T {
     c::<T>(deviation.angle) + c::<T>(deviation.length) / scale
 }
+
+/// How many times smaller a chord step must leave the error for the factorization to be
+/// kept for the next step.
+const CHORD_GAIN: f64 = 64.0;
 
 /// The weak singular value, over √d, below which a candidate is taken as near a fold.
 const FOLD_SIGMA: f64 = 1.0;
@@ -332,7 +336,7 @@ impl<T: RealField + Copy> Acceptance<T> {
 
     /// Newton (chord) steps from `lin.q` (error `e`) until the error is within 100 ε, at
     /// most [`REFINE_STEPS`] evaluations of K(q): the factorization kept while each step
-    /// shrinks the error 4-fold, taken anew when one does not; `None` when a step on a
+    /// shrinks the error [`CHORD_GAIN`]-fold, taken anew when one does not; `None` when a step on a
     /// fresh factorization does not halve it and it misses by more than the
     /// acceptance's min(1e4 ε, 1e-5), or leaves the finite numbers.
     fn newton<K: Kinematics<T, N>, const N: usize>(&self, robot: &K, target: &Matrix4<T>, mut lin: Linear<T, N>, mut e: Vector6<T>) -> Option<(SVector<T, N>, Matrix4<T>)> {
@@ -360,7 +364,7 @@ impl<T: RealField + Copy> Acceptance<T> {
                 e_next = self.error(target, &k_next);
                 size_next = Self::size(&e_next);
             }
-            if size_next * c(4.0) <= size {
+            if size_next * c(CHORD_GAIN) <= size {
                 (q, k, e, size) = (next, k_next, e_next, size_next);
                 fresh = false;
                 continue;

@@ -36,11 +36,11 @@ fn acceptance<T: RealField + Copy>(plan: &Plan<T>, scale: T) -> Acceptance<T> {
 /// The raw candidates of the solver of `plan` for `target` (a rigid transform); those of
 /// a pan–pitch–roll arm without the targets they reproduce.
 pub(super) fn candidates<T: RealField + Copy, const N: usize>(g: &Geometry<T, N>, plan: &Plan<T>, target: &Matrix4<T>) -> Candidates<T, N> {
-    candidates_within(g, plan, target, tolerance::subproblem())
+    candidates_within(g, plan, target, tolerance::subproblem(), false)
 }
 
-/// [`candidates`] with the subproblems' tolerance `eps`.
-fn candidates_within<T: RealField + Copy, const N: usize>(g: &Geometry<T, N>, plan: &Plan<T>, target: &Matrix4<T>, eps: T) -> Candidates<T, N> {
+/// [`candidates`] with the subproblems' tolerance `eps` (`calibrated`: a calibrated table's nominal, see [`pan_pitch_roll::solve`]).
+fn candidates_within<T: RealField + Copy, const N: usize>(g: &Geometry<T, N>, plan: &Plan<T>, target: &Matrix4<T>, eps: T, calibrated: bool) -> Candidates<T, N> {
     let r_t: Matrix3<T> = target.fixed_view::<3, 3>(0, 0).into_owned();
     let p_t: Vector3<T> = target.fixed_view::<3, 1>(0, 3).into_owned();
     let mut raw = Candidates::new();
@@ -57,7 +57,7 @@ fn candidates_within<T: RealField + Copy, const N: usize>(g: &Geometry<T, N>, pl
             parallel::solve(g, p56, &r_e, &t_e, eps, &mut raw);
         }
         Plan::PanPitchRoll { w, through_axis_1 } => {
-            for (q, _, _) in pan_pitch_roll::solve(g, w, *through_axis_1, target, eps) {
+            for (q, _, _) in pan_pitch_roll::solve(g, w, *through_axis_1, target, eps, calibrated) {
                 let _ = raw.push(q);
             }
         }
@@ -149,7 +149,7 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
             // A calibrated table: the nominal's candidates, refined on the real table (a
             // pan–pitch–roll arm's against the target itself: see `nominal.rs`).
             let accept = accept.calibrated(relative_deviation(&deviation, g.scale));
-            for q in candidates_within(&g, &plan, target, nominal_eps(&deviation, g.scale, plan.family())) {
+            for q in candidates_within(&g, &plan, target, nominal_eps(&deviation, g.scale), true) {
                 accept.push_refined(self, target, q, &mut out);
             }
             return Ok(out);
@@ -159,7 +159,7 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
             // f32 the pan near axis 1 is only good to ε / distance, and so T_c's plane),
             // else the target turned into the arm's reach, if that turn is one the
             // acceptance sees.
-            for (q, [w_t, a_t, a_c], sin2) in pan_pitch_roll::solve(&g, w, *through_axis_1, target, tolerance::subproblem()) {
+            for (q, [w_t, a_t, a_c], sin2) in pan_pitch_roll::solve(&g, w, *through_axis_1, target, tolerance::subproblem(), false) {
                 if !accept.push(self, target, q, &mut out) && pan_pitch_roll::worth_turning(sin2) {
                     accept.push(self, &pan_pitch_roll::turned_into_reach(target, &w_t, &a_t, &a_c), q, &mut out);
                 }

@@ -56,8 +56,9 @@ pub fn sp1<T: RealField + Copy>(k: &Vector3<T>, p: &Vector3<T>, q: &Vector3<T>, 
 
 /// The roots θ of A cos θ + B sin θ = d: with ρ = √(A² + B²),
 /// θ = atan2(B, A) ± atan2(√(ρ² − d²), d). None when ρ² − d² < −eps · ρ², one (the
-/// double root) when −eps · ρ² ≤ ρ² − d² ≤ 0; when ρ ≤ eps · `scale` every θ fits if
-/// |d| ≤ eps · `scale` (θ = 0 is returned), else none.
+/// double root) when −eps · ρ² ≤ ρ² − d² ≤ 0; when ρ ≤ e · `scale`, e = [`on_axis`]`(eps)`
+/// (a point on the axis, as for [`sp1`]), every θ fits if |d| ≤ e · `scale` (θ = 0 is
+/// returned), else none.
 #[must_use]
 pub fn cos_sin_roots<T: RealField + Copy>(a: T, b: T, d: T, scale: T, eps: T) -> Roots<T> {
     let mut roots = Roots::new();
@@ -66,8 +67,9 @@ pub fn cos_sin_roots<T: RealField + Copy>(a: T, b: T, d: T, scale: T, eps: T) ->
     if !(rho.is_finite() && d.is_finite()) {
         return roots;
     }
-    if rho <= eps * scale {
-        if d.abs() <= eps * scale {
+    let free = on_axis(eps) * scale;
+    if rho <= free {
+        if d.abs() <= free {
             let _ = roots.push(T::zero());
         }
         return roots;
