@@ -86,6 +86,21 @@ pub(crate) fn collect(root: &Path, statistic: Statistic) -> Result<Vec<Measureme
     Ok(found)
 }
 
+/// One measurement per benchmark of `runs` (each run one criterion directory's), its
+/// fastest: on a shared machine a run is slowed by others, never sped up, so the
+/// minimum over interleaved runs is the closest to the code's own time. In the order of
+/// first appearance.
+pub(crate) fn fastest(runs: Vec<Vec<Measurement>>) -> Vec<Measurement> {
+    let mut out: Vec<Measurement> = Vec::new();
+    for m in runs.into_iter().flatten() {
+        match out.iter_mut().find(|o| (&o.robot, &o.function, &o.implementation) == (&m.robot, &m.function, &m.implementation)) {
+            Some(o) => o.ns = o.ns.min(m.ns),
+            None => out.push(m),
+        }
+    }
+    out
+}
+
 /// The directories under `root` that hold `new/estimates.json` and `new/benchmark.json`,
 /// sorted.
 fn benchmark_dirs(root: &Path) -> Result<Vec<PathBuf>, ReportError> {
@@ -117,6 +132,14 @@ mod tests {
 
     /// An `estimates.json` as criterion 0.5 writes it (numbers from a real run).
     const ESTIMATES: &str = r#"{"mean":{"confidence_interval":{"confidence_level":0.95,"lower_bound":81.9,"upper_bound":83.1},"point_estimate":82.46,"standard_error":0.31},"median":{"confidence_interval":{"confidence_level":0.95,"lower_bound":81.5,"upper_bound":82.2},"point_estimate":81.87,"standard_error":0.2},"median_abs_dev":{"confidence_interval":{"confidence_level":0.95,"lower_bound":0.5,"upper_bound":1.2},"point_estimate":0.8,"standard_error":0.17},"slope":{"confidence_interval":{"confidence_level":0.95,"lower_bound":81.8,"upper_bound":82.9},"point_estimate":82.3,"standard_error":0.28},"std_dev":{"confidence_interval":{"confidence_level":0.95,"lower_bound":1.9,"upper_bound":4.2},"point_estimate":3.1,"standard_error":0.6}}"#;
+
+    #[test]
+    fn each_benchmark_at_its_fastest_run() {
+        let m = |function: &str, ns: f64| Measurement { robot: "ur5".into(), function: function.into(), implementation: "generated".into(), ns };
+        let runs = vec![vec![m("fk", 50.0), m("jacobian", 40.0)], vec![m("jacobian", 38.0), m("fk", 55.0), m("fk_many", 30.0)]];
+        let got: Vec<(String, f64)> = fastest(runs).into_iter().map(|x| (x.function, x.ns)).collect();
+        assert_eq!(got, [("fk".to_owned(), 50.0), ("jacobian".to_owned(), 38.0), ("fk_many".to_owned(), 30.0)]);
+    }
 
     #[test]
     fn estimates_give_the_mean_or_the_median() {

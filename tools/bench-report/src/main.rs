@@ -8,7 +8,9 @@
 //!     cargo run -p denavit-bench-report -- --criterion target/criterion --out docs/ \
 //!         --pinocchio pinocchio.md
 //!
-//! Options: `--criterion DIR` (default `target/criterion`), `--out DIR` where the charts
+//! Options: `--criterion DIR` (default `target/criterion`; repeated, the runs of each
+//! directory, each benchmark at its fastest of them: interleaved runs on a shared
+//! machine, `benches/batches.sh`), `--out DIR` where the charts
 //! are written (default `docs`), `--statistic median|mean` (default median), `--table
 //! FILE` to write the tables to a file as well, `--pinocchio FILE` the table
 //! `benches/pinocchio/run.sh` prints (without it, no Pinocchio comparison).
@@ -31,7 +33,7 @@ use estimates::Statistic;
 /// The parsed command line.
 #[derive(Debug, PartialEq)]
 struct Args {
-    criterion: PathBuf,
+    criterion: Vec<PathBuf>,
     out: PathBuf,
     statistic: Statistic,
     table: Option<PathBuf>,
@@ -39,11 +41,11 @@ struct Args {
 }
 
 const USAGE: &str =
-    "usage: bench-report [--criterion DIR] [--out DIR] [--statistic median|mean] [--table FILE] [--pinocchio FILE]";
+    "usage: bench-report [--criterion DIR]... [--out DIR] [--statistic median|mean] [--table FILE] [--pinocchio FILE]";
 
 fn parse_args(mut args: impl Iterator<Item = String>) -> Result<Args, ReportError> {
     let mut parsed = Args {
-        criterion: PathBuf::from("target/criterion"),
+        criterion: Vec::new(),
         out: PathBuf::from("docs"),
         statistic: Statistic::Median,
         table: None,
@@ -52,7 +54,7 @@ fn parse_args(mut args: impl Iterator<Item = String>) -> Result<Args, ReportErro
     while let Some(flag) = args.next() {
         let mut value = || args.next().ok_or_else(|| ReportError::Usage(format!("`{flag}` needs a value; {USAGE}")));
         match flag.as_str() {
-            "--criterion" => parsed.criterion = value()?.into(),
+            "--criterion" => parsed.criterion.push(value()?.into()),
             "--out" => parsed.out = value()?.into(),
             "--table" => parsed.table = Some(value()?.into()),
             "--pinocchio" => parsed.pinocchio = Some(value()?.into()),
@@ -70,14 +72,21 @@ fn parse_args(mut args: impl Iterator<Item = String>) -> Result<Args, ReportErro
             other => return Err(ReportError::Usage(format!("unknown argument `{other}`; {USAGE}"))),
         }
     }
+    if parsed.criterion.is_empty() {
+        parsed.criterion.push(PathBuf::from("target/criterion"));
+    }
     Ok(parsed)
 }
 
 fn run(args: &Args) -> Result<(), ReportError> {
     let pinocchio = args.pinocchio.as_deref().map(pinocchio::read).transpose()?.unwrap_or_default();
-    let measurements = estimates::collect(&args.criterion, args.statistic)?;
+    let mut runs = Vec::new();
+    for dir in &args.criterion {
+        runs.push(estimates::collect(dir, args.statistic)?);
+    }
+    let measurements = estimates::fastest(runs);
     if measurements.is_empty() {
-        return Err(ReportError::NoBenchmarks(args.criterion.clone()));
+        return Err(ReportError::NoBenchmarks(args.criterion[0].clone()));
     }
     let rows = table::rows(&measurements);
     let (ik, kernels): (Vec<table::Row>, Vec<table::Row>) =
@@ -132,9 +141,9 @@ mod tests {
 
     #[test]
     fn flags_set_their_values_and_default_otherwise() {
-        let a = args("--criterion c --out o --statistic mean --table t.md --pinocchio p.md").unwrap();
+        let a = args("--criterion c --criterion c2 --out o --statistic mean --table t.md --pinocchio p.md").unwrap();
         let want = Args {
-            criterion: "c".into(),
+            criterion: vec!["c".into(), "c2".into()],
             out: "o".into(),
             statistic: Statistic::Mean,
             table: Some("t.md".into()),
@@ -142,7 +151,7 @@ mod tests {
         };
         assert_eq!(a, want);
         let d = args("").unwrap();
-        assert_eq!((d.criterion, d.out, d.statistic), ("target/criterion".into(), "docs".into(), Statistic::Median));
+        assert_eq!((d.criterion, d.out, d.statistic), (vec!["target/criterion".into()], "docs".into(), Statistic::Median));
         assert_eq!((d.table, d.pinocchio), (None, None));
     }
 
