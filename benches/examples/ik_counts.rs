@@ -1,5 +1,5 @@
 //! `ik_nearest` against `ik_all`, in instructions: for each robot of `benches/ik.rs`
-//! (PUMA 560, UR5, SCARA, SO-100), the generated `ik_all` over the robot's
+//! (PUMA 560, UR5, SCARA, SO-100, and the calibrated tables of tests/tables/), the generated `ik_all` over the robot's
 //! 1024-pose cycle (`<robot>_ik_all`), its `ik_nearest` to q + 10⁻³ as
 //! `generated_nearest` times it (`<robot>_ik_nearest`), and the generated `jacobian`
 //! at the same q (`<robot>_jacobian`, what `ik_nearest` once computed per solution),
@@ -28,6 +28,12 @@ struct Ur5;
 struct Scara;
 #[robot(file = "../robots/so100.toml", ik = "closed_form")]
 struct So100;
+#[robot(file = "../tests/tables/puma560_calibrated.toml", ik = "closed_form")]
+struct Puma560Calibrated;
+#[robot(file = "../tests/tables/ur5_calibrated.toml", ik = "closed_form")]
+struct Ur5Calibrated;
+#[robot(file = "../tests/tables/so100_calibrated.toml", ik = "closed_form")]
+struct So100Calibrated;
 
 /// The cycle of `robot`: K(q), q and q + 10⁻³, as `benches/ik.rs` has it.
 type Cycle<const N: usize> = [(Matrix4<f64>, SVector<f64, N>, SVector<f64, N>)];
@@ -68,10 +74,16 @@ counted!(Puma560, 6, puma560, puma560_ik_all, puma560_ik_nearest, puma560_jacobi
 counted!(Ur5, 6, ur5, ur5_ik_all, ur5_ik_nearest, ur5_jacobian);
 counted!(Scara, 4, scara, scara_ik_all, scara_ik_nearest, scara_jacobian);
 counted!(So100, 5, so100, so100_ik_all, so100_ik_nearest, so100_jacobian);
+counted!(Puma560Calibrated, 6, puma560_calibrated, puma560_calibrated_ik_all, puma560_calibrated_ik_nearest, puma560_calibrated_jacobian);
+counted!(Ur5Calibrated, 6, ur5_calibrated, ur5_calibrated_ik_all, ur5_calibrated_ik_nearest, ur5_calibrated_jacobian);
+counted!(So100Calibrated, 5, so100_calibrated, so100_calibrated_ik_all, so100_calibrated_ik_nearest, so100_calibrated_jacobian);
 
 fn main() {
     puma560();
     ur5();
     scara();
     so100();
+    puma560_calibrated();
+    ur5_calibrated();
+    so100_calibrated();
 }

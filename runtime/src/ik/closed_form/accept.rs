@@ -36,6 +36,8 @@ pub fn atan2_or_zero<T: RealField + Copy>(y: T, x: T, a: T, b: T) -> T {
 #[derive(Clone, Copy, Debug)]
 pub struct Acceptance<T: RealField + Copy> {
     pub(super) s: SMatrix<T, 6, 6>,
+    /// S = I (the full pose): [`Acceptance::select`] leaves the rows as they are.
+    pub(super) full: bool,
     pub(super) scale: T,
     pub(super) held: Option<usize>,
     /// A calibrated table's relative deviation from its nominal table (0 in a family):
@@ -47,7 +49,7 @@ impl<T: RealField + Copy> Acceptance<T> {
     /// The full pose (6-DoF families).
     #[must_use]
     pub fn full_pose(scale: T) -> Self {
-        Self { s: SMatrix::identity(), scale, held: None, deviation: T::zero() }
+        Self { s: SMatrix::identity(), full: true, scale, held: None, deviation: T::zero() }
     }
 
     /// A planar arm with axes along the unit vector `h`: the position normal to h (and
@@ -60,7 +62,7 @@ impl<T: RealField + Copy> Acceptance<T> {
         let mut s = SMatrix::<T, 6, 6>::zeros();
         s.fixed_view_mut::<3, 3>(0, 0).copy_from(&pos);
         s.fixed_view_mut::<3, 3>(3, 3).copy_from(&rot);
-        Self { s, scale, held: None, deviation: T::zero() }
+        Self { s, full: false, scale, held: None, deviation: T::zero() }
     }
 
     /// The same test with joint `joint` (from 0) held where the candidate has it: the
@@ -78,6 +80,16 @@ impl<T: RealField + Copy> Acceptance<T> {
     #[must_use]
     pub fn calibrated(self, deviation: T) -> Self {
         Self { deviation, ..self }
+    }
+
+    /// S m: the task's rows of a pose error or a Jacobian (m itself for the full pose).
+    #[inline]
+    pub(super) fn select<const C: usize>(&self, m: SMatrix<T, 6, C>) -> SMatrix<T, 6, C> {
+        if self.full {
+            m
+        } else {
+            self.s * m
+        }
     }
 
     /// Adds candidate `q` of `robot` to `out` if it reproduces `target`'s task within
@@ -126,7 +138,7 @@ impl<T: RealField + Copy> Acceptance<T> {
 
     /// S e: the pose error of `k` on the task.
     pub(super) fn task_error(&self, target: &Matrix4<T>, k: &Matrix4<T>) -> Vector6<T> {
-        self.s * pose_error(target, k)
+        self.select(pose_error(target, k))
     }
 
     /// `q` (finite, K(q) = `k`) polished by up to 4 damped Gauss–Newton steps on the task
@@ -156,7 +168,7 @@ impl<T: RealField + Copy> Acceptance<T> {
             }
             // Levenberg–Marquardt damping λ² = 100 ε (1 + tr JᵀJ): small beside the
             // weak singular value of an elbow near its double root, even in f32.
-            let mut j = self.s * robot.jacobian(&q);
+            let mut j = self.select(robot.jacobian(&q));
             if let Some(held) = self.held.filter(|&h| h < N) {
                 j.column_mut(held).fill(T::zero());
             }

@@ -226,7 +226,7 @@ impl<T: RealField + Copy> Acceptance<T> {
         let half: T = c(0.5);
         let w = [(r(2, 1) - r(1, 2)) * half, (r(0, 2) - r(2, 0)) * half, (r(1, 0) - r(0, 1)) * half];
         let p = [0, 1, 2].map(|i| target[(i, 3)] - k[(i, 3)]);
-        let mut e = self.s * Vector6::new(p[0], p[1], p[2], w[0], w[1], w[2]);
+        let mut e = self.select(Vector6::new(p[0], p[1], p[2], w[0], w[1], w[2]));
         e.fixed_rows_mut::<3>(0).unscale_mut(self.scale);
         e
     }
@@ -239,7 +239,7 @@ impl<T: RealField + Copy> Acceptance<T> {
     /// The linearization at `q` (K(q) = `k`, J(q) = `j`): Ĵ = W S J, a held joint's
     /// column 0, and JᵀJ + λ² I = L Lᵀ.
     fn factor<const N: usize>(&self, q: SVector<T, N>, k: Matrix4<T>, j: &SMatrix<T, 6, N>) -> Option<Linear<T, N>> {
-        let mut j = self.s * j;
+        let mut j = self.select(*j);
         j.fixed_rows_mut::<3>(0).unscale_mut(self.scale);
         if let Some(held) = self.held.filter(|&h| h < N) {
             j.column_mut(held).fill(T::zero());
