@@ -14,14 +14,22 @@ pub const MAX_SOLUTIONS: usize = 16;
 /// The raw candidates of a solver, before checking.
 pub(crate) type Candidates<T, const N: usize> = heapless::Vec<SVector<T, N>, MAX_SOLUTIONS>;
 
-/// The wrap of an angle into (−π, π]: θ − 2π round(θ / 2π), then + 2π at −π.
+/// The wrap of an angle into (−π, π]: θ − 2π round(θ / 2π), then + 2π at −π; within
+/// 3π of 0 (a difference of two wrapped angles) by one step of ±2π, without the
+/// rounding's library call on targets without SSE4.1.
 #[inline]
 #[must_use]
 pub fn wrap_angle<T: RealField + Copy>(theta: T) -> T {
-    if theta > -T::pi() && theta <= T::pi() {
+    let (pi, two_pi) = (T::pi(), T::two_pi());
+    if theta > -pi && theta <= pi {
         return theta;
     }
-    let two_pi = T::two_pi();
+    if theta > pi && theta <= pi * nalgebra::convert(3.0) {
+        return theta - two_pi;
+    }
+    if theta <= -pi && theta > -pi * nalgebra::convert(3.0) {
+        return theta + two_pi;
+    }
     let w = theta - two_pi * (theta / two_pi).round();
     if w <= -T::pi() {
         w + two_pi
@@ -145,6 +153,22 @@ mod tests {
         assert_eq!(wrap_angle(pi), pi);
         assert!((wrap_angle(3.0 * pi + 0.1) - (-pi + 0.1)).abs() < 1e-12);
         assert!((wrap_angle(-0.2f64) + 0.2).abs() < 1e-15);
+    }
+
+    /// The one-step path within 3π and the rounding beyond it agree, at the interval's
+    /// ends too: every result in (−π, π], 2π k from the angle.
+    #[test]
+    fn wrap_by_one_step_and_by_rounding_agree() {
+        let pi = core::f64::consts::PI;
+        let next = |x: f64, up: bool| f64::from_bits(if (x > 0.0) == up { x.to_bits() + 1 } else { x.to_bits() - 1 });
+        let angles = [pi, next(pi, true), 3.0 * pi, next(3.0 * pi, true), -pi, next(-pi, false), -3.0 * pi, next(-3.0 * pi, false), 2.0 * pi, -2.0 * pi, 7.5, -7.5, 100.0, -1e6];
+        for x in angles {
+            let w = wrap_angle(x);
+            let turns = (x - w) / (2.0 * pi);
+            assert!(w > -pi && w <= pi && (turns - turns.round()).abs() < 1e-9, "{x} wraps to {w}");
+        }
+        assert_eq!(wrap_angle(3.0 * pi), 3.0 * pi - 2.0 * pi);
+        assert_eq!(wrap_angle(next(-pi, false)), next(-pi, false) + 2.0 * pi);
     }
 
     #[test]
