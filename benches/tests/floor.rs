@@ -64,9 +64,10 @@ fn only_kinematics_functions_have_a_floor() {
     assert!(sin_cos_floor(&robot("scara"), "mass_matrix", &format_ident!("f")).is_none());
 }
 
-/// The element count of every `sin_cos_all([…])` call's array in `text`, summed: its non-empty
-/// segments between commas at depth 0 (its elements index `q[i]`; a trailing comma
-/// ends none).
+/// The element count of every `sin_cos_all([…])` (or `sin_cos_padded([…])`, the same
+/// scalar call with an odd count's last angle repeated) call's array in `text`, summed:
+/// its non-empty segments between commas at depth 0 (its elements index `q[i]`; a
+/// trailing comma ends none).
 fn sin_cos_all_lanes(text: &str) -> usize {
     let array_len = |call: &str| {
         let (mut depth, mut elements, mut segment) = (0, 0, false);
@@ -85,7 +86,8 @@ fn sin_cos_all_lanes(text: &str) -> usize {
         elements + usize::from(segment)
     };
     // Calls only, not a `use …::{sin_cos_all}`; token streams print `sin_cos_all (`.
-    text.replace("sin_cos_all (", "sin_cos_all(").split("sin_cos_all(").skip(1).map(array_len).sum()
+    let text = text.replace("sin_cos_padded", "sin_cos_all").replace("sin_cos_all (", "sin_cos_all(");
+    text.split("sin_cos_all(").skip(1).map(array_len).sum()
 }
 
 #[test]
