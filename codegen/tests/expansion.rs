@@ -37,7 +37,7 @@ fn scara_fk_comments_rotation_then_position() {
     let trig = fk.find("// sin and cos of the joint angles").unwrap();
     assert!(trig < rot, "{fk}");
     assert_eq!(line_after(fk, "sin and cos of the joint angles"), "let q12 = q[0] + q[1];");
-    assert!(fk[trig..rot].contains("let ([s124, s1, s12, _], [c124, c1, c12, _]) = sin_cos_all(["), "{fk}");
+    assert!(fk[trig..rot].contains("let ([s124, s1, s12, _], [c124, c1, c12, _]) = sin_cos_padded(["), "{fk}");
     assert_eq!(line_after(fk, "K(q): rotation"), "let r12 = -s124;");
     assert_eq!(line_after(fk, "K(q): position"), "let px = a1 * c1 + a2 * c12;");
     assert!(!fk.contains(".sin_cos()"), "{fk}");

@@ -81,7 +81,7 @@ fn scara_code_has_the_lecture_names() {
     let text = g.items.to_string();
     // fk: the sines and cosines of q1, q1 + q2 and q1 + q2 + q4 in one call (the last
     // twice: an even count of lanes).
-    let fk = "let ([s124 , s1 , s12 , _] , [c124 , c1 , c12 , _]) = sin_cos_all ([q124 , q [0] , q12 , q12])";
+    let fk = "let ([s124 , s1 , s12 , _] , [c124 , c1 , c12 , _]) = sin_cos_padded ([q124 , q [0] , q12 , q12])";
     assert!(text.contains(fk), "{text}");
     assert!(text.contains("let q12 = q [0] + q [1] ;") && text.contains("let q124 = q12 + q [3] ;"), "{text}");
 }

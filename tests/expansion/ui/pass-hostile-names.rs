@@ -1,4 +1,4 @@
-// The generated functions write short names (`convert`, `Matrix4`, `sin_cos_all`, …)
+// The generated functions write short names (`convert`, `Matrix4`, `sin_cos_all`, `sin_cos_padded`, …)
 // imported by `use` items inside their bodies. Items of those names beside the robot,
 // a type `T` beside the generic parameter, and robots named like them, neither break the expansion nor draw a warning
 // (`deny(warnings)`: no unused import, no ambiguity), and the robots still compute.
@@ -10,6 +10,7 @@ use denavit::prelude::*;
 
 fn convert() {}
 fn sin_cos_all() {}
+fn sin_cos_padded() {}
 fn atan2_or_zero() {}
 fn atan2_or_zero_all() {}
 fn is_rigid() {}
