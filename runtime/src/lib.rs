@@ -32,7 +32,7 @@ pub mod model;
 pub mod simd;
 
 // The paths of the flat layout, which the generated code and other crates use.
-pub use dynamics::{crba, derivatives, lagrange, rnea};
+pub use dynamics::{crba, derivatives, lagrange, regressor, rnea};
 pub use ik::closed_form;
 pub use kinematics::{jacobian_dot, pose, reach, singularity, task};
 #[cfg(feature = "std")]
@@ -42,7 +42,9 @@ pub use simd::{batch, lanes, trig};
 
 pub use chain::{ChainJoint, DhChain};
 pub use closed_form::{ClosedFormIk, ClosedFormIkError, IkFamily, IkSolutions};
-pub use dynamics::{Dynamics, DynamicsDerivatives, DynamicsError};
+pub use dynamics::{Dynamics, DynamicsDerivatives, DynamicsError, RegressorError};
+#[cfg(feature = "std")]
+pub use dynamics::BaseParameters;
 pub use ik::{IkError, IkMethod, IkOptions, IkSolution, OutOfReach};
 pub use inertial::Inertial;
 pub use kinematics::Kinematics;

@@ -3,19 +3,26 @@
 //! recursive Newton–Euler algorithm ([`rnea`]), the composite-rigid-body algorithm
 //! ([`crba`]) on the spatial vectors they share (`spatial.rs`), forward dynamics by a
 //! checked Cholesky solve ([`pivot_is_positive`], `forward.rs`), the derivatives of
-//! inverse dynamics by tangent Newton–Euler passes ([`derivatives`]), and the generic chain's
+//! inverse dynamics by tangent Newton–Euler passes ([`derivatives`]), the regressor τ = Y π
+//! ([`regressor`]) and its base parameters ([`base_parameters`], with `std`), and the generic chain's
 //! implementation by the fastest of them (`chain_dynamics.rs`).
 
+#[cfg(feature = "std")]
+pub mod base_parameters;
 mod chain_dynamics;
 pub mod crba;
 pub mod derivatives;
 mod forward;
 mod interface;
 pub mod lagrange;
+pub mod regressor;
 pub mod rnea;
 mod spatial;
 
 pub use forward::{pivot_is_positive, DynamicsError};
+#[cfg(feature = "std")]
+pub use base_parameters::BaseParameters;
+pub use regressor::RegressorError;
 pub use interface::{Dynamics, DynamicsDerivatives, ForwardPartials, Partials};
 
 /// The unit tests' chain.

@@ -47,6 +47,46 @@ impl<T: RealField + Copy> Inertial<T> {
     }
 }
 
+/// The names of a link's 10 standard parameters in the order of
+/// [`Inertial::standard_parameters`] (Pinocchio's `Inertia::toDynamicParameters`):
+/// mass, first moment m c, and the inertia tensor's entries about the link frame's origin.
+pub const STANDARD_PARAMETER_NAMES: [&str; 10] = ["m", "mx", "my", "mz", "Ixx", "Ixy", "Iyy", "Ixz", "Iyz", "Izz"];
+
+impl<T: RealField + Copy> Inertial<T> {
+    /// The link's 10 standard (barycentric-free) parameters π = (m, m c_x, m c_y, m c_z,
+    /// I_xx, I_xy, I_yy, I_xz, I_yz, I_zz), Pinocchio's order, in link frame i: the inertia
+    /// about the frame's origin by the parallel-axis theorem, I_O = I_c + m (cᵀc 1 − c cᵀ)
+    /// (tensor entries, I_xy = `I_O[(0, 1)]`). τ is linear in them (the regressor).
+    ///
+    /// ```
+    /// use denavit_runtime::Inertial;
+    /// let link = Inertial::new(2.0, [0.1, 0.0, 0.2], [0.01, 0.02, 0.03, 0.0, 0.0, 0.0]);
+    /// let pi = link.standard_parameters();
+    /// assert_eq!(pi[..4], [2.0, 0.2, 0.0, 0.4]);
+    /// assert!((pi[4] - (0.01 + 2.0 * 0.04)).abs() < 1e-15); // I_xx + m (c_y² + c_z²)
+    /// assert!((pi[7] - (0.0 - 2.0 * 0.1 * 0.2)).abs() < 1e-15); // I_xz − m c_x c_z
+    /// assert_eq!(Inertial::from_standard_parameters(&pi).standard_parameters(), pi);
+    /// ```
+    #[must_use]
+    pub fn standard_parameters(&self) -> [T; 10] {
+        let (m, c) = (self.mass, self.com);
+        let i = self.inertia + (Matrix3::from_diagonal_element(c.norm_squared()) - c * c.transpose()) * m;
+        [m, m * c.x, m * c.y, m * c.z, i[(0, 0)], i[(0, 1)], i[(1, 1)], i[(0, 2)], i[(1, 2)], i[(2, 2)]]
+    }
+
+    /// The inverse of [`Inertial::standard_parameters`]: c = h / m, I_c = I_O − m (cᵀc 1 − c cᵀ);
+    /// a massless π (m = 0) gives c = 0 and I_c = I_O.
+    #[must_use]
+    pub fn from_standard_parameters(pi: &[T; 10]) -> Self {
+        let [m, hx, hy, hz, ixx, ixy, iyy, ixz, iyz, izz] = *pi;
+        let h = Vector3::new(hx, hy, hz);
+        let com = if m > T::zero() { h / m } else { Vector3::zeros() };
+        let i_o = Matrix3::new(ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz);
+        let inertia = i_o - (Matrix3::from_diagonal_element(com.norm_squared()) - com * com.transpose()) * m;
+        Self { mass: m, com, inertia }
+    }
+}
+
 impl Inertial<f64> {
     /// The same parameters in scalar type `T` (a table's `f64` to a chain's `T`).
     #[must_use]
