@@ -14,7 +14,7 @@ use denavit_runtime::{with_dof, DhChain, DhTable, Dynamics, DynamicsDerivatives,
 
 use denavit_runtime::closed_form::ClosedFormIkError;
 
-use crate::dynamics::{self, DynamicsModel};
+use crate::dynamics::{self, DynamicsModel, RegressorModel};
 use crate::ik::{self, IkModel};
 use crate::error::GenerateError;
 use crate::expr::{Dag, Id, Var};
@@ -31,6 +31,8 @@ pub struct Models {
     pub dynamics: Option<DynamicsModel>,
     /// The closed-form inverse kinematics, or why the table is in no family.
     pub ik: Result<IkModel, ClosedFormIkError>,
+    /// The regressor Y and the base parameters (every table: they need no inertia).
+    pub regressor: RegressorModel,
 }
 
 /// The validated table's models, self-checked with [`Settings::DEFAULT`].
@@ -52,7 +54,9 @@ pub fn checked_models(table: &DhTable) -> Result<Models, GenerateError> {
     if let Ok(m) = &ik {
         ik::check(table, m, configs)?;
     }
-    Ok(Models { kinematics, dynamics, ik })
+    let regressor = dynamics::regressor_model(table);
+    check_regressor(table, &regressor, tol, configs)?;
+    Ok(Models { kinematics, dynamics, ik, regressor })
 }
 
 /// The expansion-time self-check of `table` (see [`checked_models`]).
@@ -82,6 +86,30 @@ pub fn check_model(table: &DhTable, model: &KinematicsModel, tol: f64, configs: 
 /// As [`check_model`].
 pub fn check_dynamics(table: &DhTable, model: &DynamicsModel, tol: f64, configs: usize) -> Result<(), GenerateError> {
     with_dof!(table.dof(), check_dynamics_n(table, model, tol, configs), Err(GenerateError::Table(TableError::TooManyJoints)))
+}
+
+/// Compares the regressor Y of the model with `DhChain::<f64, N>::regressor_into` at
+/// `configs` states (q, q̇, q̈ from [`configuration`]), within tol · (1 + max |Y|).
+///
+/// # Errors
+/// As [`check_model`].
+pub fn check_regressor(table: &DhTable, model: &RegressorModel, tol: f64, configs: usize) -> Result<(), GenerateError> {
+    with_dof!(table.dof(), check_regressor_n(table, model, tol, configs), Err(GenerateError::Table(TableError::TooManyJoints)))
+}
+
+fn check_regressor_n<const N: usize>(table: &DhTable, model: &RegressorModel, tol: f64, configs: usize) -> Result<(), GenerateError> {
+    let chain = DhChain::<f64, N>::from_table(table).map_err(GenerateError::Table)?;
+    let mut y = DMatrix::zeros(N, 10 * N);
+    for seed in 0..configs as u64 {
+        let [q, qd, qdd] = [0, 1, 2].map(|k| configuration(table, seed + (k << 32)));
+        let at = (&q, &qd, &qdd);
+        let probe = Probe::new(&model.dag, &[&q, &qd, &qdd, &[]], tol, &at);
+        let [qv, qdv, qddv] = [&q, &qd, &qdd].map(|x| SVector::<f64, N>::from_column_slice(x));
+        let mut rows = y.fixed_rows_mut::<N>(0);
+        chain.regressor_into(&qv, &qdv, &qddv, &mut rows).map_err(|e| GenerateError::SelfCheck(e.to_string()))?;
+        probe.compare("regressor", &model.regressor, &y)?;
+    }
+    Ok(())
 }
 
 /// Configuration number `seed` of a deterministic sequence: revolute q_i in [−π, π],

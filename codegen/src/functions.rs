@@ -3,7 +3,7 @@
 //! outputs that are named quantities (`px`, `r11`). Counting and emission both read
 //! this list, so the counts are of exactly what is emitted.
 
-use crate::dynamics::DynamicsModel;
+use crate::dynamics::{DynamicsModel, RegressorModel};
 use crate::expr::{Dag, Id, OpCounts};
 use crate::kinematics::KinematicsModel;
 
@@ -165,5 +165,19 @@ pub fn derivatives(model: &DynamicsModel) -> Vec<Function> {
             ],
             named: pivot_names(model).chain(qdd).collect(),
         },
+    ]
+}
+
+/// `regressor` (Y, N × 10 N) and `base_regressor` (Y_b, N × B, the columns of Y that the
+/// base parameters keep), each row by row.
+#[must_use]
+pub fn regressor(model: &RegressorModel) -> Vec<Function> {
+    let rows = |ids: &[Id], label: &str| -> Vec<Part> {
+        let width = ids.len() / model.dof.max(1);
+        ids.chunks(width.max(1)).enumerate().map(|(i, row)| part(format!("{label}: row {}", i + 1), row)).collect()
+    };
+    vec![
+        Function { name: "regressor", parts: rows(&model.regressor, "Y = ∂τ/∂π, by differentiating the Newton–Euler τ"), named: Vec::new() },
+        Function { name: "base_regressor", parts: rows(&model.base_regressor(), "Y_b, the independent columns of Y"), named: Vec::new() },
     ]
 }

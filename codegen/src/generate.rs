@@ -33,6 +33,8 @@ fn counts(models: &Models) -> Vec<(&'static str, OpCounts)> {
     if let Ok(ik) = &models.ik {
         out.push(("ik_all", ik.function().count(&ik.dag)));
     }
+    let r = &models.regressor;
+    out.extend(functions::regressor(r).iter().map(|f| (f.name, f.count(&r.dag))));
     out
 }
 
@@ -49,7 +51,8 @@ pub fn generate(table: &DhTable, ident: &Ident) -> Result<Generated, GenerateErr
     let mut items = kinematics.items;
     let mut sections = kinematics.sections;
     let ik = models.ik.as_ref().ok().map(|m| emit::ik_impl(m, &models.kinematics, ident));
-    for emitted in dynamics.into_iter().chain(derivatives).chain(ik) {
+    let regressor = emit::regressor_impl(&models.regressor, ident);
+    for emitted in dynamics.into_iter().chain(derivatives).chain(ik).chain([regressor]) {
         items.extend(emitted.items);
         sections.extend(emitted.sections);
     }

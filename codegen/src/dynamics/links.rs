@@ -74,14 +74,21 @@ fn zero_inertia() -> PseudoInertia<f64> {
     PseudoInertia { m: 0.0, h: [0.0; 3], i: [[0.0; 3]; 3] }
 }
 
+/// The rotation and origin of link frame k in joint frame J_k: the identity in modified
+/// DH, Tx(a_k)·Rx(α_k) in standard DH.
+pub(crate) fn link_in_joint_frame(table: &DhTable, k: usize) -> (M3<f64>, V3<f64>) {
+    let j = &table.joints[k];
+    match table.convention {
+        Convention::Modified => (rot_x((0.0, 1.0)), [0.0; 3]),
+        Convention::Standard => (rot_x(sin_cos_exact(j.alpha)), [snap(j.a), 0.0, 0.0]),
+    }
+}
+
 /// Link k's inertia about J_k's origin, in J_k (zero for a link without parameters).
 fn link_inertia(table: &DhTable, k: usize) -> PseudoInertia<f64> {
     let j = &table.joints[k];
     let Some(li) = j.inertial else { return zero_inertia() };
-    let (rot, p) = match table.convention {
-        Convention::Modified => (rot_x((0.0, 1.0)), [0.0; 3]),
-        Convention::Standard => (rot_x(sin_cos_exact(j.alpha)), [snap(j.a), 0.0, 0.0]),
-    };
+    let (rot, p) = link_in_joint_frame(table, k);
     let t = li.inertia;
     let c: [f64; 3] = li.com.into();
     let m = li.mass;

@@ -12,7 +12,9 @@
 //!   `christoffel::coriolis`;
 //! - q̈: `forward::forward_dynamics`, an unrolled LDLᵀ solve;
 //! - ∂τ/∂q, ∂τ/∂q̇, D⁻¹, ∂q̈/∂q, ∂q̈/∂q̇: `derivatives::derivatives`, by differentiating
-//!   τ on the DAG and solving with the factors of forward dynamics.
+//!   τ on the DAG and solving with the factors of forward dynamics;
+//! - the regressor Y and base regressor Y_b: [`regressor_model`], τ with the standard
+//!   parameters π as symbols, differentiated by them (any table, inertia or not).
 //!
 //! D, G and the Christoffel symbols are then brought to the canonical polynomial form
 //! in c_i, s_i with angle sums contracted ([`Dag::simplify_within`]) where that needs
@@ -25,6 +27,7 @@ mod crba;
 mod derivatives;
 mod forward;
 mod links;
+mod regressor;
 mod rnea;
 
 use denavit_runtime::{DhTable, JointKind};
@@ -33,6 +36,7 @@ use crate::expr::{Dag, Id, Var};
 use crate::settings::Settings;
 pub use derivatives::Derivatives;
 pub use forward::ForwardDynamics;
+pub use regressor::{regressor_model, RegressorModel};
 use algebra::{mat_mul, PseudoInertia, M3, V3};
 use links::{rot_x, JointFrame};
 
@@ -74,12 +78,18 @@ pub(crate) struct Bodies {
 }
 
 impl Bodies {
+    /// The bodies with the table's regrouped inertial parameters as constants.
     fn new(dag: &mut Dag, table: &DhTable) -> Self {
         let frames = links::joint_frames(table);
         let inertias = links::grouped_inertias(table, &frames)
             .iter()
             .map(|x| PseudoInertia { m: dag.constant(x.m), h: x.h.map(|v| dag.constant(v)), i: x.i.map(|r| r.map(|v| dag.constant(v))) })
             .collect();
+        Self::with_inertias(dag, table, frames, inertias)
+    }
+
+    /// The bodies of `frames` with `inertias` (about J_k's origin, in J_k).
+    fn with_inertias(dag: &mut Dag, table: &DhTable, frames: Vec<JointFrame>, inertias: Vec<PseudoInertia<Id>>) -> Self {
         let poses = frames.iter().enumerate().map(|(k, f)| pose(dag, k, f)).collect();
         let gravity = links::base_gravity(table).map(|g| dag.constant(g));
         Self { frames, inertias, poses, gravity }

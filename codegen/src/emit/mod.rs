@@ -7,6 +7,7 @@
 mod body;
 mod derivatives;
 mod ik;
+mod regressor;
 
 use denavit_runtime::DhTable;
 use proc_macro2::{Delimiter, Ident, Literal, Spacing, Span, TokenStream, TokenTree};
@@ -15,6 +16,7 @@ use quote::quote;
 pub use body::Section;
 pub use derivatives::derivatives_impl;
 pub use ik::ik_impl;
+pub use regressor::regressor_impl;
 use body::{convert, Body};
 
 use crate::dynamics::DynamicsModel;
@@ -143,6 +145,8 @@ fn purpose(name: &str) -> &'static str {
         "inverse_dynamics_derivatives" => "(∂τ/∂q, ∂τ/∂q̇) at (q, q̇, q̈), N×N each, entry (i, j) = ∂τ_i/∂q_j, ∂τ_i/∂q̇_j: the customized Newton–Euler τ differentiated symbolically at expansion (∂τ/∂q̈ is D(q)).",
         "mass_matrix_inverse" => "D(q)⁻¹ column by column, D⁻¹ e_j, by the unrolled D = L diag(p) Lᵀ of `try_forward_dynamics` (each entry below the diagonal computed once, mirrored); `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.",
         "forward_dynamics_derivatives" => "(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ) of q̈ = FD(q, q̇, τ): −D⁻¹ ∂τ/∂q and −D⁻¹ ∂τ/∂q̇ with the symbolic ∂τ/∂q, ∂τ/∂q̇ at q̈ = FD(q, q̇, τ), and D⁻¹, all by the unrolled D = L diag(p) Lᵀ; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|.",
+        "regressor" => "Y(q, q̇, q̈), N × 10 N, with τ = Y π for the standard parameters π (`STANDARD_PARAMETERS`): the customized Newton–Euler τ with π as symbols, differentiated by each (τ is linear in π); kinematics and gravity only, no inertial data. Friction and motor inertia have no columns.",
+        "base_regressor" => "Y_b(q, q̇, q̈), N × B, full column rank, with τ = Y_b π_b for the base parameters π_b = `base_parameters(π)` (listed at `BASE_PARAMETERS`): the independent columns of `regressor`, emitted alone.",
         _ => "q̈ = D(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)) in rad/s² (m/s² at prismatic joints), by an unrolled D = L diag(p) Lᵀ solve; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|, each against its own diagonal entry.",
     }
 }
