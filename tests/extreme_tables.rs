@@ -211,3 +211,31 @@ fn sixteen_joints_derivatives_are_the_differences() {
         check("∂q̈/∂τ", rel_error(&minv, &five_point(&tau, |tau| runtime.forward_dynamics(&q, &qd, tau))));
     }
 }
+
+/// The regressor of the sixteen joints (160 standard parameters, a prismatic joint at 7):
+/// the generated Y against the twin's (1e-12), Y π = τ and Y_b π_b = τ, at the states of
+/// `states` (±1e3 rad included), and B the rank (SVD) of their regressors stacked.
+#[test]
+fn sixteen_joints_regressor_gives_tau() {
+    use denavit::nalgebra::DMatrix;
+    let runtime = Sixteen::chain();
+    let base = runtime.base_parameters();
+    assert_eq!(base.count(), Sixteen::BASE_PARAMETERS);
+    let pi = SVector::<f64, 160>::from_column_slice(runtime.standard_parameters().as_flattened());
+    let pi_b = Sixteen::base_parameters(&pi);
+    let mut w = DMatrix::<f64>::zeros(0, 160);
+    for (k, [q, qd, qdd]) in states(&runtime, 66).into_iter().enumerate() {
+        let y = Sixteen.regressor(&q, &qd, &qdd);
+        let mut twin = denavit::nalgebra::SMatrix::<f64, 16, 160>::zeros();
+        runtime.regressor_into(&q, &qd, &qdd, &mut twin).expect("160 columns");
+        assert!(rel_error(&y, &twin) <= 1e-12, "Y at {}", q.transpose());
+        let tau = runtime.inverse_dynamics(&q, &qd, &qdd);
+        assert!(rel_error(&(y * pi), &tau) <= 1e-12, "Y π = τ at {}", q.transpose());
+        assert!(rel_error(&(Sixteen.base_regressor(&q, &qd, &qdd) * pi_b), &tau) <= 1e-12, "Y_b π_b = τ");
+        let rows = 16 * k;
+        w = w.insert_rows(rows, 16, 0.0);
+        w.rows_mut(rows, 16).copy_from(&y);
+    }
+    let sigma = w.singular_values();
+    assert_eq!(sigma.iter().filter(|&&x| x > 1e-10 * sigma.max()).count(), Sixteen::BASE_PARAMETERS);
+}
