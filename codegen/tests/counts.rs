@@ -17,7 +17,7 @@ fn robot(name: &str) -> DhTable {
 }
 
 /// (robot, function, [add, mul, neg, div, sqrt, sin_cos, atan2]) as reached.
-const PINNED: [(&str, &str, [usize; 7]); 59] = [
+const PINNED: [(&str, &str, [usize; 7]); 67] = [
     // closed-form IK: the straight-line code of every candidate, with the cosines and
     // sines its K(q) check takes
     ("scara", "ik_all", [33, 51, 2, 3, 4, 0, 5]),
@@ -80,6 +80,15 @@ const PINNED: [(&str, &str, [usize; 7]); 59] = [
     ("iiwa7", "inverse_dynamics_derivatives", [1442, 2033, 24, 0, 0, 6, 0]),
     ("iiwa7", "mass_matrix_inverse", [245, 332, 8, 7, 0, 5, 0]),
     ("iiwa7", "forward_dynamics_derivatives", [2353, 3106, 20, 7, 0, 6, 0]),
+    // the regressor: τ with π as symbols differentiated by π; Y_b its independent columns
+    ("scara", "regressor", [34, 50, 5, 0, 0, 2, 0]),
+    ("scara", "base_regressor", [26, 38, 5, 0, 0, 2, 0]),
+    ("puma560", "regressor", [537, 807, 38, 0, 0, 5, 0]),
+    ("puma560", "base_regressor", [377, 566, 28, 0, 0, 5, 0]),
+    ("ur5", "regressor", [520, 798, 25, 0, 0, 5, 0]),
+    ("ur5", "base_regressor", [369, 557, 17, 0, 0, 5, 0]),
+    ("iiwa7", "regressor", [589, 967, 127, 0, 0, 6, 0]),
+    ("iiwa7", "base_regressor", [441, 702, 91, 0, 0, 6, 0]),
 ];
 
 #[test]
@@ -105,9 +114,10 @@ fn scara_fk_is_the_lectures_three_sin_cos_four_mul_five_add() {
 fn counts_are_listed_for_each_function_without_division() {
     let c = op_counts(&common::panda()).unwrap();
     let names: Vec<_> = c.iter().map(|(n, _)| *n).collect();
-    assert_eq!(names, ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd"]);
+    // No inertial data: kinematics, and the regressor, which needs none.
+    assert_eq!(names, ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd", "regressor", "base_regressor"]);
     assert!(c.iter().all(|(_, c)| c.div == 0 && c.sqrt == 0));
-    assert_eq!(c.iter().map(|(_, c)| c.sin_cos).collect::<Vec<_>>(), [7, 7, 6, 7, 6]);
+    assert_eq!(c.iter().map(|(_, c)| c.sin_cos).collect::<Vec<_>>(), [7, 7, 6, 7, 6, 6, 6]);
 }
 
 /// `fk_jacobian` is one body: every robot's costs no more `sin_cos` than its `fk`, and

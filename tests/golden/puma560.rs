@@ -46,6 +46,8 @@
 /// | `mass_matrix_inverse` | 170 | 225 | 6 | 6 | 0 | 4 | 0 |
 /// | `forward_dynamics_derivatives` | 1299 | 1657 | 16 | 6 | 0 | 5 | 0 |
 /// | `ik_all` | 246 | 452 | 78 | 24 | 35 | 8 | 30 |
+/// | `regressor` | 537 | 807 | 38 | 0 | 0 | 5 | 0 |
+/// | `base_regressor` | 377 | 566 | 28 | 0 | 0 | 5 | 0 |
 pub struct Puma560;
 #[allow(clippy::approx_constant, clippy::unreadable_literal)]
 impl Puma560 {
@@ -4986,6 +4988,1395 @@ impl Puma560 {
             T::zero(),
             T::zero(),
             T::one(),
+        )
+    }
+}
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+impl Puma560 {
+    /// 10 N, the standard inertial parameters π of τ = Y π: per link k, in link frame k, m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy, I_xz, I_yz, I_zz (Pinocchio's order; the inertia about the frame's origin, `denavit_runtime::Inertial::standard_parameters`).
+    pub const STANDARD_PARAMETERS: usize = 60;
+    /// B = 36, the number of base inertial parameters π_b = K π: the fewest linear combinations of the 60 standard parameters that determine τ, so that τ = Y π = Y_b π_b with Y_b (`base_regressor`) of full column rank.
+    ///
+    /// By Gautier's numerical QR of regressors stacked at 200 random states, columns in Khalil's order (`denavit_runtime::base_parameters`), at expansion. Standard parameters per link k: m, mx, my, mz = m c, and Ixx, Ixy, Iyy, Ixz, Iyz, Izz about link frame k's origin (SI units, coefficients in metres); friction and motor inertia are not modelled. The base parameters, in the order of `base_regressor`'s columns:
+    ///
+    /// 1. `Iyy1 − 0.186451 m2 + Iyy2 − 0.164348 m3 − 0.3001 my3 + Izz3 − 0.164348 m4 − 0.164348 m5 − 0.164348 m6`
+    /// 2. `mx2 + 0.4318 m2 + 0.4318 m3 + 0.4318 m4 + 0.4318 m5 + 0.4318 m6`
+    /// 3. `my2`
+    /// 4. `Ixx2 + 0.186451 m2 − Iyy2 + 0.186451 m3 + 0.186451 m4 + 0.186451 m5 + 0.186451 m6`
+    /// 5. `Ixy2`
+    /// 6. `Ixz2 − 0.4318 mz2 − 0.0647916 m3 + 0.4318 my3 − 0.0647916 m4 − 0.0647916 m5 − 0.0647916 m6`
+    /// 7. `Iyz2`
+    /// 8. `Izz2 − 0.186451 m2 − 0.186451 m3 − 0.186451 m4 − 0.186451 m5 − 0.186451 m6`
+    /// 9. `mx3 + 0.0203 m3 + 0.0203 m4 + 0.0203 m5 + 0.0203 m6`
+    /// 10. `mz3 + 0.4318 m4 + my4 + 0.4318 m5 + 0.4318 m6`
+    /// 11. `Ixx3 + 0.00041209 m3 − Izz3 + 0.186863 m4 + 0.8636 my4 + Izz4 + 0.186863 m5 + 0.186863 m6`
+    /// 12. `Ixy3 − 0.0203 my3`
+    /// 13. `Iyy3 − 0.00041209 m3 + 0.186039 m4 + 0.8636 my4 + Izz4 + 0.186039 m5 + 0.186039 m6`
+    /// 14. `Ixz3`
+    /// 15. `Iyz3`
+    /// 16. `mx4`
+    /// 17. `mz4 − my5`
+    /// 18. `Ixx4 − Izz4 + Izz5`
+    /// 19. `Ixy4`
+    /// 20. `Iyy4 + Izz5`
+    /// 21. `Ixz4`
+    /// 22. `Iyz4`
+    /// 23. `mx5`
+    /// 24. `mz5 + mz6`
+    /// 25. `Ixx5 − Izz5 + Iyy6`
+    /// 26. `Ixy5`
+    /// 27. `Iyy5 + Iyy6`
+    /// 28. `Ixz5`
+    /// 29. `Iyz5`
+    /// 30. `mx6`
+    /// 31. `my6`
+    /// 32. `Ixx6 − Iyy6`
+    /// 33. `Ixy6`
+    /// 34. `Ixz6`
+    /// 35. `Iyz6`
+    /// 36. `Izz6`
+    pub const BASE_PARAMETERS: usize = 36;
+    /// Y(q, q̇, q̈), N × 10 N, with τ = Y π for the standard parameters π (`STANDARD_PARAMETERS`): the customized Newton–Euler τ with π as symbols, differentiated by each (τ is linear in π); kinematics and gravity only, no inertial data. Friction and motor inertia have no columns.
+    ///
+    /// Straight-line code: 807 mul, 537 add, 38 neg, 0 div, 0 sqrt, 5 sin_cos.
+    #[inline]
+    #[must_use]
+    pub fn regressor<T: ::denavit::__private::nalgebra::RealField + Copy>(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 6>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 6>,
+        qdd: &::denavit::__private::nalgebra::SVector<T, 6>,
+    ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 60> {
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(9.81);
+        let a2_d4: T = convert(0.4318);
+        let d3: T = convert(0.15005);
+        let a3: T = convert(0.0203);
+        let a2_d4_sq: T = convert(0.18645124000000002);
+        let two_a2_d4: T = convert(0.8636);
+        let neg_a2_d4: T = convert(-0.4318);
+        let a3_sq: T = convert(0.00041208999999999994);
+        let two_a3: T = convert(0.0406);
+        let neg_a3: T = convert(-0.0203);
+        let k2: T = convert(4.235958);
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            q[5],
+        ]);
+        let t1 = k1 * s2;
+        let t2 = k1 * c2;
+        let t3 = s2 * qd[0];
+        let t4 = c2 * qd[0];
+        let t5 = s2 * qdd[0];
+        let t6 = c2 * qdd[0];
+        let t7 = qd[1] * t4;
+        let t8 = qd[1] * t3;
+        let t9 = t5 + t7;
+        let t10 = t6 - t8;
+        let t11 = t3 * t3;
+        let t12 = t4 * t4;
+        let t13 = qd[1] * qd[1];
+        let t14 = t3 * t4;
+        let t15 = qdd[1] + t14;
+        let t16 = t8 - t10;
+        let t17 = a2_d4 * t16 - d3 * (qd[0] * qd[0]);
+        let t18 = t1 + (d3 * t6 - a2_d4 * (t12 + t13));
+        let t19 = t2 + (a2_d4 * t15 - d3 * t5);
+        let t20 = c3 * t18 + s3 * t19;
+        let t21 = c3 * t19 - s3 * t18;
+        let t22 = c3 * t3 + s3 * t4;
+        let t23 = c3 * t4 - s3 * t3;
+        let t24 = qd[1] + qd[2];
+        let t25 = c3 * t9 + s3 * t10 + qd[2] * t23;
+        let t26 = c3 * t10 - s3 * t9 - qd[2] * t22;
+        let t27 = qdd[1] + qdd[2];
+        let t28 = t22 * t22;
+        let t29 = t23 * t23;
+        let t30 = t24 * t24;
+        let t31 = t29 + t30;
+        let t32 = t22 * t23;
+        let t33 = t32 - t27;
+        let t34 = t22 * t24;
+        let t35 = t26 + t34;
+        let t36 = t27 + t32;
+        let t37 = t28 + t30;
+        let t38 = t23 * t24;
+        let t39 = t38 - t25;
+        let t40 = t34 - t26;
+        let t41 = t25 + t38;
+        let t42 = a3 * t31;
+        let t43 = a3 * t36;
+        let t44 = a3 * t40;
+        let t45 = a2_d4 * t41;
+        let t46 = t20 + (a2_d4 * t33 - t42);
+        let t47 = t21 + (t43 - a2_d4 * t37);
+        let t48 = t17 + (t44 + t45);
+        let t49 = c4 * t46 - s4 * t48;
+        let t50 = s4 * t46 + c4 * t48;
+        let t51 = c4 * t22 - s4 * t24;
+        let t52 = s4 * t22 + c4 * t24;
+        let t53 = qd[3] + t23;
+        let t54 = c4 * t25 - s4 * t27 - qd[3] * t52;
+        let t55 = s4 * t25 + c4 * t27 + qd[3] * t51;
+        let t56 = qdd[3] + t26;
+        let t57 = t51 * t51;
+        let t58 = t52 * t52;
+        let t59 = t53 * t53;
+        let t60 = t58 + t59;
+        let t61 = t51 * t52;
+        let t62 = t56 + t61;
+        let t63 = t51 * t53;
+        let t64 = t63 - t55;
+        let t65 = t56 - t61;
+        let t66 = t57 + t59;
+        let t67 = t52 * t53;
+        let t68 = t54 + t67;
+        let t69 = t55 + t63;
+        let t70 = t54 - t67;
+        let t71 = t57 + t58;
+        let t72 = c5 * t49 + s5 * t47;
+        let t73 = c5 * t47 - s5 * t49;
+        let t74 = c5 * t51 + s5 * t53;
+        let t75 = c5 * t53 - s5 * t51;
+        let t76 = qd[4] + t52;
+        let t77 = c5 * t54 + s5 * t56 + qd[4] * t75;
+        let t78 = c5 * t56 - s5 * t54 - qd[4] * t74;
+        let t79 = qdd[4] + t55;
+        let t80 = t74 * t74;
+        let t81 = t75 * t75;
+        let t82 = t76 * t76;
+        let t83 = t81 + t82;
+        let t84 = t74 * t75;
+        let t85 = t84 - t79;
+        let t86 = t74 * t76;
+        let t87 = t78 + t86;
+        let t88 = t79 + t84;
+        let t89 = t80 + t82;
+        let t90 = t75 * t76;
+        let t91 = t90 - t77;
+        let t92 = t86 - t78;
+        let t93 = t77 + t90;
+        let t94 = t80 + t81;
+        let t95 = c6 * t72 - s6 * t50;
+        let t96 = s6 * t72 + c6 * t50;
+        let t97 = c6 * t74 - s6 * t76;
+        let t98 = s6 * t74 + c6 * t76;
+        let t99 = qd[5] + t75;
+        let t100 = c6 * t77 - s6 * t79 - qd[5] * t98;
+        let t101 = s6 * t77 + c6 * t79 + qd[5] * t97;
+        let t102 = qdd[5] + t78;
+        let t103 = t97 * t97;
+        let t104 = t98 * t98;
+        let t105 = t99 * t99;
+        let t106 = t104 + t105;
+        let t107 = t97 * t98;
+        let t108 = t102 + t107;
+        let t109 = t97 * t99;
+        let t110 = t109 - t101;
+        let t111 = t102 - t107;
+        let t112 = t103 + t105;
+        let t113 = t98 * t99;
+        let t114 = t100 + t113;
+        let t115 = t101 + t109;
+        let t116 = t100 - t113;
+        let t117 = t103 + t104;
+        let t118 = c2 * (a2_d4_sq * t10 - t3 * (a2_d4_sq * qd[1]));
+        let t119 = c2 * (two_a2_d4 * t10 - t3 * (two_a2_d4 * qd[1]));
+        let t120 = neg_a2_d4 * t3;
+        let t121 = neg_a2_d4 * t9;
+        let t122 = neg_a2_d4 * t4;
+        let t123 = qd[1] * t122;
+        let t124 = s2 * (neg_a2_d4 * t10 - qd[1] * t120) + c2 * (t121 + t123);
+        let t125 = t3 * t120;
+        let t126 = s2 * (neg_a2_d4 * qdd[1] + t4 * t120 - t2)
+            + c2 * (t1 + (qd[1] * (neg_a2_d4 * qd[1]) - t125));
+        let t127 = c2 * t8;
+        let t128 = s2 * t9 + t127;
+        let t129 = c2 * (t7 + t9) - s2 * t16;
+        let t130 = s2 * t7;
+        let t131 = c2 * t10 - t130;
+        let t132 = s2 * t15 + c2 * (t13 - t11);
+        let t133 = s2 * (t12 - t13) - c2 * (t14 - qdd[1]);
+        let t134 = t130 - t127;
+        let t135 = a3_sq * t26 - t22 * (a3_sq * t24) - a3 * t17;
+        let t136 = t20 - t42;
+        let t137 = t21 + t43;
+        let t138 = s3 * t136 + c3 * t137;
+        let t139 = c2 * (d3 * (c3 * t136 - s3 * t137) - a2_d4 * (t17 + t44) + c3 * t135)
+            - s2 * (s3 * t135 + d3 * t138);
+        let t140 = two_a3 * t26 - t22 * (two_a3 * t24) - t17;
+        let t141 = c3 * t36;
+        let t142 = t141 - s3 * t31;
+        let t143 = s3 * t36;
+        let t144 = c2 * (c3 * t140 - (d3 * (c3 * t31 + t143) + a2_d4 * t40))
+            - s2 * (s3 * t140 + d3 * t142);
+        let t145 = neg_a3 * t22;
+        let t146 = t21 - (neg_a3 * t27 + t23 * t145);
+        let t147 = t22 * t145;
+        let t148 = t147 - t24 * (neg_a3 * t24) - t20;
+        let t149 = s3 * t35 + c3 * t39;
+        let t150 = s2 * (c3 * t146 - s3 * t148 + d3 * t149)
+            + c2
+                * (d3 * (s3 * t39 - c3 * t35) - a2_d4 * (t28 + t29)
+                    + (s3 * t146 + c3 * t148));
+        let t151 = t17 + (neg_a3 * t26 - t24 * t145);
+        let t152 = neg_a3 * t25;
+        let t153 = neg_a3 * t23;
+        let t154 = t24 * t153;
+        let t155 = t152 + t154;
+        let t156 = s3 * t33;
+        let t157 = t156 - c3 * t37;
+        let t158 = c3 * t33;
+        let t159 = s2 * (c3 * t151 - s3 * t155 - d3 * t157)
+            + c2 * (d3 * (t158 + s3 * t37) - t45 + (s3 * t151 + c3 * t155));
+        let t160 = s3 * t34;
+        let t161 = c3 * t34;
+        let t162 = s2 * (c3 * t25 - t160) + c2 * (s3 * t25 + t161);
+        let t163 = t28 - t30;
+        let t164 = c2 * (c3 * t163 - t143) - s2 * (t141 + s3 * t163);
+        let t165 = c3 * t38;
+        let t166 = s3 * t38;
+        let t167 = s2 * (t160 + t165) + c2 * (t166 - t161);
+        let t168 = c2 * (c3 * t41 - s3 * t40) - s2 * (c3 * t40 + s3 * t41);
+        let t169 = t30 - t29;
+        let t170 = s2 * (c3 * t169 - t156) + c2 * (t158 + s3 * t169);
+        let t171 = c2 * (c3 * t26 - t166) - s2 * (t165 + s3 * t26);
+        let t172 = c4 * t50;
+        let t173 = s4 * t49 - t172;
+        let t174 = a2_d4 * t173;
+        let t175 = a3 * t173;
+        let t176 = s4 * t50;
+        let t177 = c4 * t49 + t176;
+        let t178 = s3 * t177 + c3 * t47;
+        let t179 = c2 * (t174 + d3 * (c3 * t177 - s3 * t47) + (c3 * t175 - s3 * t174))
+            - s2 * (c3 * t174 + s3 * t175 + d3 * t178);
+        let t180 = s4 * t47;
+        let t181 = c4 * t65;
+        let t182 = t181 - s4 * t60;
+        let t183 = a2_d4 * t182;
+        let t184 = t180 - t183;
+        let t185 = a3 * t182 - t50;
+        let t186 = s4 * t65;
+        let t187 = c4 * t60 + t186;
+        let t188 = c3 * t69 - s3 * t187;
+        let t189 = s2 * (c3 * t184 - s3 * t185 - d3 * t188)
+            + c2 * (t183 - d3 * (c3 * t187 + s3 * t69) + (s3 * t184 + c3 * t185));
+        let t190 = s4 * t64 - c4 * t68;
+        let t191 = a2_d4 * t190;
+        let t192 = t173 + t191;
+        let t193 = a3 * t190;
+        let t194 = c4 * t64 + s4 * t68;
+        let t195 = s3 * t194 - c3 * t71;
+        let t196 = c2 * (t191 + d3 * (c3 * t194 + s3 * t71) + (c3 * t193 - s3 * t192))
+            - s2 * (c3 * t192 + s3 * t193 + d3 * t195);
+        let t197 = c4 * t47;
+        let t198 = s4 * t62;
+        let t199 = t198 + c4 * t66;
+        let t200 = a2_d4 * t199;
+        let t201 = t197 + t200;
+        let t202 = t49 + a3 * t199;
+        let t203 = c4 * t62;
+        let t204 = t203 - s4 * t66;
+        let t205 = s3 * t204 - c3 * t70;
+        let t206 = c2 * (t200 + d3 * (c3 * t204 + s3 * t70) + (c3 * t202 - s3 * t201))
+            - s2 * (c3 * t201 + s3 * t202 + d3 * t205);
+        let t207 = s4 * t63;
+        let t208 = c4 * t54 - t207;
+        let t209 = s3 * t61;
+        let t210 = c3 * t61;
+        let t211 = s2 * (c3 * t208 - t209) + c2 * (s3 * t208 + t210);
+        let t212 = t59 - t57;
+        let t213 = t181 - s4 * t212;
+        let t214 = s2 * (c3 * t213 - s3 * t68) + c2 * (s3 * t213 + c3 * t68);
+        let t215 = c4 * t67;
+        let t216 = t207 - t215;
+        let t217 = s2 * (c3 * t216 - s3 * t56) + c2 * (s3 * t216 + c3 * t56);
+        let t218 = c4 * t69 + s4 * t70;
+        let t219 = t58 - t57;
+        let t220 = s2 * (c3 * t218 - s3 * t219) + c2 * (s3 * t218 + c3 * t219);
+        let t221 = t59 - t58;
+        let t222 = t198 + c4 * t221;
+        let t223 = s2 * (c3 * t222 + s3 * t64) + c2 * (s3 * t222 - c3 * t64);
+        let t224 = t215 + s4 * t55;
+        let t225 = s2 * (t209 + c3 * t224) + c2 * (s3 * t224 - t210);
+        let t226 = s5 * t73;
+        let t227 = c5 * t72 - t226;
+        let t228 = s4 * t227 - t172;
+        let t229 = a2_d4 * t228;
+        let t230 = a3 * t228;
+        let t231 = t176 + c4 * t227;
+        let t232 = c5 * t73;
+        let t233 = s5 * t72 + t232;
+        let t234 = s3 * t231 + c3 * t233;
+        let t235 = c2 * (t229 + d3 * (c3 * t231 - s3 * t233) + (c3 * t230 - s3 * t229))
+            - s2 * (c3 * t229 + s3 * t230 + d3 * t234);
+        let t236 = s5 * t50;
+        let t237 = s5 * t88;
+        let t238 = c5 * t83 + t237;
+        let t239 = s4 * t238 + c4 * t92;
+        let t240 = a2_d4 * t239;
+        let t241 = c4 * t236 + s4 * t73 + t240;
+        let t242 = c5 * t50;
+        let t243 = a3 * t239 + t242;
+        let t244 = s4 * t92 - c4 * t238;
+        let t245 = c5 * t88;
+        let t246 = t245 - s5 * t83;
+        let t247 = s3 * t244 + c3 * t246;
+        let t248 = s2 * (c3 * t241 + s3 * t243 - d3 * t247)
+            + c2 * (d3 * (c3 * t244 - s3 * t246) - t240 + (s3 * t241 - c3 * t243));
+        let t249 = s5 * t91 - c5 * t87;
+        let t250 = s4 * t249 - c4 * t94;
+        let t251 = a2_d4 * t250;
+        let t252 = c4 * t233 - t251;
+        let t253 = a3 * t250 - t227;
+        let t254 = c4 * t249 + s4 * t94;
+        let t255 = s5 * t87 + c5 * t91;
+        let t256 = s3 * t254 - c3 * t255;
+        let t257 = s2 * (c3 * t252 - s3 * t253 - d3 * t256)
+            + c2 * (t251 + d3 * (c3 * t254 + s3 * t255) + (s3 * t252 + c3 * t253));
+        let t258 = c5 * t85;
+        let t259 = t258 + s5 * t89;
+        let t260 = s4 * t259 - c4 * t93;
+        let t261 = a2_d4 * t260;
+        let t262 = c4 * t242 - s4 * t72 - t261;
+        let t263 = t236 + a3 * t260;
+        let t264 = c4 * t259 + s4 * t93;
+        let t265 = s5 * t85;
+        let t266 = t265 - c5 * t89;
+        let t267 = s3 * t264 + c3 * t266;
+        let t268 = s2 * (c3 * t262 - s3 * t263 - d3 * t267)
+            + c2 * (t261 + d3 * (c3 * t264 - s3 * t266) + (s3 * t262 + c3 * t263));
+        let t269 = s5 * t86;
+        let t270 = c5 * t77 - t269;
+        let t271 = s4 * t84;
+        let t272 = c4 * t270 - t271;
+        let t273 = c5 * t86;
+        let t274 = s5 * t77 + t273;
+        let t275 = s2 * (c3 * t272 - s3 * t274) + c2 * (s3 * t272 + c3 * t274);
+        let t276 = t80 - t82;
+        let t277 = t245 + s5 * t276;
+        let t278 = s4 * t91 - c4 * t277;
+        let t279 = c5 * t276 - t237;
+        let t280 = s2 * (c3 * t278 - s3 * t279) + c2 * (s3 * t278 + c3 * t279);
+        let t281 = c5 * t90;
+        let t282 = t269 + t281;
+        let t283 = c4 * t282 + s4 * t79;
+        let t284 = s5 * t90;
+        let t285 = t284 - t273;
+        let t286 = s2 * (c3 * t283 - s3 * t285) + c2 * (s3 * t283 + c3 * t285);
+        let t287 = c5 * t92 + s5 * t93;
+        let t288 = t80 - t81;
+        let t289 = s4 * t288 - c4 * t287;
+        let t290 = c5 * t93 - s5 * t92;
+        let t291 = s2 * (c3 * t289 - s3 * t290) + c2 * (s3 * t289 + c3 * t290);
+        let t292 = t82 - t81;
+        let t293 = c5 * t292 - t265;
+        let t294 = c4 * t293 - s4 * t87;
+        let t295 = t258 + s5 * t292;
+        let t296 = s2 * (c3 * t294 - s3 * t295) + c2 * (s3 * t294 + c3 * t295);
+        let t297 = t281 + s5 * t78;
+        let t298 = t271 - c4 * t297;
+        let t299 = c5 * t78 - t284;
+        let t300 = s2 * (c3 * t298 - s3 * t299) + c2 * (s3 * t298 + c3 * t299);
+        let t301 = c6 * t95 + s6 * t96;
+        let t302 = c5 * t301 - t226;
+        let t303 = s6 * t95 - c6 * t96;
+        let t304 = s4 * t302 + c4 * t303;
+        let t305 = a2_d4 * t304;
+        let t306 = a3 * t304;
+        let t307 = c4 * t302 - s4 * t303;
+        let t308 = t232 + s5 * t301;
+        let t309 = s3 * t307 + c3 * t308;
+        let t310 = c2 * (t305 + d3 * (c3 * t307 - s3 * t308) + (c3 * t306 - s3 * t305))
+            - s2 * (c3 * t305 + s3 * t306 + d3 * t309);
+        let t311 = s6 * t73;
+        let t312 = c5 * t311 + s5 * t96;
+        let t313 = c6 * t73;
+        let t314 = s6 * t111;
+        let t315 = c6 * t106 + t314;
+        let t316 = c5 * t315 + s5 * t115;
+        let t317 = c6 * t111;
+        let t318 = t317 - s6 * t106;
+        let t319 = c4 * t318 - s4 * t316;
+        let t320 = a2_d4 * t319;
+        let t321 = c4 * t312 + s4 * t313 - t320;
+        let t322 = s5 * t311 - c5 * t96;
+        let t323 = a3 * t319 + t322;
+        let t324 = c4 * t316 + s4 * t318;
+        let t325 = c5 * t115 - s5 * t315;
+        let t326 = c3 * t325 - s3 * t324;
+        let t327 = s2 * (c3 * t321 - s3 * t323 - d3 * t326)
+            + c2 * (t320 - d3 * (c3 * t324 + s3 * t325) + (s3 * t321 + c3 * t323));
+        let t328 = c5 * t313 + s5 * t95;
+        let t329 = c6 * t108;
+        let t330 = s6 * t112 - t329;
+        let t331 = c5 * t330 - s5 * t116;
+        let t332 = s6 * t108;
+        let t333 = t332 + c6 * t112;
+        let t334 = s4 * t331 - c4 * t333;
+        let t335 = a2_d4 * t334;
+        let t336 = c4 * t328 - s4 * t311 - t335;
+        let t337 = s5 * t313 - c5 * t95;
+        let t338 = a3 * t334 + t337;
+        let t339 = c4 * t331 + s4 * t333;
+        let t340 = s5 * t330 + c5 * t116;
+        let t341 = s3 * t339 + c3 * t340;
+        let t342 = s2 * (c3 * t336 - s3 * t338 - d3 * t341)
+            + c2 * (t335 + d3 * (c3 * t339 - s3 * t340) + (s3 * t336 + c3 * t338));
+        let t343 = c5 * t303;
+        let t344 = c6 * t110 + s6 * t114;
+        let t345 = c5 * t344 + s5 * t117;
+        let t346 = s6 * t110 - c6 * t114;
+        let t347 = s4 * t345 + c4 * t346;
+        let t348 = a2_d4 * t347;
+        let t349 = c4 * t343 + s4 * t301 + t348;
+        let t350 = s5 * t303;
+        let t351 = a3 * t347 - t350;
+        let t352 = c4 * t345 - s4 * t346;
+        let t353 = s5 * t344 - c5 * t117;
+        let t354 = s3 * t352 + c3 * t353;
+        let t355 = c2 * (t348 + d3 * (c3 * t352 - s3 * t353) + (c3 * t351 - s3 * t349))
+            - s2 * (c3 * t349 + s3 * t351 + d3 * t354);
+        let t356 = s6 * t109;
+        let t357 = c6 * t100 - t356;
+        let t358 = s5 * t107;
+        let t359 = c5 * t357 - t358;
+        let t360 = c6 * t109;
+        let t361 = s6 * t100 + t360;
+        let t362 = c4 * t359 - s4 * t361;
+        let t363 = c5 * t107;
+        let t364 = s5 * t357 + t363;
+        let t365 = s2 * (c3 * t362 - s3 * t364) + c2 * (s3 * t362 + c3 * t364);
+        let t366 = c6 * t115 + s6 * t116;
+        let t367 = t103 - t104;
+        let t368 = c5 * t366 + s5 * t367;
+        let t369 = c6 * t116 - s6 * t115;
+        let t370 = c4 * t368 + s4 * t369;
+        let t371 = c5 * t367 - s5 * t366;
+        let t372 = c2 * (c3 * t371 - s3 * t370) - s2 * (c3 * t370 + s3 * t371);
+        let t373 = c6 * t113;
+        let t374 = t373 + s6 * t101;
+        let t375 = t358 + c5 * t374;
+        let t376 = s6 * t113;
+        let t377 = t376 - c6 * t101;
+        let t378 = c4 * t375 - s4 * t377;
+        let t379 = s5 * t374 - t363;
+        let t380 = s2 * (c3 * t378 - s3 * t379) + c2 * (s3 * t378 + c3 * t379);
+        let t381 = t105 - t103;
+        let t382 = t317 - s6 * t381;
+        let t383 = c5 * t382 - s5 * t114;
+        let t384 = t314 + c6 * t381;
+        let t385 = c4 * t383 - s4 * t384;
+        let t386 = s5 * t382 + c5 * t114;
+        let t387 = s2 * (c3 * t385 - s3 * t386) + c2 * (s3 * t385 + c3 * t386);
+        let t388 = t105 - t104;
+        let t389 = t332 + c6 * t388;
+        let t390 = c5 * t389 + s5 * t110;
+        let t391 = t329 - s6 * t388;
+        let t392 = c4 * t390 + s4 * t391;
+        let t393 = c5 * t110 - s5 * t389;
+        let t394 = c2 * (c3 * t393 - s3 * t392) - s2 * (c3 * t392 + s3 * t393);
+        let t395 = t356 - t373;
+        let t396 = c5 * t395 - s5 * t102;
+        let t397 = t360 + t376;
+        let t398 = c4 * t396 + s4 * t397;
+        let t399 = s5 * t395 + c5 * t102;
+        let t400 = s2 * (c3 * t398 - s3 * t399) + c2 * (s3 * t398 + c3 * t399);
+        let t401 = -t14;
+        let t402 = -t35;
+        let t403 = -t32;
+        let t404 = k2 * c2 + (a2_d4_sq * qdd[1] + t3 * (a2_d4_sq * t4));
+        let t405 = t2 + (two_a2_d4 * qdd[1] + t3 * (two_a2_d4 * t4));
+        let t406 = t125 - t4 * t122 - t1;
+        let t407 = t121 - t123;
+        let t408 = t11 - t12;
+        let t409 = a3 * t21 + (a3_sq * t27 + t22 * (a3_sq * t23));
+        let t410 = a2_d4 * t138 + t409;
+        let t411 = t21 + (two_a3 * t27 + t22 * (two_a3 * t23));
+        let t412 = a2_d4 * t142 + t411;
+        let t413 = t154 - t152;
+        let t414 = t413 - a2_d4 * t149;
+        let t415 = t147 - t23 * t153 - t20;
+        let t416 = a2_d4 * t157 + t415;
+        let t417 = t28 - t29;
+        let t418 = a3 * t47 - a2_d4 * t177;
+        let t419 = a2_d4 * t178 + t418;
+        let t420 = t197 + (a3 * t69 + a2_d4 * t187);
+        let t421 = a2_d4 * t188 + t420;
+        let t422 = t177 + (a3 * t71 + a2_d4 * t194);
+        let t423 = a2_d4 * t195 - t422;
+        let t424 = t180 - (a3 * t70 + a2_d4 * t204);
+        let t425 = a2_d4 * t205 + t424;
+        let t426 = c4 * t63;
+        let t427 = -(s4 * t54 + t426);
+        let t428 = -(t186 + c4 * t212);
+        let t429 = s4 * t67;
+        let t430 = t426 + t429;
+        let t431 = -(s4 * t69 - c4 * t70);
+        let t432 = -(s4 * t221 - t203);
+        let t433 = -(t429 - c4 * t55);
+        let t434 = a3 * t233 - a2_d4 * t231;
+        let t435 = a2_d4 * t234 + t434;
+        let t436 = a3 * t246 - a2_d4 * t244 - (s4 * t236 - c4 * t73);
+        let t437 = a2_d4 * t247 + t436;
+        let t438 = a3 * t255 + a2_d4 * t254 + s4 * t233;
+        let t439 = a2_d4 * t256 - t438;
+        let t440 = a3 * t266 - a2_d4 * t264 - (s4 * t242 + c4 * t72);
+        let t441 = a2_d4 * t267 + t440;
+        let t442 = c4 * t84;
+        let t443 = -(s4 * t270 + t442);
+        let t444 = s4 * t277 + c4 * t91;
+        let t445 = -(s4 * t282 - c4 * t79);
+        let t446 = s4 * t287 + c4 * t288;
+        let t447 = -(s4 * t293 + c4 * t87);
+        let t448 = t442 + s4 * t297;
+        let t449 = a3 * t308 - a2_d4 * t307;
+        let t450 = a2_d4 * t309 + t449;
+        let t451 = a3 * t325 + a2_d4 * t324 - (s4 * t312 - c4 * t313);
+        let t452 = a2_d4 * t326 + t451;
+        let t453 = a3 * t340 - a2_d4 * t339 - (s4 * t328 + c4 * t311);
+        let t454 = a2_d4 * t341 + t453;
+        let t455 = a3 * t353 - a2_d4 * t352 - (c4 * t301 - s4 * t343);
+        let t456 = a2_d4 * t354 + t455;
+        let t457 = -(s4 * t359 + c4 * t361);
+        let t458 = -(c4 * t369 - s4 * t368);
+        let t459 = -(s4 * t375 + c4 * t377);
+        let t460 = -(s4 * t383 + c4 * t384);
+        let t461 = -(c4 * t391 - s4 * t390);
+        let t462 = -(s4 * t396 - c4 * t397);
+        let t463 = -t422;
+        let t464 = -t438;
+        let t465 = -t50;
+        let t466 = -t61;
+        let t467 = -t64;
+        let t468 = -t242;
+        let t469 = -t227;
+        let t470 = -t350;
+        let t471 = -t72;
+        let t472 = -t87;
+        let t473 = -t84;
+        let t474 = -t311;
+        let t475 = -t301;
+        let t476 = -t361;
+        let t477 = -t369;
+        let t478 = -t377;
+        let t479 = -t384;
+        let t480 = -t391;
+        let t481 = -t96;
+        let t482 = -t107;
+        let t483 = -t95;
+        let mut y = SMatrix::<T, 6, 60>::zeros();
+        y[(0, 6)] = qdd[0];
+        y[(0, 10)] = t118;
+        y[(0, 11)] = t119;
+        y[(0, 12)] = t124;
+        y[(0, 13)] = t126;
+        y[(0, 14)] = t128;
+        y[(0, 15)] = t129;
+        y[(0, 16)] = t131;
+        y[(0, 17)] = t132;
+        y[(0, 18)] = t133;
+        y[(0, 19)] = t134;
+        y[(0, 20)] = t139;
+        y[(0, 21)] = t144;
+        y[(0, 22)] = t150;
+        y[(0, 23)] = t159;
+        y[(0, 24)] = t162;
+        y[(0, 25)] = t164;
+        y[(0, 26)] = t167;
+        y[(0, 27)] = t168;
+        y[(0, 28)] = t170;
+        y[(0, 29)] = t171;
+        y[(0, 30)] = t179;
+        y[(0, 31)] = t189;
+        y[(0, 32)] = t196;
+        y[(0, 33)] = t206;
+        y[(0, 34)] = t211;
+        y[(0, 35)] = t214;
+        y[(0, 36)] = t217;
+        y[(0, 37)] = t220;
+        y[(0, 38)] = t223;
+        y[(0, 39)] = t225;
+        y[(0, 40)] = t235;
+        y[(0, 41)] = t248;
+        y[(0, 42)] = t257;
+        y[(0, 43)] = t268;
+        y[(0, 44)] = t275;
+        y[(0, 45)] = t280;
+        y[(0, 46)] = t286;
+        y[(0, 47)] = t291;
+        y[(0, 48)] = t296;
+        y[(0, 49)] = t300;
+        y[(0, 50)] = t310;
+        y[(0, 51)] = t327;
+        y[(0, 52)] = t342;
+        y[(0, 53)] = t355;
+        y[(0, 54)] = t365;
+        y[(0, 55)] = t372;
+        y[(0, 56)] = t380;
+        y[(0, 57)] = t387;
+        y[(0, 58)] = t394;
+        y[(0, 59)] = t400;
+        y[(1, 10)] = t404;
+        y[(1, 11)] = t405;
+        y[(1, 12)] = t406;
+        y[(1, 13)] = t407;
+        y[(1, 14)] = t401;
+        y[(1, 15)] = t408;
+        y[(1, 16)] = t14;
+        y[(1, 17)] = t5;
+        y[(1, 18)] = t6;
+        y[(1, 19)] = qdd[1];
+        y[(1, 20)] = t410;
+        y[(1, 21)] = t412;
+        y[(1, 22)] = t414;
+        y[(1, 23)] = t416;
+        y[(1, 24)] = t403;
+        y[(1, 25)] = t39;
+        y[(1, 26)] = t27;
+        y[(1, 27)] = t417;
+        y[(1, 28)] = t402;
+        y[(1, 29)] = t32;
+        y[(1, 30)] = t419;
+        y[(1, 31)] = t421;
+        y[(1, 32)] = t423;
+        y[(1, 33)] = t425;
+        y[(1, 34)] = t427;
+        y[(1, 35)] = t428;
+        y[(1, 36)] = t430;
+        y[(1, 37)] = t431;
+        y[(1, 38)] = t432;
+        y[(1, 39)] = t433;
+        y[(1, 40)] = t435;
+        y[(1, 41)] = t437;
+        y[(1, 42)] = t439;
+        y[(1, 43)] = t441;
+        y[(1, 44)] = t443;
+        y[(1, 45)] = t444;
+        y[(1, 46)] = t445;
+        y[(1, 47)] = t446;
+        y[(1, 48)] = t447;
+        y[(1, 49)] = t448;
+        y[(1, 50)] = t450;
+        y[(1, 51)] = t452;
+        y[(1, 52)] = t454;
+        y[(1, 53)] = t456;
+        y[(1, 54)] = t457;
+        y[(1, 55)] = t458;
+        y[(1, 56)] = t459;
+        y[(1, 57)] = t460;
+        y[(1, 58)] = t461;
+        y[(1, 59)] = t462;
+        y[(2, 20)] = t409;
+        y[(2, 21)] = t411;
+        y[(2, 22)] = t413;
+        y[(2, 23)] = t415;
+        y[(2, 24)] = t403;
+        y[(2, 25)] = t39;
+        y[(2, 26)] = t27;
+        y[(2, 27)] = t417;
+        y[(2, 28)] = t402;
+        y[(2, 29)] = t32;
+        y[(2, 30)] = t418;
+        y[(2, 31)] = t420;
+        y[(2, 32)] = t463;
+        y[(2, 33)] = t424;
+        y[(2, 34)] = t427;
+        y[(2, 35)] = t428;
+        y[(2, 36)] = t430;
+        y[(2, 37)] = t431;
+        y[(2, 38)] = t432;
+        y[(2, 39)] = t433;
+        y[(2, 40)] = t434;
+        y[(2, 41)] = t436;
+        y[(2, 42)] = t464;
+        y[(2, 43)] = t440;
+        y[(2, 44)] = t443;
+        y[(2, 45)] = t444;
+        y[(2, 46)] = t445;
+        y[(2, 47)] = t446;
+        y[(2, 48)] = t447;
+        y[(2, 49)] = t448;
+        y[(2, 50)] = t449;
+        y[(2, 51)] = t451;
+        y[(2, 52)] = t453;
+        y[(2, 53)] = t455;
+        y[(2, 54)] = t457;
+        y[(2, 55)] = t458;
+        y[(2, 56)] = t459;
+        y[(2, 57)] = t460;
+        y[(2, 58)] = t461;
+        y[(2, 59)] = t462;
+        y[(3, 31)] = t465;
+        y[(3, 33)] = t49;
+        y[(3, 34)] = t61;
+        y[(3, 35)] = t68;
+        y[(3, 36)] = t56;
+        y[(3, 37)] = t219;
+        y[(3, 38)] = t467;
+        y[(3, 39)] = t466;
+        y[(3, 41)] = t468;
+        y[(3, 42)] = t469;
+        y[(3, 43)] = t236;
+        y[(3, 44)] = t274;
+        y[(3, 45)] = t279;
+        y[(3, 46)] = t285;
+        y[(3, 47)] = t290;
+        y[(3, 48)] = t295;
+        y[(3, 49)] = t299;
+        y[(3, 51)] = t322;
+        y[(3, 52)] = t337;
+        y[(3, 53)] = t470;
+        y[(3, 54)] = t364;
+        y[(3, 55)] = t371;
+        y[(3, 56)] = t379;
+        y[(3, 57)] = t386;
+        y[(3, 58)] = t393;
+        y[(3, 59)] = t399;
+        y[(4, 41)] = t73;
+        y[(4, 43)] = t471;
+        y[(4, 44)] = t473;
+        y[(4, 45)] = t91;
+        y[(4, 46)] = t79;
+        y[(4, 47)] = t288;
+        y[(4, 48)] = t472;
+        y[(4, 49)] = t84;
+        y[(4, 51)] = t313;
+        y[(4, 52)] = t474;
+        y[(4, 53)] = t475;
+        y[(4, 54)] = t476;
+        y[(4, 55)] = t477;
+        y[(4, 56)] = t478;
+        y[(4, 57)] = t479;
+        y[(4, 58)] = t480;
+        y[(4, 59)] = t397;
+        y[(5, 51)] = t481;
+        y[(5, 52)] = t483;
+        y[(5, 54)] = t107;
+        y[(5, 55)] = t367;
+        y[(5, 56)] = t482;
+        y[(5, 57)] = t114;
+        y[(5, 58)] = t110;
+        y[(5, 59)] = t102;
+        y
+    }
+    /// Y_b(q, q̇, q̈), N × B, full column rank, with τ = Y_b π_b for the base parameters π_b = `base_parameters(π)` (listed at `BASE_PARAMETERS`): the independent columns of `regressor`, emitted alone.
+    ///
+    /// Straight-line code: 566 mul, 377 add, 28 neg, 0 div, 0 sqrt, 5 sin_cos.
+    #[inline]
+    #[must_use]
+    pub fn base_regressor<T: ::denavit::__private::nalgebra::RealField + Copy>(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 6>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 6>,
+        qdd: &::denavit::__private::nalgebra::SVector<T, 6>,
+    ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 36> {
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let k1: T = convert(9.81);
+        let a2_d4: T = convert(0.4318);
+        let d3: T = convert(0.15005);
+        let a3: T = convert(0.0203);
+        let two_a2_d4: T = convert(0.8636);
+        let neg_a2_d4: T = convert(-0.4318);
+        let two_a3: T = convert(0.0406);
+        let neg_a3: T = convert(-0.0203);
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            q[5],
+        ]);
+        let t1 = k1 * s2;
+        let t2 = k1 * c2;
+        let t3 = s2 * qd[0];
+        let t4 = c2 * qd[0];
+        let t5 = s2 * qdd[0];
+        let t6 = c2 * qdd[0];
+        let t7 = qd[1] * t4;
+        let t8 = qd[1] * t3;
+        let t9 = t5 + t7;
+        let t10 = t6 - t8;
+        let t11 = t3 * t3;
+        let t12 = t4 * t4;
+        let t13 = qd[1] * qd[1];
+        let t14 = t3 * t4;
+        let t15 = qdd[1] + t14;
+        let t16 = t8 - t10;
+        let t17 = a2_d4 * t16 - d3 * (qd[0] * qd[0]);
+        let t18 = t1 + (d3 * t6 - a2_d4 * (t12 + t13));
+        let t19 = t2 + (a2_d4 * t15 - d3 * t5);
+        let t20 = c3 * t18 + s3 * t19;
+        let t21 = c3 * t19 - s3 * t18;
+        let t22 = c3 * t3 + s3 * t4;
+        let t23 = c3 * t4 - s3 * t3;
+        let t24 = qd[1] + qd[2];
+        let t25 = c3 * t9 + s3 * t10 + qd[2] * t23;
+        let t26 = c3 * t10 - s3 * t9 - qd[2] * t22;
+        let t27 = qdd[1] + qdd[2];
+        let t28 = t22 * t22;
+        let t29 = t23 * t23;
+        let t30 = t24 * t24;
+        let t31 = t29 + t30;
+        let t32 = t22 * t23;
+        let t33 = t32 - t27;
+        let t34 = t22 * t24;
+        let t35 = t27 + t32;
+        let t36 = t28 + t30;
+        let t37 = t23 * t24;
+        let t38 = t34 - t26;
+        let t39 = t25 + t37;
+        let t40 = a2_d4 * t39;
+        let t41 = t20 + (a2_d4 * t33 - a3 * t31);
+        let t42 = t21 + (a3 * t35 - a2_d4 * t36);
+        let t43 = t17 + (a3 * t38 + t40);
+        let t44 = c4 * t41 - s4 * t43;
+        let t45 = s4 * t41 + c4 * t43;
+        let t46 = c4 * t22 - s4 * t24;
+        let t47 = s4 * t22 + c4 * t24;
+        let t48 = qd[3] + t23;
+        let t49 = c4 * t25 - s4 * t27 - qd[3] * t47;
+        let t50 = s4 * t25 + c4 * t27 + qd[3] * t46;
+        let t51 = qdd[3] + t26;
+        let t52 = t46 * t46;
+        let t53 = t47 * t47;
+        let t54 = t48 * t48;
+        let t55 = t53 + t54;
+        let t56 = t46 * t47;
+        let t57 = t51 + t56;
+        let t58 = t46 * t48;
+        let t59 = t58 - t50;
+        let t60 = t51 - t56;
+        let t61 = t52 + t54;
+        let t62 = t47 * t48;
+        let t63 = t49 + t62;
+        let t64 = t50 + t58;
+        let t65 = t49 - t62;
+        let t66 = c5 * t44 + s5 * t42;
+        let t67 = c5 * t42 - s5 * t44;
+        let t68 = c5 * t46 + s5 * t48;
+        let t69 = c5 * t48 - s5 * t46;
+        let t70 = qd[4] + t47;
+        let t71 = c5 * t49 + s5 * t51 + qd[4] * t69;
+        let t72 = c5 * t51 - s5 * t49 - qd[4] * t68;
+        let t73 = qdd[4] + t50;
+        let t74 = t68 * t68;
+        let t75 = t69 * t69;
+        let t76 = t70 * t70;
+        let t77 = t75 + t76;
+        let t78 = t68 * t69;
+        let t79 = t78 - t73;
+        let t80 = t68 * t70;
+        let t81 = t72 + t80;
+        let t82 = t73 + t78;
+        let t83 = t74 + t76;
+        let t84 = t69 * t70;
+        let t85 = t84 - t71;
+        let t86 = t80 - t72;
+        let t87 = t71 + t84;
+        let t88 = c6 * t66 - s6 * t45;
+        let t89 = s6 * t66 + c6 * t45;
+        let t90 = c6 * t68 - s6 * t70;
+        let t91 = s6 * t68 + c6 * t70;
+        let t92 = qd[5] + t69;
+        let t93 = c6 * t71 - s6 * t73 - qd[5] * t91;
+        let t94 = s6 * t71 + c6 * t73 + qd[5] * t90;
+        let t95 = qdd[5] + t72;
+        let t96 = t90 * t90;
+        let t97 = t91 * t91;
+        let t98 = t92 * t92;
+        let t99 = t97 + t98;
+        let t100 = t90 * t91;
+        let t101 = t95 + t100;
+        let t102 = t90 * t92;
+        let t103 = t102 - t94;
+        let t104 = t95 - t100;
+        let t105 = t96 + t98;
+        let t106 = t91 * t92;
+        let t107 = t93 + t106;
+        let t108 = t94 + t102;
+        let t109 = t93 - t106;
+        let t110 = c2 * (two_a2_d4 * t10 - t3 * (two_a2_d4 * qd[1]));
+        let t111 = neg_a2_d4 * t3;
+        let t112 = neg_a2_d4 * t4;
+        let t113 = s2 * (neg_a2_d4 * t10 - qd[1] * t111)
+            + c2 * (neg_a2_d4 * t9 + qd[1] * t112);
+        let t114 = c2 * t8;
+        let t115 = s2 * t9 + t114;
+        let t116 = c2 * (t7 + t9) - s2 * t16;
+        let t117 = s2 * t15 + c2 * (t13 - t11);
+        let t118 = s2 * (t12 - t13) - c2 * (t14 - qdd[1]);
+        let t119 = s2 * t7 - t114;
+        let t120 = two_a3 * t26 - t22 * (two_a3 * t24) - t17;
+        let t121 = c3 * t35;
+        let t122 = t121 - s3 * t31;
+        let t123 = s3 * t35;
+        let t124 = c2 * (c3 * t120 - (d3 * (c3 * t31 + t123) + a2_d4 * t38))
+            - s2 * (s3 * t120 + d3 * t122);
+        let t125 = neg_a3 * t22;
+        let t126 = t17 + (neg_a3 * t26 - t24 * t125);
+        let t127 = neg_a3 * t23;
+        let t128 = neg_a3 * t25 + t24 * t127;
+        let t129 = s3 * t33;
+        let t130 = t129 - c3 * t36;
+        let t131 = c3 * t33;
+        let t132 = s2 * (c3 * t126 - s3 * t128 - d3 * t130)
+            + c2 * (d3 * (t131 + s3 * t36) - t40 + (s3 * t126 + c3 * t128));
+        let t133 = s3 * t34;
+        let t134 = c3 * t34;
+        let t135 = s2 * (c3 * t25 - t133) + c2 * (s3 * t25 + t134);
+        let t136 = t28 - t30;
+        let t137 = c2 * (c3 * t136 - t123) - s2 * (t121 + s3 * t136);
+        let t138 = s2 * (t133 + c3 * t37) + c2 * (s3 * t37 - t134);
+        let t139 = c2 * (c3 * t39 - s3 * t38) - s2 * (c3 * t38 + s3 * t39);
+        let t140 = t30 - t29;
+        let t141 = s2 * (c3 * t140 - t129) + c2 * (t131 + s3 * t140);
+        let t142 = s4 * t42;
+        let t143 = c4 * t60;
+        let t144 = t143 - s4 * t55;
+        let t145 = a2_d4 * t144;
+        let t146 = t142 - t145;
+        let t147 = a3 * t144 - t45;
+        let t148 = s4 * t60;
+        let t149 = c4 * t55 + t148;
+        let t150 = c3 * t64 - s3 * t149;
+        let t151 = s2 * (c3 * t146 - s3 * t147 - d3 * t150)
+            + c2 * (t145 - d3 * (c3 * t149 + s3 * t64) + (s3 * t146 + c3 * t147));
+        let t152 = c4 * t42;
+        let t153 = s4 * t57;
+        let t154 = t153 + c4 * t61;
+        let t155 = a2_d4 * t154;
+        let t156 = t152 + t155;
+        let t157 = t44 + a3 * t154;
+        let t158 = c4 * t57;
+        let t159 = t158 - s4 * t61;
+        let t160 = s3 * t159 - c3 * t65;
+        let t161 = c2 * (t155 + d3 * (c3 * t159 + s3 * t65) + (c3 * t157 - s3 * t156))
+            - s2 * (c3 * t156 + s3 * t157 + d3 * t160);
+        let t162 = s4 * t58;
+        let t163 = c4 * t49 - t162;
+        let t164 = s2 * (c3 * t163 - s3 * t56) + c2 * (s3 * t163 + c3 * t56);
+        let t165 = t54 - t52;
+        let t166 = t143 - s4 * t165;
+        let t167 = s2 * (c3 * t166 - s3 * t63) + c2 * (s3 * t166 + c3 * t63);
+        let t168 = t162 - c4 * t62;
+        let t169 = s2 * (c3 * t168 - s3 * t51) + c2 * (s3 * t168 + c3 * t51);
+        let t170 = c4 * t64 + s4 * t65;
+        let t171 = t53 - t52;
+        let t172 = s2 * (c3 * t170 - s3 * t171) + c2 * (s3 * t170 + c3 * t171);
+        let t173 = t54 - t53;
+        let t174 = t153 + c4 * t173;
+        let t175 = s2 * (c3 * t174 + s3 * t59) + c2 * (s3 * t174 - c3 * t59);
+        let t176 = s5 * t45;
+        let t177 = s5 * t82;
+        let t178 = c5 * t77 + t177;
+        let t179 = s4 * t178 + c4 * t86;
+        let t180 = a2_d4 * t179;
+        let t181 = c4 * t176 + s4 * t67 + t180;
+        let t182 = c5 * t45;
+        let t183 = a3 * t179 + t182;
+        let t184 = s4 * t86 - c4 * t178;
+        let t185 = c5 * t82;
+        let t186 = t185 - s5 * t77;
+        let t187 = s3 * t184 + c3 * t186;
+        let t188 = s2 * (c3 * t181 + s3 * t183 - d3 * t187)
+            + c2 * (d3 * (c3 * t184 - s3 * t186) - t180 + (s3 * t181 - c3 * t183));
+        let t189 = c5 * t79;
+        let t190 = t189 + s5 * t83;
+        let t191 = s4 * t190 - c4 * t87;
+        let t192 = a2_d4 * t191;
+        let t193 = c4 * t182 - s4 * t66 - t192;
+        let t194 = t176 + a3 * t191;
+        let t195 = c4 * t190 + s4 * t87;
+        let t196 = s5 * t79;
+        let t197 = t196 - c5 * t83;
+        let t198 = s3 * t195 + c3 * t197;
+        let t199 = s2 * (c3 * t193 - s3 * t194 - d3 * t198)
+            + c2 * (t192 + d3 * (c3 * t195 - s3 * t197) + (s3 * t193 + c3 * t194));
+        let t200 = s5 * t80;
+        let t201 = c5 * t71 - t200;
+        let t202 = c4 * t201 - s4 * t78;
+        let t203 = c5 * t80;
+        let t204 = s5 * t71 + t203;
+        let t205 = s2 * (c3 * t202 - s3 * t204) + c2 * (s3 * t202 + c3 * t204);
+        let t206 = t74 - t76;
+        let t207 = t185 + s5 * t206;
+        let t208 = s4 * t85 - c4 * t207;
+        let t209 = c5 * t206 - t177;
+        let t210 = s2 * (c3 * t208 - s3 * t209) + c2 * (s3 * t208 + c3 * t209);
+        let t211 = t200 + c5 * t84;
+        let t212 = c4 * t211 + s4 * t73;
+        let t213 = s5 * t84 - t203;
+        let t214 = s2 * (c3 * t212 - s3 * t213) + c2 * (s3 * t212 + c3 * t213);
+        let t215 = c5 * t86 + s5 * t87;
+        let t216 = t74 - t75;
+        let t217 = s4 * t216 - c4 * t215;
+        let t218 = c5 * t87 - s5 * t86;
+        let t219 = s2 * (c3 * t217 - s3 * t218) + c2 * (s3 * t217 + c3 * t218);
+        let t220 = t76 - t75;
+        let t221 = c5 * t220 - t196;
+        let t222 = c4 * t221 - s4 * t81;
+        let t223 = t189 + s5 * t220;
+        let t224 = s2 * (c3 * t222 - s3 * t223) + c2 * (s3 * t222 + c3 * t223);
+        let t225 = s6 * t67;
+        let t226 = c5 * t225 + s5 * t89;
+        let t227 = c6 * t67;
+        let t228 = s6 * t104;
+        let t229 = c6 * t99 + t228;
+        let t230 = c5 * t229 + s5 * t108;
+        let t231 = c6 * t104;
+        let t232 = t231 - s6 * t99;
+        let t233 = c4 * t232 - s4 * t230;
+        let t234 = a2_d4 * t233;
+        let t235 = c4 * t226 + s4 * t227 - t234;
+        let t236 = s5 * t225 - c5 * t89;
+        let t237 = a3 * t233 + t236;
+        let t238 = c4 * t230 + s4 * t232;
+        let t239 = c5 * t108 - s5 * t229;
+        let t240 = c3 * t239 - s3 * t238;
+        let t241 = s2 * (c3 * t235 - s3 * t237 - d3 * t240)
+            + c2 * (t234 - d3 * (c3 * t238 + s3 * t239) + (s3 * t235 + c3 * t237));
+        let t242 = c5 * t227 + s5 * t88;
+        let t243 = c6 * t101;
+        let t244 = s6 * t105 - t243;
+        let t245 = c5 * t244 - s5 * t109;
+        let t246 = s6 * t101;
+        let t247 = t246 + c6 * t105;
+        let t248 = s4 * t245 - c4 * t247;
+        let t249 = a2_d4 * t248;
+        let t250 = c4 * t242 - s4 * t225 - t249;
+        let t251 = s5 * t227 - c5 * t88;
+        let t252 = a3 * t248 + t251;
+        let t253 = c4 * t245 + s4 * t247;
+        let t254 = s5 * t244 + c5 * t109;
+        let t255 = s3 * t253 + c3 * t254;
+        let t256 = s2 * (c3 * t250 - s3 * t252 - d3 * t255)
+            + c2 * (t249 + d3 * (c3 * t253 - s3 * t254) + (s3 * t250 + c3 * t252));
+        let t257 = s6 * t102;
+        let t258 = c6 * t93 - t257;
+        let t259 = c5 * t258 - s5 * t100;
+        let t260 = c6 * t102;
+        let t261 = s6 * t93 + t260;
+        let t262 = c4 * t259 - s4 * t261;
+        let t263 = s5 * t258 + c5 * t100;
+        let t264 = s2 * (c3 * t262 - s3 * t263) + c2 * (s3 * t262 + c3 * t263);
+        let t265 = c6 * t108 + s6 * t109;
+        let t266 = t96 - t97;
+        let t267 = c5 * t265 + s5 * t266;
+        let t268 = c6 * t109 - s6 * t108;
+        let t269 = c4 * t267 + s4 * t268;
+        let t270 = c5 * t266 - s5 * t265;
+        let t271 = c2 * (c3 * t270 - s3 * t269) - s2 * (c3 * t269 + s3 * t270);
+        let t272 = t98 - t96;
+        let t273 = t231 - s6 * t272;
+        let t274 = c5 * t273 - s5 * t107;
+        let t275 = t228 + c6 * t272;
+        let t276 = c4 * t274 - s4 * t275;
+        let t277 = s5 * t273 + c5 * t107;
+        let t278 = s2 * (c3 * t276 - s3 * t277) + c2 * (s3 * t276 + c3 * t277);
+        let t279 = t98 - t97;
+        let t280 = t246 + c6 * t279;
+        let t281 = c5 * t280 + s5 * t103;
+        let t282 = t243 - s6 * t279;
+        let t283 = c4 * t281 + s4 * t282;
+        let t284 = c5 * t103 - s5 * t280;
+        let t285 = c2 * (c3 * t284 - s3 * t283) - s2 * (c3 * t283 + s3 * t284);
+        let t286 = t257 - c6 * t106;
+        let t287 = c5 * t286 - s5 * t95;
+        let t288 = t260 + s6 * t106;
+        let t289 = c4 * t287 + s4 * t288;
+        let t290 = s5 * t286 + c5 * t95;
+        let t291 = s2 * (c3 * t289 - s3 * t290) + c2 * (s3 * t289 + c3 * t290);
+        let t292 = t37 - t25;
+        let t293 = -t14;
+        let t294 = -(t26 + t34);
+        let t295 = -t32;
+        let t296 = t2 + (two_a2_d4 * qdd[1] + t3 * (two_a2_d4 * t4));
+        let t297 = t3 * t111 - t4 * t112 - t1;
+        let t298 = t11 - t12;
+        let t299 = t21 + (two_a3 * t27 + t22 * (two_a3 * t23));
+        let t300 = a2_d4 * t122 + t299;
+        let t301 = t22 * t125 - t23 * t127 - t20;
+        let t302 = a2_d4 * t130 + t301;
+        let t303 = t28 - t29;
+        let t304 = t152 + (a3 * t64 + a2_d4 * t149);
+        let t305 = a2_d4 * t150 + t304;
+        let t306 = t142 - (a3 * t65 + a2_d4 * t159);
+        let t307 = a2_d4 * t160 + t306;
+        let t308 = c4 * t58;
+        let t309 = -(s4 * t49 + t308);
+        let t310 = -(t148 + c4 * t165);
+        let t311 = t308 + s4 * t62;
+        let t312 = -(s4 * t64 - c4 * t65);
+        let t313 = -(s4 * t173 - t158);
+        let t314 = a3 * t186 - a2_d4 * t184 - (s4 * t176 - c4 * t67);
+        let t315 = a2_d4 * t187 + t314;
+        let t316 = a3 * t197 - a2_d4 * t195 - (s4 * t182 + c4 * t66);
+        let t317 = a2_d4 * t198 + t316;
+        let t318 = -(s4 * t201 + c4 * t78);
+        let t319 = s4 * t207 + c4 * t85;
+        let t320 = -(s4 * t211 - c4 * t73);
+        let t321 = s4 * t215 + c4 * t216;
+        let t322 = -(s4 * t221 + c4 * t81);
+        let t323 = a3 * t239 + a2_d4 * t238 - (s4 * t226 - c4 * t227);
+        let t324 = a2_d4 * t240 + t323;
+        let t325 = a3 * t254 - a2_d4 * t253 - (s4 * t242 + c4 * t225);
+        let t326 = a2_d4 * t255 + t325;
+        let t327 = -(s4 * t259 + c4 * t261);
+        let t328 = -(c4 * t268 - s4 * t267);
+        let t329 = -(s4 * t274 + c4 * t275);
+        let t330 = -(c4 * t282 - s4 * t281);
+        let t331 = -(s4 * t287 - c4 * t288);
+        let t332 = -t45;
+        let t333 = -t59;
+        let t334 = -t182;
+        let t335 = -t66;
+        let t336 = -t81;
+        let t337 = -t78;
+        let t338 = -t225;
+        let t339 = -t261;
+        let t340 = -t268;
+        let t341 = -t275;
+        let t342 = -t282;
+        let t343 = -t89;
+        let t344 = -t88;
+        let mut y = SMatrix::<T, 6, 36>::zeros();
+        y[(0, 0)] = qdd[0];
+        y[(0, 1)] = t110;
+        y[(0, 2)] = t113;
+        y[(0, 3)] = t115;
+        y[(0, 4)] = t116;
+        y[(0, 5)] = t117;
+        y[(0, 6)] = t118;
+        y[(0, 7)] = t119;
+        y[(0, 8)] = t124;
+        y[(0, 9)] = t132;
+        y[(0, 10)] = t135;
+        y[(0, 11)] = t137;
+        y[(0, 12)] = t138;
+        y[(0, 13)] = t139;
+        y[(0, 14)] = t141;
+        y[(0, 15)] = t151;
+        y[(0, 16)] = t161;
+        y[(0, 17)] = t164;
+        y[(0, 18)] = t167;
+        y[(0, 19)] = t169;
+        y[(0, 20)] = t172;
+        y[(0, 21)] = t175;
+        y[(0, 22)] = t188;
+        y[(0, 23)] = t199;
+        y[(0, 24)] = t205;
+        y[(0, 25)] = t210;
+        y[(0, 26)] = t214;
+        y[(0, 27)] = t219;
+        y[(0, 28)] = t224;
+        y[(0, 29)] = t241;
+        y[(0, 30)] = t256;
+        y[(0, 31)] = t264;
+        y[(0, 32)] = t271;
+        y[(0, 33)] = t278;
+        y[(0, 34)] = t285;
+        y[(0, 35)] = t291;
+        y[(1, 1)] = t296;
+        y[(1, 2)] = t297;
+        y[(1, 3)] = t293;
+        y[(1, 4)] = t298;
+        y[(1, 5)] = t5;
+        y[(1, 6)] = t6;
+        y[(1, 7)] = qdd[1];
+        y[(1, 8)] = t300;
+        y[(1, 9)] = t302;
+        y[(1, 10)] = t295;
+        y[(1, 11)] = t292;
+        y[(1, 12)] = t27;
+        y[(1, 13)] = t303;
+        y[(1, 14)] = t294;
+        y[(1, 15)] = t305;
+        y[(1, 16)] = t307;
+        y[(1, 17)] = t309;
+        y[(1, 18)] = t310;
+        y[(1, 19)] = t311;
+        y[(1, 20)] = t312;
+        y[(1, 21)] = t313;
+        y[(1, 22)] = t315;
+        y[(1, 23)] = t317;
+        y[(1, 24)] = t318;
+        y[(1, 25)] = t319;
+        y[(1, 26)] = t320;
+        y[(1, 27)] = t321;
+        y[(1, 28)] = t322;
+        y[(1, 29)] = t324;
+        y[(1, 30)] = t326;
+        y[(1, 31)] = t327;
+        y[(1, 32)] = t328;
+        y[(1, 33)] = t329;
+        y[(1, 34)] = t330;
+        y[(1, 35)] = t331;
+        y[(2, 8)] = t299;
+        y[(2, 9)] = t301;
+        y[(2, 10)] = t295;
+        y[(2, 11)] = t292;
+        y[(2, 12)] = t27;
+        y[(2, 13)] = t303;
+        y[(2, 14)] = t294;
+        y[(2, 15)] = t304;
+        y[(2, 16)] = t306;
+        y[(2, 17)] = t309;
+        y[(2, 18)] = t310;
+        y[(2, 19)] = t311;
+        y[(2, 20)] = t312;
+        y[(2, 21)] = t313;
+        y[(2, 22)] = t314;
+        y[(2, 23)] = t316;
+        y[(2, 24)] = t318;
+        y[(2, 25)] = t319;
+        y[(2, 26)] = t320;
+        y[(2, 27)] = t321;
+        y[(2, 28)] = t322;
+        y[(2, 29)] = t323;
+        y[(2, 30)] = t325;
+        y[(2, 31)] = t327;
+        y[(2, 32)] = t328;
+        y[(2, 33)] = t329;
+        y[(2, 34)] = t330;
+        y[(2, 35)] = t331;
+        y[(3, 15)] = t332;
+        y[(3, 16)] = t44;
+        y[(3, 17)] = t56;
+        y[(3, 18)] = t63;
+        y[(3, 19)] = t51;
+        y[(3, 20)] = t171;
+        y[(3, 21)] = t333;
+        y[(3, 22)] = t334;
+        y[(3, 23)] = t176;
+        y[(3, 24)] = t204;
+        y[(3, 25)] = t209;
+        y[(3, 26)] = t213;
+        y[(3, 27)] = t218;
+        y[(3, 28)] = t223;
+        y[(3, 29)] = t236;
+        y[(3, 30)] = t251;
+        y[(3, 31)] = t263;
+        y[(3, 32)] = t270;
+        y[(3, 33)] = t277;
+        y[(3, 34)] = t284;
+        y[(3, 35)] = t290;
+        y[(4, 22)] = t67;
+        y[(4, 23)] = t335;
+        y[(4, 24)] = t337;
+        y[(4, 25)] = t85;
+        y[(4, 26)] = t73;
+        y[(4, 27)] = t216;
+        y[(4, 28)] = t336;
+        y[(4, 29)] = t227;
+        y[(4, 30)] = t338;
+        y[(4, 31)] = t339;
+        y[(4, 32)] = t340;
+        y[(4, 33)] = t341;
+        y[(4, 34)] = t342;
+        y[(4, 35)] = t288;
+        y[(5, 29)] = t343;
+        y[(5, 30)] = t344;
+        y[(5, 31)] = t100;
+        y[(5, 32)] = t266;
+        y[(5, 33)] = t107;
+        y[(5, 34)] = t103;
+        y[(5, 35)] = t95;
+        y
+    }
+    /// π_b = K π: the base parameters (the sums listed at `BASE_PARAMETERS`) of standard parameters π (`STANDARD_PARAMETERS` entries, e.g. `DhChain::standard_parameters` flattened), so that `base_regressor(q, q̇, q̈) * base_parameters(π) = regressor(q, q̇, q̈) * π`.
+    #[inline]
+    #[must_use]
+    pub fn base_parameters<T: ::denavit::__private::nalgebra::RealField + Copy>(
+        pi: &::denavit::__private::nalgebra::SVector<T, 60>,
+    ) -> ::denavit::__private::nalgebra::SVector<T, 36> {
+        use ::denavit::__private::nalgebra::{convert, SVector};
+        SVector::<
+            T,
+            36,
+        >::from_column_slice(
+            &[
+                pi[6] + pi[10] * convert::<f64, T>(-0.1864512399999998) + pi[16]
+                    + pi[20] * convert::<f64, T>(-0.1643483274999998)
+                    + pi[22] * convert::<f64, T>(-0.3001) + pi[29]
+                    + pi[30] * convert::<f64, T>(-0.1643483274999998)
+                    + pi[40] * convert::<f64, T>(-0.16434832749999984)
+                    + pi[50] * convert::<f64, T>(-0.1643483274999998),
+                pi[11] + pi[10] * convert::<f64, T>(0.4317999999999998)
+                    + pi[20] * convert::<f64, T>(0.4317999999999999)
+                    + pi[30] * convert::<f64, T>(0.43179999999999985)
+                    + pi[40] * convert::<f64, T>(0.43179999999999985)
+                    + pi[50] * convert::<f64, T>(0.4317999999999998),
+                pi[12],
+                pi[14] + pi[10] * convert::<f64, T>(0.18645124000000002)
+                    + pi[16] * convert::<f64, T>(-1.0)
+                    + pi[20] * convert::<f64, T>(0.1864512399999999)
+                    + pi[30] * convert::<f64, T>(0.18645124000000018)
+                    + pi[40] * convert::<f64, T>(0.18645124000000035)
+                    + pi[50] * convert::<f64, T>(0.18645124000000016),
+                pi[15],
+                pi[17] + pi[13] * convert::<f64, T>(-0.4318000000000003)
+                    + pi[20] * convert::<f64, T>(-0.06479159000000008)
+                    + pi[22] * convert::<f64, T>(0.4318)
+                    + pi[30] * convert::<f64, T>(-0.06479159000000001)
+                    + pi[40] * convert::<f64, T>(-0.06479158999999972)
+                    + pi[50] * convert::<f64, T>(-0.06479158999999995),
+                pi[18],
+                pi[19] + pi[10] * convert::<f64, T>(-0.18645124000000013)
+                    + pi[20] * convert::<f64, T>(-0.1864512400000002)
+                    + pi[30] * convert::<f64, T>(-0.18645123999999982)
+                    + pi[40] * convert::<f64, T>(-0.18645123999999996)
+                    + pi[50] * convert::<f64, T>(-0.1864512399999998),
+                pi[21] + pi[20] * convert::<f64, T>(0.020300000000000006)
+                    + pi[30] * convert::<f64, T>(0.02029999999999999)
+                    + pi[40] * convert::<f64, T>(0.0203)
+                    + pi[50] * convert::<f64, T>(0.0203),
+                pi[23] + pi[30] * convert::<f64, T>(0.43179999999999996) + pi[32]
+                    + pi[40] * convert::<f64, T>(0.43179999999999985)
+                    + pi[50] * convert::<f64, T>(0.4317999999999999),
+                pi[24] + pi[20] * convert::<f64, T>(0.00041208999999964725)
+                    + pi[29] * convert::<f64, T>(-1.0)
+                    + pi[30] * convert::<f64, T>(0.1868633299999994)
+                    + pi[32] * convert::<f64, T>(0.8635999999999993) + pi[39]
+                    + pi[40] * convert::<f64, T>(0.18686332999999952)
+                    + pi[50] * convert::<f64, T>(0.18686332999999963),
+                pi[25] + pi[22] * convert::<f64, T>(-0.02029999999999996),
+                pi[26] + pi[20] * convert::<f64, T>(-0.0004120900000001185)
+                    + pi[30] * convert::<f64, T>(0.18603915000000007)
+                    + pi[32] * convert::<f64, T>(0.8636000000000004) + pi[39]
+                    + pi[40] * convert::<f64, T>(0.18603915000000026)
+                    + pi[50] * convert::<f64, T>(0.18603915000000026),
+                pi[27],
+                pi[28],
+                pi[31],
+                pi[33] + pi[42] * convert::<f64, T>(-1.0),
+                pi[34] + pi[39] * convert::<f64, T>(-1.0) + pi[49],
+                pi[35],
+                pi[36] + pi[49],
+                pi[37],
+                pi[38],
+                pi[41],
+                pi[43] + pi[53],
+                pi[44] + pi[49] * convert::<f64, T>(-1.0) + pi[56],
+                pi[45],
+                pi[46] + pi[56],
+                pi[47],
+                pi[48],
+                pi[51],
+                pi[52],
+                pi[54] + pi[56] * convert::<f64, T>(-1.0),
+                pi[55],
+                pi[57],
+                pi[58],
+                pi[59],
+            ],
         )
     }
 }

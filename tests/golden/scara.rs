@@ -38,6 +38,8 @@
 /// | `mass_matrix_inverse` | 11 | 17 | 2 | 3 | 0 | 1 | 0 |
 /// | `forward_dynamics_derivatives` | 57 | 89 | 5 | 3 | 0 | 1 | 0 |
 /// | `ik_all` | 33 | 51 | 2 | 3 | 4 | 0 | 5 |
+/// | `regressor` | 34 | 50 | 5 | 0 | 0 | 2 | 0 |
+/// | `base_regressor` | 26 | 38 | 5 | 0 | 0 | 2 | 0 |
 pub struct Scara;
 #[allow(clippy::approx_constant, clippy::unreadable_literal)]
 impl Scara {
@@ -1526,6 +1528,215 @@ impl Scara {
             T::zero(),
             T::zero(),
             T::one(),
+        )
+    }
+}
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+impl Scara {
+    /// 10 N, the standard inertial parameters π of τ = Y π: per link k, in link frame k, m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy, I_xz, I_yz, I_zz (Pinocchio's order; the inertia about the frame's origin, `denavit_runtime::Inertial::standard_parameters`).
+    pub const STANDARD_PARAMETERS: usize = 40;
+    /// B = 8, the number of base inertial parameters π_b = K π: the fewest linear combinations of the 40 standard parameters that determine τ, so that τ = Y π = Y_b π_b with Y_b (`base_regressor`) of full column rank.
+    ///
+    /// By Gautier's numerical QR of regressors stacked at 200 random states, columns in Khalil's order (`denavit_runtime::base_parameters`), at expansion. Standard parameters per link k: m, mx, my, mz = m c, and Ixx, Ixy, Iyy, Ixz, Iyz, Izz about link frame k's origin (SI units, coefficients in metres); friction and motor inertia are not modelled. The base parameters, in the order of `base_regressor`'s columns:
+    ///
+    /// 1. `Izz1 + 0.015625 m1 + 0.25 mx1 + 0.015625 m2`
+    /// 2. `mx2 + 0.225 m2 + mx3`
+    /// 3. `my2 + my3`
+    /// 4. `Izz2 − 0.050625 m2 + Izz3`
+    /// 5. `m3 + m4`
+    /// 6. `mx4`
+    /// 7. `my4`
+    /// 8. `Izz4`
+    pub const BASE_PARAMETERS: usize = 8;
+    /// Y(q, q̇, q̈), N × 10 N, with τ = Y π for the standard parameters π (`STANDARD_PARAMETERS`): the customized Newton–Euler τ with π as symbols, differentiated by each (τ is linear in π); kinematics and gravity only, no inertial data. Friction and motor inertia have no columns.
+    ///
+    /// Straight-line code: 50 mul, 34 add, 5 neg, 0 div, 0 sqrt, 2 sin_cos.
+    #[inline]
+    #[must_use]
+    pub fn regressor<T: ::denavit::__private::nalgebra::RealField + Copy>(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 4>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 4>,
+        qdd: &::denavit::__private::nalgebra::SVector<T, 4>,
+    ) -> ::denavit::__private::nalgebra::SMatrix<T, 4, 40> {
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a1: T = convert(0.125);
+        let a2: T = convert(0.225);
+        let a1_sq: T = convert(0.015625);
+        let two_a1: T = convert(0.25);
+        let a2_sq: T = convert(0.050625);
+        let two_a2: T = convert(0.45);
+        let k1: T = convert(9.81);
+        let ([s2, s4], [c2, c4]) = sin_cos_all([q[1], q[3]]);
+        let t1 = a1 * (qd[0] * qd[0]);
+        let t2 = a1 * qdd[0];
+        let t3 = s2 * t2 - c2 * t1;
+        let t4 = s2 * t1 + c2 * t2;
+        let t5 = qd[0] + qd[1];
+        let t6 = qdd[0] + qdd[1];
+        let t7 = t5 * t5;
+        let t8 = a2 * t6;
+        let t9 = t3 - a2 * t7;
+        let t10 = t4 + t8;
+        let t11 = c4 * t9 + s4 * t10;
+        let t12 = c4 * t10 - s4 * t9;
+        let t13 = qd[3] + t5;
+        let t14 = qdd[3] + t6;
+        let t15 = t13 * t13;
+        let t16 = a1_sq * qdd[0];
+        let t17 = two_a1 * qdd[0];
+        let t18 = a1 * (s2 * t9 + c2 * t10);
+        let t19 = a2_sq * t6 + a2 * t4;
+        let t20 = t18 + t19;
+        let t21 = a1 * (c2 * t6 - s2 * t7);
+        let t22 = t4 + two_a2 * t6;
+        let t23 = t21 + t22;
+        let t24 = -(t3 + a1 * (s2 * t6 + c2 * t7));
+        let t25 = a2 * t10;
+        let t26 = t18 + t25;
+        let t27 = t8 + t10;
+        let t28 = t21 + t27;
+        let t29 = s4 * t11 + c4 * t12;
+        let t30 = a2 * t29;
+        let t31 = a1 * (s2 * (c4 * t11 - s4 * t12) + c2 * t29) + t30;
+        let t32 = c4 * t15 + s4 * t14;
+        let t33 = c4 * t14 - s4 * t15;
+        let t34 = t12 + a2 * t33;
+        let t35 = a1 * (c2 * t33 - s2 * t32) + t34;
+        let t36 = t11 + a2 * t32;
+        let t37 = -(a1 * (s2 * t33 + c2 * t32) + t36);
+        let t38 = -t3;
+        let t39 = -t36;
+        let t40 = qdd[2] + k1;
+        let t41 = -t11;
+        let mut y = SMatrix::<T, 4, 40>::zeros();
+        y[(0, 0)] = t16;
+        y[(0, 1)] = t17;
+        y[(0, 9)] = qdd[0];
+        y[(0, 10)] = t20;
+        y[(0, 11)] = t23;
+        y[(0, 12)] = t24;
+        y[(0, 19)] = t6;
+        y[(0, 20)] = t26;
+        y[(0, 21)] = t28;
+        y[(0, 22)] = t24;
+        y[(0, 29)] = t6;
+        y[(0, 30)] = t31;
+        y[(0, 31)] = t35;
+        y[(0, 32)] = t37;
+        y[(0, 39)] = t14;
+        y[(1, 10)] = t19;
+        y[(1, 11)] = t22;
+        y[(1, 12)] = t38;
+        y[(1, 19)] = t6;
+        y[(1, 20)] = t25;
+        y[(1, 21)] = t27;
+        y[(1, 22)] = t38;
+        y[(1, 29)] = t6;
+        y[(1, 30)] = t30;
+        y[(1, 31)] = t34;
+        y[(1, 32)] = t39;
+        y[(1, 39)] = t14;
+        y[(2, 20)] = t40;
+        y[(2, 30)] = t40;
+        y[(3, 31)] = t12;
+        y[(3, 32)] = t41;
+        y[(3, 39)] = t14;
+        y
+    }
+    /// Y_b(q, q̇, q̈), N × B, full column rank, with τ = Y_b π_b for the base parameters π_b = `base_parameters(π)` (listed at `BASE_PARAMETERS`): the independent columns of `regressor`, emitted alone.
+    ///
+    /// Straight-line code: 38 mul, 26 add, 5 neg, 0 div, 0 sqrt, 2 sin_cos.
+    #[inline]
+    #[must_use]
+    pub fn base_regressor<T: ::denavit::__private::nalgebra::RealField + Copy>(
+        &self,
+        q: &::denavit::__private::nalgebra::SVector<T, 4>,
+        qd: &::denavit::__private::nalgebra::SVector<T, 4>,
+        qdd: &::denavit::__private::nalgebra::SVector<T, 4>,
+    ) -> ::denavit::__private::nalgebra::SMatrix<T, 4, 8> {
+        use ::denavit::__private::nalgebra::{convert, SMatrix};
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        let a1: T = convert(0.125);
+        let a2: T = convert(0.225);
+        let two_a2: T = convert(0.45);
+        let k1: T = convert(9.81);
+        let ([s2, s4], [c2, c4]) = sin_cos_all([q[1], q[3]]);
+        let t1 = a1 * (qd[0] * qd[0]);
+        let t2 = a1 * qdd[0];
+        let t3 = s2 * t2 - c2 * t1;
+        let t4 = s2 * t1 + c2 * t2;
+        let t5 = qd[0] + qd[1];
+        let t6 = qdd[0] + qdd[1];
+        let t7 = t5 * t5;
+        let t8 = t3 - a2 * t7;
+        let t9 = t4 + a2 * t6;
+        let t10 = c4 * t8 + s4 * t9;
+        let t11 = c4 * t9 - s4 * t8;
+        let t12 = qd[3] + t5;
+        let t13 = qdd[3] + t6;
+        let t14 = t12 * t12;
+        let t15 = t4 + two_a2 * t6;
+        let t16 = a1 * (c2 * t6 - s2 * t7) + t15;
+        let t17 = -(t3 + a1 * (s2 * t6 + c2 * t7));
+        let t18 = a2 * t9;
+        let t19 = a1 * (s2 * t8 + c2 * t9) + t18;
+        let t20 = c4 * t14 + s4 * t13;
+        let t21 = c4 * t13 - s4 * t14;
+        let t22 = t11 + a2 * t21;
+        let t23 = a1 * (c2 * t21 - s2 * t20) + t22;
+        let t24 = t10 + a2 * t20;
+        let t25 = -(a1 * (s2 * t21 + c2 * t20) + t24);
+        let t26 = -t3;
+        let t27 = -t24;
+        let t28 = qdd[2] + k1;
+        let t29 = -t10;
+        let mut y = SMatrix::<T, 4, 8>::zeros();
+        y[(0, 0)] = qdd[0];
+        y[(0, 1)] = t16;
+        y[(0, 2)] = t17;
+        y[(0, 3)] = t6;
+        y[(0, 4)] = t19;
+        y[(0, 5)] = t23;
+        y[(0, 6)] = t25;
+        y[(0, 7)] = t13;
+        y[(1, 1)] = t15;
+        y[(1, 2)] = t26;
+        y[(1, 3)] = t6;
+        y[(1, 4)] = t18;
+        y[(1, 5)] = t22;
+        y[(1, 6)] = t27;
+        y[(1, 7)] = t13;
+        y[(2, 4)] = t28;
+        y[(3, 5)] = t11;
+        y[(3, 6)] = t29;
+        y[(3, 7)] = t13;
+        y
+    }
+    /// π_b = K π: the base parameters (the sums listed at `BASE_PARAMETERS`) of standard parameters π (`STANDARD_PARAMETERS` entries, e.g. `DhChain::standard_parameters` flattened), so that `base_regressor(q, q̇, q̈) * base_parameters(π) = regressor(q, q̇, q̈) * π`.
+    #[inline]
+    #[must_use]
+    pub fn base_parameters<T: ::denavit::__private::nalgebra::RealField + Copy>(
+        pi: &::denavit::__private::nalgebra::SVector<T, 40>,
+    ) -> ::denavit::__private::nalgebra::SVector<T, 8> {
+        use ::denavit::__private::nalgebra::{convert, SVector};
+        SVector::<
+            T,
+            8,
+        >::from_column_slice(
+            &[
+                pi[9] + pi[0] * convert::<f64, T>(0.015624999999999993)
+                    + pi[1] * convert::<f64, T>(0.24999999999999994)
+                    + pi[10] * convert::<f64, T>(0.01562499999999995),
+                pi[11] + pi[10] * convert::<f64, T>(0.22500000000000003) + pi[21],
+                pi[12] + pi[22],
+                pi[19] + pi[10] * convert::<f64, T>(-0.05062499999999999) + pi[29],
+                pi[20] + pi[30],
+                pi[31],
+                pi[32],
+                pi[39],
+            ],
         )
     }
 }

@@ -52,8 +52,14 @@ pub fn regressor_impl(model: &RegressorModel, ident: &Ident) -> Emitted {
     let [(y_doc, y), (yb_doc, yb)] = [0, 1].map(|i| {
         let (body, (ids, cols)) = (&bodies[i], outputs[i]);
         let (unused, lets) = (unused(body, &["q", "qd", "qdd"]), body.statements());
-        let entries = ids.iter().map(|&id| body.operand(id));
-        (doc(&functions[i], dag), uses(quote!(#(#unused)* #(#lets)* SMatrix::<T, #nn, #cols>::from_row_slice(&[#(#entries),*]))))
+        let width = ids.len() / n.max(1);
+        let entries = ids.iter().enumerate().filter(|(_, &id)| dag.as_const(id) != Some(0.0)).map(|(e, &id)| {
+            let (r, c) = (Literal::usize_unsuffixed(e / width), Literal::usize_unsuffixed(e % width));
+            let x = body.operand(id);
+            quote!(y[(#r, #c)] = #x;)
+        });
+        let value = quote!(let mut y = SMatrix::<T, #nn, #cols>::zeros(); #(#entries)* y);
+        (doc(&functions[i], dag), uses(quote!(#(#unused)* #(#lets)* #value)))
     });
     let (base_doc, projection) = (base_doc(model), projection(model));
     let vec = quote!(#na::SVector<T, #nn>);

@@ -1,6 +1,7 @@
 //! What `#[robot]` emits beside its errors (thiserror's `fallback.rs`): the struct, and
 //! where the table's rows are known, its inherent items and placeholder impls of
-//! `Kinematics` (and `Dynamics`, where the table gives inertial parameters), so that
+//! `Kinematics` (and `Dynamics`, where the table gives inertial parameters) and of the
+//! regressor's inherent items, so that
 //! every use of the struct type-checks and the user sees only the errors that matter.
 //! The placeholders never run: they are only emitted together with a `compile_error!`,
 //! so the build fails before anything is linked.
@@ -53,5 +54,30 @@ pub(super) fn placeholder_impls(table: &DhTable, ident: &Ident) -> TokenStream {
             }
         }
     });
-    quote!(#kinematics #dynamics)
+    let regressor = placeholder_regressor(table, ident, &body);
+    quote!(#kinematics #dynamics #regressor)
+}
+
+/// B of a table the runtime accepts, else 0.
+fn base_count<const N: usize>(table: &DhTable) -> usize {
+    denavit_runtime::DhChain::<f64, N>::from_table(table).map_or(0, |c| c.base_parameters().count())
+}
+
+/// The regressor's inherent items (`STANDARD_PARAMETERS`, `BASE_PARAMETERS`, `regressor`,
+/// `base_regressor`, `base_parameters`), every method `body`.
+fn placeholder_regressor(table: &DhTable, ident: &Ident, body: &TokenStream) -> TokenStream {
+    let na = na();
+    let b = denavit_runtime::with_dof!(table.dof(), base_count(table), 0);
+    let [n, p, b] = [table.dof(), 10 * table.dof(), b].map(Literal::usize_unsuffixed);
+    let q = quote!(&#na::SVector<T, #n>);
+    quote! {
+        #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+        impl #ident {
+            pub const STANDARD_PARAMETERS: usize = #p;
+            pub const BASE_PARAMETERS: usize = #b;
+            pub fn regressor<T: #na::RealField + Copy>(&self, _: #q, _: #q, _: #q) -> #na::SMatrix<T, #n, #p> { #body }
+            pub fn base_regressor<T: #na::RealField + Copy>(&self, _: #q, _: #q, _: #q) -> #na::SMatrix<T, #n, #b> { #body }
+            pub fn base_parameters<T: #na::RealField + Copy>(_: &#na::SVector<T, #p>) -> #na::SVector<T, #b> { #body }
+        }
+    }
 }

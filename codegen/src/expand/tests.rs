@@ -37,7 +37,7 @@ fn a_table_expands_to_the_struct_its_doc_and_inherent_items() {
     assert!(doc.contains("No inertial parameters: kinematics only. With `mass` (kg), `com`"), "{doc}");
     assert!(doc.contains("for every link, the struct implements `denavit::Dynamics` too."), "{doc}");
     let hints = file.items.iter().filter(|i| matches!(i, syn::Item::Impl(i) if i.trait_.is_none())).count();
-    assert_eq!(hints, 3, "`impl Scara`, the kernels `fk_lanes` and `jacobian_lanes`, the hidden `Dynamics`-named methods");
+    assert_eq!(hints, 4, "`impl Scara`, the kernels `fk_lanes` and `jacobian_lanes`, the hidden `Dynamics`-named methods, the regressor");
     let syn::Item::Impl(inherent) = &file.items[1] else { panic!("then `impl Scara`") };
     let items: Vec<String> = inherent
         .items
