@@ -1,5 +1,5 @@
 //! Generated code against the runtime and against its `sin_cos` floor, per robot: the
-//! `Kinematics` + `Dynamics` + `DynamicsDerivatives` impls that `#[robot]` emits (`<function>/generated`, and in
+//! `Kinematics` + `Dynamics` + `DynamicsDerivatives` impls and the regressor (`regressor`, `base_regressor`) that `#[robot]` emits (`<function>/generated`, and in
 //! f32 `<function>/generated_f32`), the same functions of the robot's `DhChain<f64, N>`
 //! twin `X::chain()` (`<function>/runtime`), and for fk and jacobian two floors (from
 //! `build.rs`): only the distinct `sin_cos` of the generated body, one libm `sin_cos`
@@ -24,7 +24,7 @@ mod timing;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use cycle::bench_cycled;
-use denavit::nalgebra::{RealField, SVector};
+use denavit::nalgebra::{RealField, SMatrix, SVector};
 use denavit::{robot, DhChain, DhTable, DynamicsDerivatives, IkOptions, Kinematics};
 use timing::Inputs;
 
@@ -107,6 +107,46 @@ fn check(robot: &str, implementation: &str, got: &[(&str, Vec<f64>)], want: &[(&
     }
 }
 
+/// The generated regressor's inherent methods of one robot (their shapes are the robot's
+/// own, so `bench_robot` takes them as closures): Y and Y_b in f64, and Y in f32.
+struct Regressors<Y, B, Y32> {
+    y: Y,
+    y_b: B,
+    y32: Y32,
+}
+
+/// The generated Y and Y_b against the twin's (`regressor_into`, `base_regressor_into`)
+/// at every state of the cycle, f64 to 1e-9 and f32 to 1e-3, then each timed, and the
+/// runtime's ([`timing::time_regressor`]).
+fn bench_regressors<Y, YB, Y32, const N: usize, const P: usize, const B: usize>(
+    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    name: &str,
+    chain: &DhChain<f64, N>,
+    (xs, xs32): (&[Inputs<f64, N>], &[Inputs<f32, N>]),
+    r: &Regressors<Y, YB, Y32>,
+) where
+    Y: Fn(&Inputs<f64, N>) -> SMatrix<f64, N, P>,
+    YB: Fn(&Inputs<f64, N>) -> SMatrix<f64, N, B>,
+    Y32: Fn(&Inputs<f32, N>) -> SMatrix<f32, N, P>,
+{
+    let base = chain.base_parameters();
+    let mut y = denavit::nalgebra::DMatrix::<f64>::zeros(N, 10 * N);
+    let mut y_b = denavit::nalgebra::DMatrix::<f64>::zeros(N, base.count());
+    for (k, (x, x32)) in xs.iter().zip(xs32).enumerate() {
+        chain.regressor_into(&x.q, &x.qd, &x.qdd, &mut y.fixed_rows_mut::<N>(0)).expect("10 N columns");
+        base.base_regressor_into(chain, (&x.q, &x.qd, &x.qdd), &mut y_b.fixed_rows_mut::<N>(0)).expect("B columns");
+        let want = [("regressor", y.as_slice().to_vec()), ("base_regressor", y_b.as_slice().to_vec())];
+        let got = [("regressor", (r.y)(x).as_slice().to_vec()), ("base_regressor", (r.y_b)(x).as_slice().to_vec())];
+        check(name, "generated", &got, &want, TOL_F64, k);
+        let got32 = (r.y32)(x32).as_slice().iter().map(|&v| f64::from(v)).collect();
+        check(name, "generated_f32", &[("regressor", got32)], &want[..1], TOL_F32, k);
+    }
+    bench_cycled(group, BenchmarkId::new("regressor", "generated"), xs, |x| (r.y)(x));
+    bench_cycled(group, BenchmarkId::new("base_regressor", "generated"), xs, |x| (r.y_b)(x));
+    bench_cycled(group, BenchmarkId::new("regressor", "generated_f32"), xs32, |x| (r.y32)(x));
+    timing::time_regressor(group, chain, xs);
+}
+
 /// The floors of one robot's fk and jacobian (`build.rs`), in f64.
 struct Floors<A, B, C, D> {
     fk_libm: A,
@@ -115,8 +155,19 @@ struct Floors<A, B, C, D> {
     jacobian_sin_cos_all: D,
 }
 
-fn bench_robot<R, A, B, C, D, const N: usize>(c: &mut Criterion, name: &str, robot: &R, table: &DhTable, chain: &DhChain<f64, N>, floors: Floors<A, B, C, D>)
-where
+#[allow(clippy::too_many_arguments)]
+fn bench_robot<R, A, B, C, D, Y, YB, Y32, const N: usize, const P: usize, const NB: usize>(
+    c: &mut Criterion,
+    name: &str,
+    robot: &R,
+    table: &DhTable,
+    chain: &DhChain<f64, N>,
+    floors: Floors<A, B, C, D>,
+    regressors: &Regressors<Y, YB, Y32>,
+) where
+    Y: Fn(&Inputs<f64, N>) -> SMatrix<f64, N, P>,
+    YB: Fn(&Inputs<f64, N>) -> SMatrix<f64, N, NB>,
+    Y32: Fn(&Inputs<f32, N>) -> SMatrix<f32, N, P>,
     R: DynamicsDerivatives<f64, N> + DynamicsDerivatives<f32, N>,
     A: Fn(&SVector<f64, N>) -> f64,
     B: Fn(&SVector<f64, N>) -> f64,
@@ -138,6 +189,7 @@ where
     timing::time_all(&mut group, "runtime", chain, &xs);
     timing::time_derivatives(&mut group, "generated", robot, &xs);
     timing::time_derivatives(&mut group, "runtime", chain, &xs);
+    bench_regressors(&mut group, name, chain, (&xs, &xs32), regressors);
     bench_cycled(&mut group, BenchmarkId::new("fk", "libm_floor"), &xs, |x| (floors.fk_libm)(&x.q));
     bench_cycled(&mut group, BenchmarkId::new("jacobian", "libm_floor"), &xs, |x| (floors.jacobian_libm)(&x.q));
     bench_cycled(&mut group, BenchmarkId::new("fk", "sin_cos_all_floor"), &xs, |x| (floors.fk_sin_cos_all)(&x.q));
@@ -163,7 +215,12 @@ where
 macro_rules! bench {
     ($c:expr, $name:literal, $robot:ident, [$a:ident, $b:ident, $cc:ident, $d:ident]) => {
         let floors = Floors { fk_libm: $a::<f64>, jacobian_libm: $b::<f64>, fk_sin_cos_all: $cc::<f64>, jacobian_sin_cos_all: $d::<f64> };
-        bench_robot($c, $name, &$robot, &$robot::table(), &$robot::chain(), floors)
+        let regressors = Regressors {
+            y: |x: &Inputs<f64, _>| $robot.regressor(&x.q, &x.qd, &x.qdd),
+            y_b: |x: &Inputs<f64, _>| $robot.base_regressor(&x.q, &x.qd, &x.qdd),
+            y32: |x: &Inputs<f32, _>| $robot.regressor(&x.q, &x.qd, &x.qdd),
+        };
+        bench_robot($c, $name, &$robot, &$robot::table(), &$robot::chain(), floors, &regressors)
     };
 }
 

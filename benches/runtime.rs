@@ -26,6 +26,7 @@ fn bench_robot<const N: usize>(c: &mut Criterion, file: &str) {
     let xs = timing::Inputs::cycle(&table, &robot);
     timing::time_all(&mut group, "runtime", &robot, &xs);
     timing::time_derivatives(&mut group, "runtime", &robot, &xs);
+    timing::time_regressor(&mut group, &robot, &xs);
     group.finish();
 }
 

@@ -12,6 +12,7 @@
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/regressor.hpp>
 #include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody.hpp>
@@ -133,6 +134,13 @@ static std::vector<State> read_states(std::istream& in, int n) {
 // max |a − b| / (1 + max |b|).
 static double apart(const MatrixXd& a, const MatrixXd& b) { return (a - b).cwiseAbs().maxCoeff() / (1.0 + b.cwiseAbs().maxCoeff()); }
 
+// The model's standard parameters π, Pinocchio's order, joint 1 first.
+static VectorXd parameters(const pin::Model& model) {
+  VectorXd pi(10 * (model.njoints - 1));
+  for (int i = 1; i < model.njoints; ++i) pi.segment<10>(10 * (i - 1)) = model.inertias[i].toDynamicParameters();
+  return pi;
+}
+
 static bool check(const pin::Model& model, pin::Data& data, int tool, const std::vector<State>& xs) {
   const int n = model.nv;
   double worst = 0;
@@ -161,8 +169,12 @@ static bool check(const pin::Model& model, pin::Data& data, int tool, const std:
     pin::computeMinverse(model, data, x.q);
     minv = data.Minv.selfadjointView<Eigen::Upper>();
     worst = std::max(worst, apart(minv, x.minv));
+    // Pinocchio's regressor is of its own parameters (the link inertias in its joint
+    // frames, not denavit's DH frames): Y π_pin against denavit's τ.
+    pin::computeJointTorqueRegressor(model, data, x.q, x.qd, x.qdd);
+    worst = std::max(worst, apart(data.jointTorqueRegressor * parameters(model), x.tau_id));
   }
-  std::printf("  Pinocchio against denavit's runtime: worst %.1e (K, J, D, tau, C qd, qdd, dtau/dq, dtau/dqd, dqdd/dq, dqdd/dqd, Minv)\n", worst);
+  std::printf("  Pinocchio against denavit's runtime: worst %.1e (K, J, D, tau, C qd, qdd, dtau/dq, dtau/dqd, dqdd/dq, dqdd/dqd, Minv, Y pi)\n", worst);
   return worst < 1e-9;
 }
 
@@ -224,6 +236,9 @@ int main(int argc, char** argv) {
     row("forward_dynamics_derivatives", time_ns(xs, [&](const State& x) {
           pin::computeABADerivatives(model, data, x.q, x.qd, x.tau);
           sink += data.ddq_dq(0, 0) + data.ddq_dv(0, 0) + data.Minv(0, 0);
+        }));
+    row("regressor", time_ns(xs, [&](const State& x) {
+          sink += pin::computeJointTorqueRegressor(model, data, x.q, x.qd, x.qdd)(0, 0);
         }));
     if (std::isnan(sink)) std::printf("(nan)\n");
   }

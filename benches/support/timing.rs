@@ -8,7 +8,7 @@ use std::f64::consts::PI;
 
 use criterion::measurement::WallTime;
 use criterion::{BenchmarkGroup, BenchmarkId};
-use denavit::nalgebra::{Matrix4, RealField, SMatrix, SVector};
+use denavit::nalgebra::{DMatrix, Matrix4, RealField, SMatrix, SVector};
 use denavit::{DhChain, DhTable, Dynamics, DynamicsDerivatives, IkOptions, JointKind, Kinematics};
 
 use crate::cycle::{self, bench_batched, bench_cycled, CYCLE, SEED};
@@ -115,6 +115,18 @@ pub(crate) fn time_derivatives<T: RealField + Copy, R: DynamicsDerivatives<T, N>
     bench_cycled(group, id("inverse_dynamics_derivatives"), xs, |x| robot.inverse_dynamics_derivatives(&x.q, &x.qd, &x.qdd));
     bench_cycled(group, id("mass_matrix_inverse"), xs, |x| robot.mass_matrix_inverse(&x.q));
     bench_cycled(group, id("forward_dynamics_derivatives"), xs, |x| robot.forward_dynamics_derivatives(&x.q, &x.qd, &x.tau));
+}
+
+/// Times the runtime's regressor and base regressor, `regressor_into` and the base
+/// parameters' `base_regressor_into`, as `<function>/runtime`, each into a matrix made
+/// once outside the loop (the base parameters computed once, before).
+pub(crate) fn time_regressor<const N: usize>(group: &mut BenchmarkGroup<'_, WallTime>, chain: &DhChain<f64, N>, xs: &[Inputs<f64, N>]) {
+    let base = chain.base_parameters();
+    let (mut y, mut y_b) = (DMatrix::<f64>::zeros(N, 10 * N), DMatrix::<f64>::zeros(N, base.count()));
+    bench_cycled(group, BenchmarkId::new("regressor", "runtime"), xs, |x| chain.regressor_into(&x.q, &x.qd, &x.qdd, &mut y.fixed_rows_mut::<N>(0)));
+    bench_cycled(group, BenchmarkId::new("base_regressor", "runtime"), xs, |x| {
+        base.base_regressor_into(chain, (&x.q, &x.qd, &x.qdd), &mut y_b.fixed_rows_mut::<N>(0))
+    });
 }
 
 /// Times fk_many, jacobian_many and inverse_dynamics_many of `robot` over `xs`, per

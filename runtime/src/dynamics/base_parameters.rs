@@ -160,7 +160,8 @@ impl BaseParameters {
             return Err(RegressorError::Columns { expected: self.count(), found: y.ncols() });
         }
         let blocks = regressor_blocks(chain, q, qd, qdd, &chain.gravity);
-        for (b, i) in self.independent().into_iter().enumerate() {
+        for (b, terms) in self.combinations.iter().enumerate() {
+            let i = terms.first().map_or(usize::MAX, |t| t.0);
             let block = blocks.get(i / LINK_PARAMETERS).map(|m| m.column(i % LINK_PARAMETERS).into_owned());
             y.set_column(b, &block.unwrap_or_else(SVector::zeros));
         }
