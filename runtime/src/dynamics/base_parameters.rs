@@ -212,7 +212,7 @@ impl<const N: usize> DhChain<f64, N> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dynamics::test_chain::rpr;
+    use crate::dynamics::test_chain::{rpr, state};
     use crate::model::table::Convention;
     use crate::Dynamics;
 
@@ -221,7 +221,7 @@ mod tests {
         let c = rpr(Convention::Modified);
         let base = c.base_parameters();
         assert!(base.count() < 30 && base.count() > 5, "{base:?}");
-        let (q, qd, qdd) = (SVector::from([0.4, 0.3, -0.8]), SVector::from([0.7, -1.1, 0.5]), SVector::from([0.2, 0.9, -1.3]));
+        let (_, [q, qd, qdd]) = state();
         let mut y = DMatrix::zeros(3, base.count());
         let mut view = y.fixed_rows_mut::<3>(0);
         base.base_regressor_into(&c, (&q, &qd, &qdd), &mut view).unwrap();

@@ -149,15 +149,14 @@ pub fn inverse_dynamics_derivatives<T: RealField + Copy, const N: usize>(
 mod tests {
     use super::*;
     use crate::dynamics::rnea;
-    use crate::dynamics::test_chain::rpr;
+    use crate::dynamics::test_chain::{rpr, state};
     use crate::model::table::Convention;
 
     #[test]
     fn tangent_passes_are_the_derivatives_of_newton_euler() {
         for convention in [Convention::Standard, Convention::Modified] {
             let c = rpr(convention);
-            let g = nalgebra::Vector3::new(0.3, -0.5, -9.81);
-            let (q, qd, qdd) = (SVector::from([0.4, 0.3, -0.8]), SVector::from([0.7, -1.1, 0.5]), SVector::from([0.2, 0.9, -1.3]));
+            let (g, [q, qd, qdd]) = state();
             let (dq, dqd) = inverse_dynamics_derivatives(&c, &q, &qd, &qdd, &g);
             let h = 1e-6;
             let tau = |q: &SVector<f64, 3>, qd: &SVector<f64, 3>| rnea::inverse_dynamics(&c, q, qd, &qdd, &g);

@@ -33,6 +33,12 @@ mod test_chain {
     use crate::model::table::{Convention, DhTable, Joint, Transform};
     use crate::{DhChain, Inertial};
 
+    /// The unit tests' state: sideways gravity and (q, q̇, q̈) of [`rpr`].
+    pub(crate) fn state() -> (Vector3<f64>, [nalgebra::SVector<f64, 3>; 3]) {
+        let s = |x: [f64; 3]| nalgebra::SVector::from(x);
+        (Vector3::new(0.3, -0.5, -9.81), [s([0.4, 0.3, -0.8]), s([0.7, -1.1, 0.5]), s([0.2, 0.9, -1.3])])
+    }
+
     /// Revolute–prismatic–revolute with odd twists, a base, and inertia (products
     /// included) on every link.
     pub(crate) fn rpr(convention: Convention) -> DhChain<f64, 3> {

@@ -167,15 +167,14 @@ impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
 mod tests {
     use super::*;
     use crate::dynamics::rnea;
-    use crate::dynamics::test_chain::rpr;
+    use crate::dynamics::test_chain::{rpr, state};
     use crate::model::table::Convention;
 
     #[test]
     fn regressor_times_parameters_is_newton_euler() {
         for convention in [Convention::Standard, Convention::Modified] {
             let c = rpr(convention);
-            let g = Vector3::new(0.3, -0.5, -9.81);
-            let (q, qd, qdd) = (SVector::from([0.4, 0.3, -0.8]), SVector::from([0.7, -1.1, 0.5]), SVector::from([0.2, 0.9, -1.3]));
+            let (g, [q, qd, qdd]) = state();
             let blocks = regressor_blocks(&c, &q, &qd, &qdd, &g);
             let pi = c.standard_parameters();
             let tau: SVector<f64, 3> = blocks.iter().zip(&pi).map(|(y, p)| y * SVector::from(*p)).sum();
