@@ -83,6 +83,14 @@ exports!(Scara, 4, scara_fk, scara_jacobian, scara_inverse_dynamics, scara_ik_al
 exports!(Puma560, 6, puma560_fk, puma560_jacobian, puma560_inverse_dynamics, puma560_ik_all);
 exports!(So100, 5, so100_fk, so100_jacobian, so100_inverse_dynamics, so100_ik_all);
 
+/// Y_b(q, q̇, q̈) of the PUMA 560, column-major 6 × 36: the base regressor of τ = Y_b π_b,
+/// for identification on the controller (no inertial data needed).
+#[no_mangle]
+pub extern "C" fn puma560_base_regressor(q: &[f32; 6], qd: &[f32; 6], qdd: &[f32; 6], out: &mut [f32; 6 * Puma560::BASE_PARAMETERS]) {
+    let (q, qd, qdd) = (SVector::from(*q), SVector::from(*qd), SVector::from(*qdd));
+    store(&Puma560.base_regressor(&q, &qd, &qdd), out);
+}
+
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo<'_>) -> ! {
     loop {}
