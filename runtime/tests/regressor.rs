@@ -48,8 +48,11 @@ fn link(u: &[f64]) -> Inertial<f64> {
 /// Y π = τ and Y π′ = τ′ at the state from `u`.
 fn regressor_gives_tau<const N: usize>(t: &DhTable, u: &[f64]) -> Result<(), TestCaseError> {
     let c = DhChain::<f64, N>::from_table(t).unwrap();
-    let s: [SVector<f64, N>; 3] = core::array::from_fn(|k| SVector::from_fn(|i, _| 4.0 * u[(3 * i + k) % u.len()] - 2.0));
-    let rel = |a: &DVector<f64>, b: &SVector<f64, N>| (a - DVector::from_column_slice(b.as_slice())).amax() / (1.0 + b.amax());
+    let s: [SVector<f64, N>; 3] =
+        core::array::from_fn(|k| SVector::from_fn(|i, _| 4.0 * u[(3 * i + k) % u.len()] - 2.0));
+    let rel = |a: &DVector<f64>, b: &SVector<f64, N>| {
+        (a - DVector::from_column_slice(b.as_slice())).amax() / (1.0 + b.amax())
+    };
     let y = y(&c, &s);
     let pi = DVector::from_column_slice(c.standard_parameters().as_flattened());
     let tau = c.inverse_dynamics(&s[0], &s[1], &s[2]);

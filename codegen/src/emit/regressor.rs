@@ -31,7 +31,12 @@ fn projection(model: &RegressorModel) -> TokenStream {
     let entries = model.base.combinations.iter().map(|terms| {
         let sum = terms.iter().map(|&(i, k)| {
             let i = Literal::usize_unsuffixed(i);
-            if k == 1.0 { quote!(pi[#i]) } else { let k = convert(k); quote!(pi[#i] * #k) }
+            if k == 1.0 {
+                quote!(pi[#i])
+            } else {
+                let k = convert(k);
+                quote!(pi[#i] * #k)
+            }
         });
         quote!(#(#sum)+*)
     });

@@ -98,14 +98,23 @@ impl BaseParameters {
         let norms: Vec<f64> = order.iter().map(|&i| w.column(i).norm()).collect();
         let floor = ZERO_COLUMN * norms.iter().fold(0.0, |a: f64, &b| a.max(b));
         let norms: Vec<f64> = norms.into_iter().map(|x| if x > floor { x } else { 0.0 }).collect();
-        let scaled = DMatrix::from_fn(w.nrows(), order.len(), |r, c| if norms[c] > 0.0 { w[(r, order[c])] / norms[c] } else { 0.0 });
+        let scaled =
+            DMatrix::from_fn(
+                w.nrows(),
+                order.len(),
+                |r, c| if norms[c] > 0.0 { w[(r, order[c])] / norms[c] } else { 0.0 },
+            );
         let r = scaled.clone().qr().r();
-        let (kept, dropped): (Vec<usize>, Vec<usize>) = (0..order.len()).partition(|&c| r[(c, c)].abs() > RANK_TOLERANCE);
+        let (kept, dropped): (Vec<usize>, Vec<usize>) =
+            (0..order.len()).partition(|&c| r[(c, c)].abs() > RANK_TOLERANCE);
         let basis = DMatrix::from_fn(w.nrows(), kept.len(), |row, c| scaled[(row, kept[c])]);
         let rest = DMatrix::from_fn(w.nrows(), dropped.len(), |row, c| scaled[(row, dropped[c])]);
         // K_D of the scaled columns, least squares through the QR of W_I.
         let qr = basis.qr();
-        let k = qr.r().solve_upper_triangular(&(qr.q().transpose() * rest)).unwrap_or_else(|| DMatrix::zeros(kept.len(), dropped.len()));
+        let k = qr
+            .r()
+            .solve_upper_triangular(&(qr.q().transpose() * rest))
+            .unwrap_or_else(|| DMatrix::zeros(kept.len(), dropped.len()));
         let mut combinations: Vec<Vec<(usize, f64)>> = kept
             .iter()
             .enumerate()
@@ -142,7 +151,10 @@ impl BaseParameters {
     #[must_use]
     pub fn project<T: RealField + Copy>(&self, pi: &[T]) -> Vec<T> {
         let at = |i: usize| pi.get(i).copied().unwrap_or_else(T::zero);
-        self.combinations.iter().map(|c| c.iter().fold(T::zero(), |s, &(i, k)| s + at(i) * nalgebra::convert(k))).collect()
+        self.combinations
+            .iter()
+            .map(|c| c.iter().fold(T::zero(), |s, &(i, k)| s + at(i) * nalgebra::convert(k)))
+            .collect()
     }
 
     /// Y_b(q, q̇, q̈), N × B, into `y`: the independent columns of
@@ -191,7 +203,11 @@ impl BaseParameters {
 fn significant(x: f64) -> String {
     let digits = (5 - x.abs().log10().floor() as i32).max(0) as usize;
     let s = format!("{x:.digits$}");
-    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').into() } else { s }
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').into()
+    } else {
+        s
+    }
 }
 
 /// The name of standard parameter i: its kind ([`STANDARD_PARAMETER_NAMES`]) and link,
@@ -202,7 +218,7 @@ pub fn standard_name(i: usize) -> String {
 }
 
 impl<const N: usize> DhChain<f64, N> {
-    /// The base parameters of this chain (module [`base_parameters`](self)).
+    /// The base parameters of this chain (module [`base_parameters`](crate::dynamics::base_parameters)).
     #[must_use]
     pub fn base_parameters(&self) -> BaseParameters {
         BaseParameters::of_chain(self)

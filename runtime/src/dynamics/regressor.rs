@@ -1,6 +1,6 @@
 //! The inverse-dynamics regressor: τ = Y(q, q̇, q̈) π, with π the 10 N standard inertial
 //! parameters, per link k (m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy, I_xz, I_yz, I_zz) in
-//! link frame k about its origin ([`Inertial::standard_parameters`], Pinocchio's order).
+//! link frame k about its origin ([`Inertial::standard_parameters`](crate::Inertial::standard_parameters), Pinocchio's order).
 //!
 //! The Newton–Euler regressor of Atkeson, An and Hollerbach (*Estimation of inertial
 //! parameters of manipulator loads and links*, IJRR 5(3), 1986): the velocities and
@@ -44,7 +44,9 @@ pub enum RegressorError {
 impl core::fmt::Display for RegressorError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
-            Self::Columns { expected, found } => write!(f, "regressor storage has {found} columns; expected {expected}"),
+            Self::Columns { expected, found } => {
+                write!(f, "regressor storage has {found} columns; expected {expected}")
+            }
         }
     }
 }
@@ -117,7 +119,7 @@ pub fn regressor_blocks<T: RealField + Copy, const N: usize>(
 impl<T: RealField + Copy, const N: usize> DhChain<T, N> {
     /// The regressor Y(q, q̇, q̈), N × 10 N, written into `y`, so that τ = Y π for the
     /// standard parameters π of [`DhChain::standard_parameters`] (by the Newton–Euler
-    /// regressor of [`regressor`](self)). Into the caller's storage because its type,
+    /// regressor of [`regressor`](crate::dynamics::regressor)). Into the caller's storage because its type,
     /// `SMatrix<T, N, {10 N}>`, cannot be written for a generic N on stable Rust: any
     /// nalgebra matrix with N rows and 10 N columns serves (an `SMatrix<T, 6, 60>`, a
     /// `DMatrix`, a view); the generated `regressor` returns its fixed size.
