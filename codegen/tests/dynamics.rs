@@ -144,7 +144,8 @@ fn no_dynamics_without_inertia_of_every_link() {
     let t = common::puma();
     assert!(dynamics::model(&t).is_none());
     let names: Vec<_> = op_counts(&t).unwrap().into_iter().map(|(n, _)| n).collect();
-    assert_eq!(names, ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd", "ik_all"]);
+    // The regressor needs no inertial data.
+    assert_eq!(names, ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd", "ik_all", "regressor", "base_regressor"]);
 }
 
 fn count_of(table: &DhTable, f: &str) -> OpCounts {
@@ -157,7 +158,7 @@ fn puma_counts() {
     let names: Vec<_> = op_counts(&t).unwrap().into_iter().map(|(n, _)| n).collect();
     assert_eq!(
         names,
-        ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd", "mass_matrix", "coriolis", "gravity", "inverse_dynamics", "bias", "forward_dynamics", "inverse_dynamics_derivatives", "mass_matrix_inverse", "forward_dynamics_derivatives", "ik_all"]
+        ["fk", "frames", "jacobian", "fk_jacobian", "jacobian_dot_qd", "mass_matrix", "coriolis", "gravity", "inverse_dynamics", "bias", "forward_dynamics", "inverse_dynamics_derivatives", "mass_matrix_inverse", "forward_dynamics_derivatives", "ik_all", "regressor", "base_regressor"]
     );
     let d = count_of(&t, "mass_matrix");
     assert!(d.mul <= 112 && d.add <= 90, "{d:?}");

@@ -7,7 +7,7 @@
 //! parameters per link (YY_j, MZ_j, M_j regrouped onto link j − 1) and of link 1, whose
 //! axis is fixed, only ZZR_1 when the axis is along gravity (MX_1, MY_1 too when it is
 //! not): 7n − 6 and 7n − 4 (W. Khalil, E. Dombre, *Modeling, identification and control
-//! of robots*, Hermes Penton 2002, §12.3; H. Mayeda, K. Yoshida, K. Osuka, *Base
+//! of robots*, Hermes Penton 2002, on the base inertial parameters; H. Mayeda, K. Yoshida, K. Osuka, *Base
 //! parameters of manipulator dynamic models*, IEEE Trans. Robotics and Automation 6(3),
 //! 1990). So a general 6R has 36 (first axis vertical) or 38, a general 7R 43; the PUMA 560
 //! (axis 1 vertical; its parallel axes 2, 3 and its wrist group no further parameters,

@@ -15,7 +15,7 @@
 //! ```
 //!
 //! The priority order is Khalil's (W. Khalil, E. Dombre, *Modeling, identification and
-//! control of robots*, 2002, §12.3): links from the base, and within a link I_xx, I_xy,
+//! control of robots*, Hermes Penton 2002, on the base inertial parameters): links from the base, and within a link I_xx, I_xy,
 //! I_xz, I_yz, I_zz, m c_x, m c_y before I_yy, m c_z, m, so that, as by Khalil's grouping
 //! rules, the parameters kept are XX_j, XY_j, XZ_j, YZ_j, ZZ_j, MX_j, MY_j and YY_j, MZ_j,
 //! M_j are regrouped onto them and link j − 1 (for a revolute joint j). A numeric method
@@ -201,7 +201,8 @@ impl BaseParameters {
 
 /// x to 6 significant digits, without trailing zeros.
 fn significant(x: f64) -> String {
-    let digits = (5 - x.abs().log10().floor() as i32).max(0) as usize;
+    // 0 and NaN (never a coefficient) would give no digits, not an overflow.
+    let digits = (5.0 - x.abs().log10().floor()).clamp(0.0, 17.0) as usize;
     let s = format!("{x:.digits$}");
     if s.contains('.') {
         s.trim_end_matches('0').trim_end_matches('.').into()

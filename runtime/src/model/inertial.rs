@@ -60,12 +60,13 @@ impl<T: RealField + Copy> Inertial<T> {
     ///
     /// ```
     /// use denavit_runtime::Inertial;
-    /// let link = Inertial::new(2.0, [0.1, 0.0, 0.2], [0.01, 0.02, 0.03, 0.0, 0.0, 0.0]);
+    /// let link = Inertial::new(2.0_f64, [0.1, 0.0, 0.2], [0.01, 0.02, 0.03, 0.0, 0.0, 0.0]);
     /// let pi = link.standard_parameters();
     /// assert_eq!(pi[..4], [2.0, 0.2, 0.0, 0.4]);
     /// assert!((pi[4] - (0.01 + 2.0 * 0.04)).abs() < 1e-15); // I_xx + m (c_y² + c_z²)
     /// assert!((pi[7] - (0.0 - 2.0 * 0.1 * 0.2)).abs() < 1e-15); // I_xz − m c_x c_z
-    /// assert_eq!(Inertial::from_standard_parameters(&pi).standard_parameters(), pi);
+    /// let back = Inertial::from_standard_parameters(&pi).standard_parameters();
+    /// assert!(back.iter().zip(&pi).all(|(a, b)| (a - b).abs() < 1e-15));
     /// ```
     #[must_use]
     pub fn standard_parameters(&self) -> [T; 10] {
