@@ -5048,7 +5048,7 @@ impl Puma560 {
         qdd: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 60> {
         use ::denavit::__private::nalgebra::{convert, SMatrix};
-        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_padded;
         let k1: T = convert(9.81);
         let a2_d4: T = convert(0.4318);
         let d3: T = convert(0.15005);
@@ -5060,7 +5060,7 @@ impl Puma560 {
         let two_a3: T = convert(0.0406);
         let neg_a3: T = convert(-0.0203);
         let k2: T = convert(4.235958);
-        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_padded([
             q[1],
             q[2],
             q[3],
@@ -5777,7 +5777,7 @@ impl Puma560 {
         qdd: &::denavit::__private::nalgebra::SVector<T, 6>,
     ) -> ::denavit::__private::nalgebra::SMatrix<T, 6, 36> {
         use ::denavit::__private::nalgebra::{convert, SMatrix};
-        use ::denavit::__private::denavit_runtime::trig::sin_cos_all;
+        use ::denavit::__private::denavit_runtime::trig::sin_cos_padded;
         let k1: T = convert(9.81);
         let a2_d4: T = convert(0.4318);
         let d3: T = convert(0.15005);
@@ -5786,7 +5786,7 @@ impl Puma560 {
         let neg_a2_d4: T = convert(-0.4318);
         let two_a3: T = convert(0.0406);
         let neg_a3: T = convert(-0.0203);
-        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_padded([
             q[1],
             q[2],
             q[3],
