@@ -3,18 +3,15 @@
 //! moved by up to a third of `CALIBRATION_ANGLE`, every a, d by up to a third of
 //! `CALIBRATION_LENGTH` of the arm's size, as runtime/tests/closed_form_calibrated.rs
 //! draws them), `POSES` random q each within the limits: the poses at which q is not
-//! among `ik_all(K(q))` (within the merge tolerance 10 √ε), and the mean time of one
+//! among `ik_all(K(q))` (within the merge tolerance, `tolerance::merged`), and the mean time of one
 //! `ik_all` (a wall clock, not a benchmark):
 //!
 //!     cargo run --release -p denavit-runtime --example calibrated_misses [TABLES] [POSES]
 
-use denavit_runtime::closed_form::{wrap_angle, CALIBRATION_ANGLE, CALIBRATION_LENGTH};
+use denavit_runtime::closed_form::{tolerance, CALIBRATION_ANGLE, CALIBRATION_LENGTH};
 use denavit_runtime::nalgebra::SVector;
 use denavit_runtime::sample::{configuration, Ranges, SplitMix64};
 use denavit_runtime::{DhChain, DhTable, JointKind, Kinematics};
-
-/// The merge tolerance of `IkSolutions` in f64: 10 √ε.
-const FOUND: f64 = 10.0 * 1.490_116_119_384_765_6e-8;
 
 fn zoo(name: &str) -> DhTable {
     let path = format!("{}/../robots/{name}.toml", env!("CARGO_MANIFEST_DIR"));
@@ -37,11 +34,6 @@ fn calibrated(table: &DhTable, rng: &mut SplitMix64) -> DhTable {
     out
 }
 
-/// The largest joint difference of `a` and `b`, revolute ones wrapped.
-fn distance<const N: usize>(kinds: &[JointKind], a: &SVector<f64, N>, b: &SVector<f64, N>) -> f64 {
-    (0..N).map(|i| if kinds[i] == JointKind::Revolute { wrap_angle(a[i] - b[i]) } else { a[i] - b[i] }).fold(0.0, |m, x: f64| m.max(x.abs()))
-}
-
 fn count<const N: usize>(name: &str, tables: usize, poses: usize) {
     let nominal = zoo(name);
     let mut rng = SplitMix64::new(77);
@@ -49,7 +41,6 @@ fn count<const N: usize>(name: &str, tables: usize, poses: usize) {
     for _ in 0..tables {
         let table = calibrated(&nominal, &mut rng);
         let arm = DhChain::<f64, N>::from_table(&table).expect("a calibrated zoo table loads");
-        let kinds: Vec<JointKind> = table.joints.iter().map(|j| j.kind).collect();
         for _ in 0..poses {
             let q = SVector::<f64, N>::from_iterator(configuration(&table, &mut rng, Ranges::Limits));
             let target = arm.fk(&q);
@@ -57,7 +48,7 @@ fn count<const N: usize>(name: &str, tables: usize, poses: usize) {
             let all = arm.ik_all(&target).expect("a calibrated table is near its family");
             seconds += start.elapsed().as_secs_f64();
             total += 1;
-            missed += usize::from(!all.iter().any(|s| distance(&kinds, s, &q) <= FOUND));
+            missed += usize::from(!all.iter().any(|s| all.distance(s, &q) <= tolerance::merged()));
         }
     }
     println!("{name}: q missed at {missed} of {total} poses ({tables} tables); ik_all {:.1} µs a pose", 1e6 * seconds / total as f64);

@@ -396,7 +396,7 @@ impl<'a> Body<'a> {
         let lets: Vec<(TokenStream, TokenStream, String)> = front.iter().filter(|(_, id)| !is_pair(*id)).map(|&(_, id)| self.binding(id)).collect();
         let angles: Vec<Id> = angles.iter().map(|&(_, a)| a).collect();
         let call = if self.cos_sin { self.sin_cos_by_sums(&angles) } else { self.sin_cos_batch(&angles) };
-        let called = if call.to_string().contains("sin_cos_padded") { "sin_cos_padded(" } else { "sin_cos_all(" };
+        let called = if !self.cos_sin && padded(angles.len()) { "sin_cos_padded(" } else { "sin_cos_all(" };
         let binding = lets.first().map_or_else(|| called.to_owned(), |(_, _, b)| b.clone());
         self.sections.push(Section { function: method, binding, label: "sin and cos of the joint angles".to_owned() });
         for (pattern, value, _) in lets {
@@ -454,8 +454,7 @@ impl<'a> Body<'a> {
         let used = |node| self.dag.find(node).and_then(|x| self.names.get(&x)).map_or(quote!(_), ToTokens::to_token_stream);
         let (mut s, mut c): (Vec<_>, Vec<_>) = angles.iter().map(|&a| (used(Node::Sin(a)), used(Node::Cos(a)))).unzip();
         let mut args: Vec<TokenStream> = angles.iter().map(|&a| self.operand(a)).collect();
-        let padded = args.len() % 2 == 1 && args.len() > 1;
-        if let Some(last) = args.last().filter(|_| padded).cloned() {
+        if let Some(last) = args.last().filter(|_| padded(args.len())).cloned() {
             (s.push(quote!(_)), c.push(quote!(_)), args.push(last));
             return quote!(let ([#(#s),*], [#(#c),*]) = sin_cos_padded([#(#args),*]););
         }
@@ -683,4 +682,10 @@ fn literal(x: f64) -> TokenStream {
 pub(crate) fn convert(x: f64) -> TokenStream {
     let lit = literal(x);
     quote!(convert::<f64, T>(#lit))
+}
+
+/// Whether `sin_cos_batch` pads `count` angles with the last one again (an odd count of
+/// three or more), so that its call is `sin_cos_padded`.
+fn padded(count: usize) -> bool {
+    count % 2 == 1 && count > 1
 }

@@ -107,29 +107,33 @@ macro_rules! lanes_of {
             }
         }
 
-        impl SinCos for Lanes<$v> {
+        impl Lanes<$v> {
+            /// (sin, cos) of the first `count` angles of `x`, angle by angle, the scalar
+            /// path's lane-parallel call on its lanes; the others 0.
             #[inline(always)]
-            fn sin_cos_each<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
-                // Angle by angle, the scalar path's lane-parallel call on its lanes.
+            fn sin_cos_first<const K: usize>(x: [Self; K], count: usize) -> ([Self; K], [Self; K]) {
                 let (mut s, mut c) = ([Self::zero(); K], [Self::zero(); K]);
-                for i in 0..K {
+                for i in 0..count.min(K) {
                     let (si, ci) = $sin_cos(x[i].0.to_array());
                     (s[i], c[i]) = (Self(<$v>::new(si)), Self(<$v>::new(ci)));
                 }
                 (s, c)
+            }
+        }
+
+        impl SinCos for Lanes<$v> {
+            #[inline(always)]
+            fn sin_cos_each<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
+                Self::sin_cos_first(x, K)
             }
 
             #[inline(always)]
             fn sin_cos_each_padded<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
                 // The repeated last angle once: these vectors run across configurations.
                 if K < 2 {
-                    return Self::sin_cos_each(x);
+                    return Self::sin_cos_first(x, K);
                 }
-                let (mut s, mut c) = ([Self::zero(); K], [Self::zero(); K]);
-                for i in 0..K - 1 {
-                    let (si, ci) = $sin_cos(x[i].0.to_array());
-                    (s[i], c[i]) = (Self(<$v>::new(si)), Self(<$v>::new(ci)));
-                }
+                let (mut s, mut c) = Self::sin_cos_first(x, K - 1);
                 (s[K - 1], c[K - 1]) = (s[K - 2], c[K - 2]);
                 (s, c)
             }
