@@ -59,8 +59,10 @@ where
     let to_u = |x: T| nalgebra::convert::<f64, U>(x.to_subset_unchecked());
     let whole = out.len() / L * L;
     for (c, chunk) in out.chunks_exact_mut(L).enumerate() {
+        // `from_fn` over the inputs, not `inputs.map`: the array's `map` (a `try_map`) stays
+        // an out-of-line call here, and it made the SCARA's f64 τ batch as slow as its loop.
         let x: [SVector<V, N>; M] =
-            inputs.map(|input| SVector::from_fn(|i, _| V::pack(core::array::from_fn(|l| to_u(input[c * L + l][i])))));
+            core::array::from_fn(|m| SVector::from_fn(|i, _| V::pack(core::array::from_fn(|l| to_u(inputs[m][c * L + l][i])))));
         let y = body(x.each_ref()).map(V::unpack);
         for (l, out) in chunk.iter_mut().enumerate() {
             *out = y.map(|v| nalgebra::convert::<f64, T>(v[l].to_superset()));
