@@ -2,11 +2,18 @@
 //! of `fk_many`, `jacobian_many` and `inverse_dynamics_many` beside the loop they replace,
 //! the scalar method per configuration storing into the same `out` (`<function>_loop`;
 //! where that was not measured, one cycled call of the scalar method, `<function>`).
+//! A batch that runs the loop's own code ([`LOOPED`]) is shown as the loop, not judged:
+//! its ratio is the machine's noise.
 
 use crate::table::{dash, line, rule, Row};
 
 /// The functions that have a batch, `<function>_many`.
 pub(crate) const BATCHED: [&str; 3] = ["fk", "jacobian", "inverse_dynamics"];
+
+/// The batches that are the loop itself: `Kinematics::jacobian_many`, the trait's default,
+/// calls `jacobian` per configuration in the generated code too (on lanes, J's light body
+/// beside its 6·N outputs took 1.5–2.9× the loop's instructions).
+pub(crate) const LOOPED: [&str; 1] = ["jacobian"];
 
 /// The scalar types, by implementation.
 const TYPES: [(&str, &str); 2] = [("generated", "f64"), ("generated_f32", "f32")];
@@ -17,8 +24,8 @@ fn ns(rows: &[Row], robot: &str, function: &str, implementation: &str) -> Option
 }
 
 /// The markdown table: robot, type, then per batched function the loop and the batch
-/// (with batch / loop, ✓ when ≤ 1), ns per configuration; and the count of batches at
-/// most their loop's time. Empty when no batch was measured.
+/// (with batch / loop, ✓ when ≤ 1; "the loop" for [`LOOPED`]), ns per configuration; and
+/// the count of the other batches at most their loop's time. Empty when no batch was measured.
 #[must_use]
 pub(crate) fn markdown(rows: &[Row]) -> String {
     let mut robots: Vec<&str> = rows.iter().filter(|r| r.function.ends_with("_many")).map(|r| r.robot.as_str()).collect();
@@ -39,6 +46,7 @@ pub(crate) fn markdown(rows: &[Row]) -> String {
                 let many = ns(rows, robot, &format!("{function}_many"), implementation);
                 cells.push(one.map_or_else(dash, |t| format!("{t:.1}")));
                 cells.push(match (one, many) {
+                    (Some(_), Some(many)) if LOOPED.contains(&function) => format!("{many:.1} (the loop)"),
                     (Some(one), Some(many)) => {
                         let ok = many <= one;
                         (met, all) = (met + usize::from(ok), all + 1);
@@ -50,7 +58,8 @@ pub(crate) fn markdown(rows: &[Row]) -> String {
             out.push_str(&line(&cells));
         }
     }
-    out.push_str(&format!("\n{met} of {all} batches take at most their loop's time per configuration.\n"));
+    let looped = LOOPED.map(|f| format!("`{f}_many`")).join(", ");
+    out.push_str(&format!("\n{met} of {all} batches on lanes take at most their loop's time per configuration; {looped} is the loop.\n"));
     out
 }
 
@@ -77,9 +86,9 @@ mod tests {
         let md = markdown(&r);
         let lines: Vec<&str> = md.lines().collect();
         assert_eq!(lines[0], "| robot | type | `fk` loop | `fk_many` | `jacobian` loop | `jacobian_many` | `inverse_dynamics` loop | `inverse_dynamics_many` |");
-        assert_eq!(lines[2], "| puma560 | f64 | 50.0 | 40.0 (0.80× ✓) | 50.0 | 60.0 (1.20× ✗) | — | — |");
+        assert_eq!(lines[2], "| puma560 | f64 | 50.0 | 40.0 (0.80× ✓) | 50.0 | 60.0 (the loop) | — | — |");
         assert_eq!(lines[3], "| puma560 | f32 | 70.0 | 20.0 (0.29× ✓) | — | — | — | — |");
-        assert_eq!(lines[5], "2 of 3 batches take at most their loop's time per configuration.");
+        assert_eq!(lines[5], "2 of 2 batches on lanes take at most their loop's time per configuration; `jacobian_many` is the loop.");
     }
 
     #[test]
