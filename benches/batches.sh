@@ -30,5 +30,5 @@ for target in default native; do
   dirs=()
   for r in $(seq 1 "$R"); do dirs+=(--criterion "$out/$target-$r"); done
   cargo run -q -p denavit-bench-report -- "${dirs[@]}" --out "$out/$target" --table "$out/$target.md" > /dev/null
-  sed -n '/`fk` loop/,/batches take/p' "$out/$target.md"
+  sed -n '/`fk` loop/,/is the loop/p' "$out/$target.md"
 done

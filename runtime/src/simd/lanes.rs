@@ -154,11 +154,11 @@ macro_rules! lanes_of {
 }
 
 #[cfg(target_feature = "avx")]
-lanes_of!(wide::f64x4, f64, F64_LANES, f64_lanes::sin_cos_all);
+lanes_of!(wide::f64x4, f64, F64_LANES, f64_lanes::sin_cos_inlined);
 #[cfg(target_feature = "avx")]
 lanes_of!(wide::f32x8, f32, F32_LANES, f32_lanes::sin_cos_all);
 #[cfg(not(target_feature = "avx"))]
-lanes_of!(wide::f64x2, f64, F64_LANES, f64_lanes::sin_cos_all);
+lanes_of!(wide::f64x2, f64, F64_LANES, f64_lanes::sin_cos_inlined);
 #[cfg(not(target_feature = "avx"))]
 lanes_of!(wide::f32x4, f32, F32_LANES, f32_lanes::sin_cos_all);
 

@@ -42,6 +42,14 @@ const C: [f64; 6] = [
 /// outside the fast range (and NaN, ±∞, which it makes NaN).
 #[inline]
 pub(crate) fn sin_cos_all<const K: usize>(x: [f64; K]) -> ([f64; K], [f64; K]) {
+    sin_cos_inlined(x)
+}
+
+/// [`sin_cos_all`], always inlined: the lanes' call, one vector of configurations per
+/// angle. Out of line, its argument went through the stack as two 8-byte stores that the
+/// call's 16-byte load could not forward from, and `fk_many` took twice its time.
+#[inline(always)]
+pub(crate) fn sin_cos_inlined<const K: usize>(x: [f64; K]) -> ([f64; K], [f64; K]) {
     let (mut s, mut c) = ([0.0; K], [0.0; K]);
     for i in 0..K {
         (s[i], c[i]) = lane(x[i]);
