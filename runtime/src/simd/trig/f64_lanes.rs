@@ -40,7 +40,11 @@ const C: [f64; 6] = [
 
 /// sin and cos of each angle: [`lane`] for all, then the scalar libm path for those
 /// outside the fast range (and NaN, ±∞, which it makes NaN).
-#[inline]
+///
+/// Out of line: inlined (as LLVM chose once [`sin_cos_inlined`] split from it), the
+/// SCARA's scalar fk and J took 6 % and 17 % more instructions; out of line, the iiwa's and
+/// the Panda's scalar fk take 3 % more than when LLVM inlined their 8 angles itself.
+#[inline(never)]
 pub(crate) fn sin_cos_all<const K: usize>(x: [f64; K]) -> ([f64; K], [f64; K]) {
     sin_cos_inlined(x)
 }
