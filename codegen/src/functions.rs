@@ -144,7 +144,7 @@ pub fn derivatives(model: &DynamicsModel) -> Vec<Function> {
             name: "inverse_dynamics_derivatives",
             parts: vec![
                 part("∂τ/∂q, by differentiating the Newton–Euler τ", &dv.dtau_dq),
-                part("∂τ/∂q̇", &dv.dtau_dqd),
+                part(if dv.dtau_dqd_by_symbols { "∂τ/∂q̇ = 2 C(q, q̇), by the Christoffel symbols" } else { "∂τ/∂q̇" }, &dv.dtau_dqd),
             ],
             named: Vec::new(),
         },

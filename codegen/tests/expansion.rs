@@ -59,7 +59,7 @@ fn every_quantity_of_the_puma_is_marked_once_in_its_function() {
         ("inverse_dynamics_lanes", "τ = D q̈ + C q̇ + G, by Newton–Euler"),
         ("try_forward_dynamics", "q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ"),
         ("inverse_dynamics_derivatives", "∂τ/∂q, by differentiating the Newton–Euler τ"),
-        ("inverse_dynamics_derivatives", "∂τ/∂q̇"),
+        ("inverse_dynamics_derivatives", "∂τ/∂q̇ = 2 C(q, q̇), by the Christoffel symbols"),
         ("try_mass_matrix_inverse", "D⁻¹ = Lᵀ⁻¹ diag(p)⁻¹ L⁻¹, by D = L diag(p) Lᵀ"),
         ("try_forward_dynamics_derivatives", "∂q̈/∂q = −D⁻¹ ∂τ/∂q at q̈"),
         ("try_forward_dynamics_derivatives", "∂q̈/∂q̇ = −D⁻¹ ∂τ/∂q̇ at q̈"),

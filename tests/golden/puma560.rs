@@ -42,9 +42,9 @@
 /// | `inverse_dynamics` | 142 | 194 | 0 | 0 | 0 | 5 | 0 |
 /// | `bias` | 122 | 182 | 1 | 0 | 0 | 5 | 0 |
 /// | `forward_dynamics` | 273 | 373 | 0 | 6 | 0 | 5 | 0 |
-/// | `inverse_dynamics_derivatives` | 704 | 949 | 6 | 0 | 0 | 5 | 0 |
+/// | `inverse_dynamics_derivatives` | 637 | 808 | 6 | 0 | 0 | 5 | 0 |
 /// | `mass_matrix_inverse` | 170 | 225 | 6 | 6 | 0 | 4 | 0 |
-/// | `forward_dynamics_derivatives` | 1299 | 1657 | 16 | 6 | 0 | 5 | 0 |
+/// | `forward_dynamics_derivatives` | 1231 | 1515 | 16 | 6 | 0 | 5 | 0 |
 /// | `ik_all` | 246 | 452 | 78 | 24 | 35 | 8 | 30 |
 /// | `regressor` | 537 | 807 | 38 | 0 | 0 | 5 | 0 |
 /// | `base_regressor` | 377 | 566 | 28 | 0 | 0 | 5 | 0 |
@@ -2067,7 +2067,7 @@ impl<
 > ::denavit::__private::denavit_runtime::DynamicsDerivatives<T, 6> for Puma560 {
     /// (∂τ/∂q, ∂τ/∂q̇) at (q, q̇, q̈), N×N each, entry (i, j) = ∂τ_i/∂q_j, ∂τ_i/∂q̇_j: the customized Newton–Euler τ differentiated symbolically at expansion (∂τ/∂q̈ is D(q)).
     ///
-    /// Straight-line code: 949 mul, 704 add, 6 neg, 0 div, 0 sqrt, 5 sin_cos.
+    /// Straight-line code: 808 mul, 637 add, 6 neg, 0 div, 0 sqrt, 5 sin_cos.
     #[inline]
     fn inverse_dynamics_derivatives(
         &self,
@@ -2111,12 +2111,37 @@ impl<
         let k23: T = convert(0.0057599999999999995);
         let k24: T = convert(37.2347379);
         let k25: T = convert(1.024164);
-        let k26: T = convert(-0.00064216);
-        let k27: T = convert(0.6903913435000002);
-        let k28: T = convert(0.023751);
-        let two_d3: T = convert(0.3001);
-        let k29: T = convert(0.7697525880000002);
-        let k30: T = convert(0.02191385);
+        let k26: T = convert(-0.00005846399999999999);
+        let k27: T = convert(0.00011692799999999998);
+        let k28: T = convert(0.00020216);
+        let k29: T = convert(0.0012435839999999998);
+        let k30: T = convert(0.0003021600000000001);
+        let k31: T = convert(0.0004321439999999999);
+        let k32: T = convert(0.00005846399999999999);
+        let k33: T = convert(0.00080864);
+        let k34: T = convert(0.00040432);
+        let k35: T = convert(0.0024871679999999997);
+        let k36: T = convert(0.0006043200000000002);
+        let k37: T = convert(0.00042216);
+        let k38: T = convert(0.00022);
+        let k39: T = convert(0.3239198455000001);
+        let k40: T = convert(0.022546398000000002);
+        let k41: T = convert(0.0038075187499999994);
+        let k42: T = convert(0.13848166650000002);
+        let k43: T = convert(0.0007699999999999999);
+        let k44: T = convert(0.00023385599999999995);
+        let k45: T = convert(0.004974335999999999);
+        let k46: T = convert(0.6478396910000002);
+        let k47: T = convert(0.045092796000000004);
+        let k48: T = convert(0.004173999000000001);
+        let k49: T = convert(1.9257810475000001);
+        let k50: T = convert(0.008347998000000002);
+        let k51: T = convert(0.02191385);
+        let k52: T = convert(0.7697525880000002);
+        let k53: T = convert(0.011273199000000001);
+        let k54: T = convert(0.00107216);
+        let k55: T = convert(0.023751);
+        let k56: T = convert(0.6903913435000002);
         // sin and cos of the joint angles
         let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_padded([
             q[1],
@@ -2143,496 +2168,470 @@ impl<
         let t14 = k2 * t10;
         let t15 = k2 * t9;
         let t16 = k2 * t4;
-        let t17 = k3 * qd[1];
-        let t18 = t17 + (k4 * t3 + t16);
-        let t19 = k2 * t3;
-        let t20 = k5 * qd[1];
-        let t21 = t19 + t20;
-        let t22 = k6 * qd[1] + (k3 * t3 + k5 * t4);
-        let t23 = t4 * t22;
-        let t24 = t3 * t22;
-        let t25 = d3 * t6;
-        let t26 = d3 * t5;
-        let t27 = a2_d4 * (t8 - t10) - d3 * (qd[0] * qd[0]);
-        let t28 = t1 + (t25 - a2_d4 * (t11 + qd[1] * qd[1]));
-        let t29 = t2 + (a2_d4 * (qdd[1] + t12) - t26);
-        let t30 = c3 * t28 + s3 * t29;
-        let t31 = c3 * t29 - s3 * t28;
-        let t32 = c3 * t3 + s3 * t4;
-        let t33 = c3 * t4 - s3 * t3;
-        let t34 = qd[1] + qd[2];
-        let t35 = c3 * t9 + s3 * t10 + qd[2] * t33;
-        let t36 = c3 * t10 - s3 * t9 - qd[2] * t32;
-        let t37 = qdd[1] + qdd[2];
+        let t17 = k3 * qd[1] + (k4 * t3 + t16);
+        let t18 = k2 * t3;
+        let t19 = t18 + k5 * qd[1];
+        let t20 = k6 * qd[1] + (k3 * t3 + k5 * t4);
+        let t21 = t4 * t20;
+        let t22 = t3 * t20;
+        let t23 = d3 * t6;
+        let t24 = d3 * t5;
+        let t25 = a2_d4 * (t8 - t10) - d3 * (qd[0] * qd[0]);
+        let t26 = t1 + (t23 - a2_d4 * (t11 + qd[1] * qd[1]));
+        let t27 = t2 + (a2_d4 * (qdd[1] + t12) - t24);
+        let t28 = c3 * t26 + s3 * t27;
+        let t29 = c3 * t27 - s3 * t26;
+        let t30 = c3 * t3 + s3 * t4;
+        let t31 = c3 * t4 - s3 * t3;
+        let t32 = qd[1] + qd[2];
+        let t33 = c3 * t9 + s3 * t10 + qd[2] * t31;
+        let t34 = c3 * t10 - s3 * t9 - qd[2] * t30;
+        let t35 = qdd[1] + qdd[2];
+        let t36 = t30 * t30;
+        let t37 = t31 * t31;
         let t38 = t32 * t32;
-        let t39 = t33 * t33;
-        let t40 = t34 * t34;
-        let t41 = t39 + t40;
-        let t42 = t32 * t33;
-        let t43 = t42 - t37;
-        let t44 = t37 + t42;
-        let t45 = t38 + t40;
-        let t46 = t32 * t34 - t36;
-        let t47 = t35 + t33 * t34;
-        let t48 = k7 * t36;
-        let t49 = k7 * t35;
-        let t50 = k7 * t33;
-        let t51 = k8 * t32 + t50;
-        let t52 = k7 * t32;
-        let t53 = k9 * t34;
-        let t54 = t52 + t53;
-        let t55 = k9 * t33 + k10 * t34;
-        let t56 = t33 * t55;
-        let t57 = t32 * t55;
-        let t58 = t30 + (a2_d4 * t43 - a3 * t41);
-        let t59 = t31 + (a3 * t44 - a2_d4 * t45);
-        let t60 = t27 + (a3 * t46 + a2_d4 * t47);
-        let t61 = c4 * t58 - s4 * t60;
-        let t62 = s4 * t58 + c4 * t60;
-        let t63 = c4 * t32 - s4 * t34;
-        let t64 = s4 * t32 + c4 * t34;
-        let t65 = qd[3] + t33;
-        let t66 = c4 * t35 - s4 * t37 - qd[3] * t64;
-        let t67 = s4 * t35 + c4 * t37 + qd[3] * t63;
-        let t68 = qdd[3] + t36;
-        let t69 = k11 * t63;
-        let t70 = k12 * t65;
-        let t71 = t64 * t70;
-        let t72 = t63 * t70;
-        let t73 = c5 * t63 + s5 * t65;
-        let t74 = c5 * t65 - s5 * t63;
-        let t75 = qd[4] + t64;
-        let t76 = c5 * t66 + s5 * t68 + qd[4] * t74;
-        let t77 = c5 * t68 - s5 * t66 - qd[4] * t73;
-        let t78 = qdd[4] + t67;
-        let t79 = t73 * t73;
-        let t80 = t73 * t74;
-        let t81 = k13 * (t80 - t78);
-        let t82 = k13 * (t79 + t75 * t75);
-        let t83 = k13 * (t76 + t74 * t75);
-        let t84 = k14 * t73;
-        let t85 = k15 * t75;
-        let t86 = t74 * t85;
-        let t87 = t73 * t85;
-        let t88 = c6 * t73 - s6 * t75;
-        let t89 = s6 * t73 + c6 * t75;
-        let t90 = k16 * (qd[5] + t74);
-        let t91 = t89 * t90;
-        let t92 = t88 * t90;
-        let t93 = k13 * t62 + (k14 * t76 + t86) + (s6 * t92 - c6 * t91);
-        let t94 = t75 * t84 - t87 + k16 * (qdd[5] + t77);
-        let t95 = c5 * t81;
-        let t96 = s5 * t82;
-        let t97 = t95 + t96;
-        let t98 = s5 * t81;
-        let t99 = c5 * t82;
-        let t100 = c5 * t93;
-        let t101 = s5 * t94;
-        let t102 = s5 * t93;
-        let t103 = c5 * t94;
-        let t104 = k11 * t66 - t71 + (t100 - t101);
-        let t105 = t65 * t69 - t72
-            - (k15 * t78 - t74 * t84 - k13 * (c5 * t61 + s5 * t59)
-                + (s6 * t91 + c6 * t92));
-        let t106 = c4 * t97;
-        let t107 = s4 * t83;
-        let t108 = s4 * t97;
-        let t109 = c4 * t83;
-        let t110 = t109 - t108;
-        let t111 = c4 * t104;
-        let t112 = s4 * t105;
-        let t113 = a2_d4 * t110
-            + (k17 * t27 + (k8 * t35 + t48 + (t56 - t34 * t54)) + (t111 - t112));
-        let t114 = t49 + k9 * t37 + (t34 * t51 - t57) - k18 * t27
-            + (k12 * t68 + t64 * t69 + (t102 + t103)) - a3 * t110;
-        let t115 = k17 * t43 - k18 * t41 + (t106 + t107);
-        let t116 = k18 * t44 - k17 * t45 + (t98 - t99);
-        let t117 = c3 * t115;
-        let t118 = s3 * t116;
-        let t119 = s3 * t115;
-        let t120 = c3 * t116;
-        let t121 = c3 * t113;
-        let t122 = s3 * t114;
-        let t123 = s3 * t113;
-        let t124 = c3 * t114;
-        let t125 = k3 * t4 - k5 * t3;
-        let t126 = s4 * t33;
-        let t127 = c4 * t36 - qd[3] * t126;
-        let t128 = c5 * t32;
-        let t129 = c4 * t33;
-        let t130 = t128 + s5 * t129;
-        let t131 = c5 * t127 - s5 * t35 - qd[4] * t130;
-        let t132 = k13 * (t131 + (t74 * t126 - t75 * t130));
-        let t133 = s5 * t32;
-        let t134 = c5 * t129 - t133;
-        let t135 = s4 * t36 + qd[3] * t129;
-        let t136 = k13 * (t74 * t134 - t73 * t130 - t135);
-        let t137 = k13 * (two * (t73 * t134) + two * (t75 * t126));
-        let t138 = c5 * t136 + s5 * t137;
-        let t139 = c4 * t132 - s4 * t138;
-        let t140 = a2_d4 * t139;
-        let t141 = k9 * t32;
-        let t142 = k8 * t36 - t49 - (t57 + t33 * t141 + t34 * t50);
-        let t143 = k12 * t32;
-        let t144 = k11 * t127 - (t70 * t126 - t64 * t143);
-        let t145 = t2 + (two_a2_d4 * t12 - t26);
-        let t146 = a2_d4 * (t11 - t3 * t3) - t25 - t1;
-        let t147 = c3 * t145 + s3 * t146;
-        let t148 = t39 - t38;
-        let t149 = a2_d4 * t148 + two_a3 * t42;
-        let t150 = t147 + t149;
-        let t151 = a3 * t47 - a2_d4 * t46;
-        let t152 = a2_d4 * t13 + t151;
-        let t153 = k15 * t126;
-        let t154 = k14 * t131 + (t74 * t153 - t85 * t130);
-        let t155 = k16 * t130;
-        let t156 = t90 * (c6 * t134 - s6 * t126) - t88 * t155;
-        let t157 = t90 * (s6 * t134 + c6 * t126) - t89 * t155;
-        let t158 = s6 * t156 - c6 * t157;
-        let t159 = k13 * (s4 * t150 + c4 * t152) + t154 + t158;
-        let t160 = k14 * t134;
-        let t161 = k16 * (c5 * t35 + s5 * t127 + qd[4] * t134);
-        let t162 = -t161;
-        let t163 = t84 * t126 + t75 * t160 - (t85 * t134 + t73 * t153) - t161;
-        let t164 = s5 * t163;
-        let t165 = t144 + (c5 * t159 - t164);
-        let t166 = k11 * t129;
-        let t167 = t65 * t166 - t32 * t69 - (t70 * t129 - t63 * t143);
-        let t168 = k15 * t135 - (t74 * t160 - t84 * t130);
-        let t169 = c3 * t146 - s3 * t145;
-        let t170 = a3 * t148 - two_a2_d4 * t42;
-        let t171 = s6 * t157 + c6 * t156;
-        let t172 = t168 - k13 * (c5 * (c4 * t150 - s4 * t152) + s5 * (t169 + t170))
-            + t171;
-        let t173 = t167 - t172;
-        let t174 = t140 + (k19 * t13 + t142 + (c4 * t165 - s4 * t173));
-        let t175 = k8 * t33 - t52;
-        let t176 = t48 + (t34 * t175 - (t56 - t32 * t141));
-        let t177 = t69 * t126 + t64 * t166 - k12 * t35;
-        let t178 = c5 * t163;
-        let t179 = t177 + (s5 * t159 + t178);
-        let t180 = a3 * t139;
-        let t181 = t176 - k20 * t13 + t179 - t180;
-        let t182 = c4 * t138 + s4 * t132;
-        let t183 = k17 * t148 + k21 * t42 + t182;
-        let t184 = s3 * t183;
-        let t185 = s5 * t136 - c5 * t137;
-        let t186 = k18 * t148 - k22 * t42 + t185;
-        let t187 = c3 * t186;
-        let t188 = t184 + t187;
-        let t189 = c3 * t183;
-        let t190 = s3 * t186;
-        let t191 = a2_d4 * (t139 + (k18 * t47 - k17 * t46));
-        let t192 = k4 * t4 - t19;
-        let t193 = c2
-            * (k3 * qdd[1] + (k4 * t9 + t14) + (t23 - qd[1] * t21) + (t121 - t122)
-                - d3 * (t119 + t120))
+        let t39 = t37 + t38;
+        let t40 = t30 * t31;
+        let t41 = t40 - t35;
+        let t42 = t35 + t40;
+        let t43 = t36 + t38;
+        let t44 = t30 * t32 - t34;
+        let t45 = t33 + t31 * t32;
+        let t46 = k7 * t34;
+        let t47 = k7 * t33;
+        let t48 = k7 * t31;
+        let t49 = k8 * t30 + t48;
+        let t50 = k7 * t30;
+        let t51 = t50 + k9 * t32;
+        let t52 = k9 * t31 + k10 * t32;
+        let t53 = t31 * t52;
+        let t54 = t30 * t52;
+        let t55 = t28 + (a2_d4 * t41 - a3 * t39);
+        let t56 = t29 + (a3 * t42 - a2_d4 * t43);
+        let t57 = t25 + (a3 * t44 + a2_d4 * t45);
+        let t58 = c4 * t55 - s4 * t57;
+        let t59 = s4 * t55 + c4 * t57;
+        let t60 = c4 * t30 - s4 * t32;
+        let t61 = s4 * t30 + c4 * t32;
+        let t62 = qd[3] + t31;
+        let t63 = c4 * t33 - s4 * t35 - qd[3] * t61;
+        let t64 = s4 * t33 + c4 * t35 + qd[3] * t60;
+        let t65 = qdd[3] + t34;
+        let t66 = k11 * t60;
+        let t67 = k12 * t62;
+        let t68 = t61 * t67;
+        let t69 = t60 * t67;
+        let t70 = c5 * t60 + s5 * t62;
+        let t71 = c5 * t62 - s5 * t60;
+        let t72 = qd[4] + t61;
+        let t73 = c5 * t63 + s5 * t65 + qd[4] * t71;
+        let t74 = c5 * t65 - s5 * t63 - qd[4] * t70;
+        let t75 = qdd[4] + t64;
+        let t76 = t70 * t70;
+        let t77 = t70 * t71;
+        let t78 = k13 * (t77 - t75);
+        let t79 = k13 * (t76 + t72 * t72);
+        let t80 = k13 * (t73 + t71 * t72);
+        let t81 = k14 * t70;
+        let t82 = k15 * t72;
+        let t83 = t71 * t82;
+        let t84 = t70 * t82;
+        let t85 = c6 * t70 - s6 * t72;
+        let t86 = s6 * t70 + c6 * t72;
+        let t87 = k16 * (qd[5] + t71);
+        let t88 = t86 * t87;
+        let t89 = t85 * t87;
+        let t90 = k13 * t59 + (k14 * t73 + t83) + (s6 * t89 - c6 * t88);
+        let t91 = t72 * t81 - t84 + k16 * (qdd[5] + t74);
+        let t92 = c5 * t78;
+        let t93 = s5 * t79;
+        let t94 = t92 + t93;
+        let t95 = s5 * t78;
+        let t96 = c5 * t79;
+        let t97 = c5 * t90;
+        let t98 = s5 * t91;
+        let t99 = s5 * t90;
+        let t100 = c5 * t91;
+        let t101 = k11 * t63 - t68 + (t97 - t98);
+        let t102 = t62 * t66 - t69
+            - (k15 * t75 - t71 * t81 - k13 * (c5 * t58 + s5 * t56)
+                + (s6 * t88 + c6 * t89));
+        let t103 = c4 * t94;
+        let t104 = s4 * t80;
+        let t105 = s4 * t94;
+        let t106 = c4 * t80;
+        let t107 = t106 - t105;
+        let t108 = c4 * t101;
+        let t109 = s4 * t102;
+        let t110 = a2_d4 * t107
+            + (k17 * t25 + (k8 * t33 + t46 + (t53 - t32 * t51)) + (t108 - t109));
+        let t111 = t47 + k9 * t35 + (t32 * t49 - t54) - k18 * t25
+            + (k12 * t65 + t61 * t66 + (t99 + t100)) - a3 * t107;
+        let t112 = k17 * t41 - k18 * t39 + (t103 + t104);
+        let t113 = k18 * t42 - k17 * t43 + (t95 - t96);
+        let t114 = c3 * t112;
+        let t115 = s3 * t113;
+        let t116 = s3 * t112;
+        let t117 = c3 * t113;
+        let t118 = c3 * t110;
+        let t119 = s3 * t111;
+        let t120 = s3 * t110;
+        let t121 = c3 * t111;
+        let t122 = k3 * t4 - k5 * t3;
+        let t123 = s4 * t31;
+        let t124 = c4 * t34 - qd[3] * t123;
+        let t125 = c4 * t31;
+        let t126 = c5 * t30 + s5 * t125;
+        let t127 = c5 * t124 - s5 * t33 - qd[4] * t126;
+        let t128 = k13 * (t127 + (t71 * t123 - t72 * t126));
+        let t129 = c5 * t125 - s5 * t30;
+        let t130 = s4 * t34 + qd[3] * t125;
+        let t131 = k13 * (t71 * t129 - t70 * t126 - t130);
+        let t132 = k13 * (two * (t70 * t129) + two * (t72 * t123));
+        let t133 = c5 * t131 + s5 * t132;
+        let t134 = c4 * t128 - s4 * t133;
+        let t135 = a2_d4 * t134;
+        let t136 = k9 * t30;
+        let t137 = k8 * t34 - t47 - (t54 + t31 * t136 + t32 * t48);
+        let t138 = k12 * t30;
+        let t139 = k11 * t124 - (t67 * t123 - t61 * t138);
+        let t140 = t2 + (two_a2_d4 * t12 - t24);
+        let t141 = a2_d4 * (t11 - t3 * t3) - t23 - t1;
+        let t142 = c3 * t140 + s3 * t141;
+        let t143 = t37 - t36;
+        let t144 = a2_d4 * t143 + two_a3 * t40;
+        let t145 = t142 + t144;
+        let t146 = a3 * t45 - a2_d4 * t44;
+        let t147 = a2_d4 * t13 + t146;
+        let t148 = k15 * t123;
+        let t149 = k14 * t127 + (t71 * t148 - t82 * t126);
+        let t150 = k16 * t126;
+        let t151 = t87 * (c6 * t129 - s6 * t123) - t85 * t150;
+        let t152 = t87 * (s6 * t129 + c6 * t123) - t86 * t150;
+        let t153 = s6 * t151 - c6 * t152;
+        let t154 = k13 * (s4 * t145 + c4 * t147) + t149 + t153;
+        let t155 = k14 * t129;
+        let t156 = k16 * (c5 * t33 + s5 * t124 + qd[4] * t129);
+        let t157 = -t156;
+        let t158 = t81 * t123 + t72 * t155 - (t82 * t129 + t70 * t148) - t156;
+        let t159 = s5 * t158;
+        let t160 = t139 + (c5 * t154 - t159);
+        let t161 = k11 * t125;
+        let t162 = t62 * t161 - t30 * t66 - (t67 * t125 - t60 * t138);
+        let t163 = k15 * t130 - (t71 * t155 - t81 * t126);
+        let t164 = c3 * t141 - s3 * t140;
+        let t165 = a3 * t143 - two_a2_d4 * t40;
+        let t166 = s6 * t152 + c6 * t151;
+        let t167 = t163 - k13 * (c5 * (c4 * t145 - s4 * t147) + s5 * (t164 + t165))
+            + t166;
+        let t168 = t162 - t167;
+        let t169 = t135 + (k19 * t13 + t137 + (c4 * t160 - s4 * t168));
+        let t170 = k8 * t31 - t50;
+        let t171 = t46 + (t32 * t170 - (t53 - t30 * t136));
+        let t172 = t66 * t123 + t61 * t161 - k12 * t33;
+        let t173 = c5 * t158;
+        let t174 = t172 + (s5 * t154 + t173);
+        let t175 = a3 * t134;
+        let t176 = t171 - k20 * t13 + t174 - t175;
+        let t177 = c4 * t133 + s4 * t128;
+        let t178 = k17 * t143 + k21 * t40 + t177;
+        let t179 = s3 * t178;
+        let t180 = s5 * t131 - c5 * t132;
+        let t181 = k18 * t143 - k22 * t40 + t180;
+        let t182 = c3 * t181;
+        let t183 = t179 + t182;
+        let t184 = c3 * t178;
+        let t185 = s3 * t181;
+        let t186 = a2_d4 * (t134 + (k18 * t45 - k17 * t44));
+        let t187 = k4 * t4 - t18;
+        let t188 = c2
+            * (k3 * qdd[1] + (k4 * t9 + t14) + (t21 - qd[1] * t19) + (t118 - t119)
+                - d3 * (t116 + t117))
             + s2
-                * (k4 * t10 - t15 + (t4 * t125 - t24 - qd[1] * t16)
-                    + (c3 * t174 - s3 * t181) - d3 * t188)
+                * (k4 * t10 - t15 + (t4 * t122 - t22 - qd[1] * t16)
+                    + (c3 * t169 - s3 * t176) - d3 * t183)
             + (c2
-                * (d3 * (t189 - t190) - t191
-                    + (t14 + (qd[1] * t192 - (t23 + t3 * t125))
-                        + (s3 * t174 + c3 * t181)))
+                * (d3 * (t184 - t185) - t186
+                    + (t14 + (qd[1] * t187 - (t21 + t3 * t122))
+                        + (s3 * t169 + c3 * t176)))
                 - s2
-                    * (d3 * (t117 - t118) - a2_d4 * (k18 * t46 + k17 * t47 + t110)
-                        + (t15 + k5 * qdd[1] + (qd[1] * t18 - t24) + (t123 + t124))));
-        let t194 = t31 + t149;
-        let t195 = t158 + (t154 + k13 * (s4 * t194 + c4 * t151));
-        let t196 = t144 + (c5 * t195 - t164);
-        let t197 = t171
-            + (t168 - k13 * (c5 * (c4 * t194 - s4 * t151) + s5 * (t170 - t30)));
-        let t198 = t167 - t197;
-        let t199 = t140 + (t142 + (c4 * t196 - s4 * t198));
-        let t200 = t177 + (t178 + s5 * t195);
-        let t201 = t176 + t200 - t180;
-        let t202 = t117 + t184 + (t187 - t118);
-        let t203 = s2 * (c3 * t199 - t123 - (t124 + s3 * t201) - d3 * t202)
+                    * (d3 * (t114 - t115) - a2_d4 * (k18 * t44 + k17 * t45 + t107)
+                        + (t15 + k5 * qdd[1] + (qd[1] * t17 - t22) + (t120 + t121))));
+        let t189 = t29 + t144;
+        let t190 = t153 + (t149 + k13 * (s4 * t189 + c4 * t146));
+        let t191 = t139 + (c5 * t190 - t159);
+        let t192 = t166
+            + (t163 - k13 * (c5 * (c4 * t189 - s4 * t146) + s5 * (t165 - t28)));
+        let t193 = t162 - t192;
+        let t194 = t135 + (t137 + (c4 * t191 - s4 * t193));
+        let t195 = t172 + (t173 + s5 * t190);
+        let t196 = t171 + t195 - t175;
+        let t197 = t114 + t179 + (t182 - t115);
+        let t198 = s2 * (c3 * t194 - t120 - (t121 + s3 * t196) - d3 * t197)
             + c2
-                * (d3 * (t189 - t119 - (t120 + t190)) - t191
-                    + (t121 + s3 * t199 + (c3 * t201 - t122)));
-        let t204 = s5 * t64;
-        let t205 = qd[4] * t204 - c5 * t67;
-        let t206 = k13 * (t205 + (t75 * t204 + t63 * t74));
-        let t207 = c5 * t64;
-        let t208 = k13 * (t73 * t204 - t74 * t207 - t66);
-        let t209 = k13 * (two * (t63 * t75) - two * (t73 * t207));
-        let t210 = c5 * t208 + s5 * t209;
-        let t211 = c4 * t206 - t107 - (t106 + s4 * t210);
-        let t212 = a2_d4 * t211;
-        let t213 = k15 * t63;
-        let t214 = k16 * t204;
-        let t215 = t88 * t214 - t90 * (c6 * t207 + s6 * t63);
-        let t216 = t90 * (c6 * t63 - s6 * t207) + t89 * t214;
-        let t217 = k13 * t61 + (k14 * t205 + (t85 * t204 + t74 * t213))
-            + (s6 * t215 - c6 * t216);
-        let t218 = k14 * t207;
-        let t219 = k16 * (s5 * t67 + qd[4] * t207);
-        let t220 = t63 * t84 - t75 * t218 - (t73 * t213 - t85 * t207) + t219;
-        let t221 = c5 * t217 - s5 * t220 - (t72 + k11 * t67);
-        let t222 = k11 * t64;
-        let t223 = k15 * t66 - (t84 * t204 - t74 * t218) + k13 * (c5 * t62)
-            + (s6 * t216 + c6 * t215);
-        let t224 = t71 - t65 * t222 - t223;
-        let t225 = t212 + (c4 * t221 - s4 * t104 - (c4 * t105 + s4 * t224));
-        let t226 = t63 * t69 - t64 * t222 + (s5 * t217 + c5 * t220);
-        let t227 = t226 - a3 * t211;
-        let t228 = c4 * t210 - t108 + (t109 + s4 * t206);
-        let t229 = s5 * t208 - c5 * t209;
-        let t230 = s3 * t228 + c3 * t229;
-        let t231 = s2 * (c3 * t225 - s3 * t227 - d3 * t230)
-            + c2 * (d3 * (c3 * t228 - s3 * t229) - t212 + (s3 * t225 + c3 * t227));
-        let t232 = k13 * (t73 * t75 - t77);
-        let t233 = k13 * (t74 * t74 - t79);
-        let t234 = k23 * t80;
-        let t235 = c5 * t233 - t98 + (t99 + s5 * t234);
-        let t236 = c4 * t232 + s4 * t235;
-        let t237 = a2_d4 * t236;
+                * (d3 * (t184 - t116 - (t117 + t185)) - t186
+                    + (t118 + s3 * t194 + (c3 * t196 - t119)));
+        let t199 = s5 * t61;
+        let t200 = qd[4] * t199 - c5 * t64;
+        let t201 = k13 * (t200 + (t72 * t199 + t60 * t71));
+        let t202 = c5 * t61;
+        let t203 = k13 * (t70 * t199 - t71 * t202 - t63);
+        let t204 = k13 * (two * (t60 * t72) - two * (t70 * t202));
+        let t205 = c5 * t203 + s5 * t204;
+        let t206 = c4 * t201 - t104 - (t103 + s4 * t205);
+        let t207 = a2_d4 * t206;
+        let t208 = k15 * t60;
+        let t209 = k16 * t199;
+        let t210 = t85 * t209 - t87 * (c6 * t202 + s6 * t60);
+        let t211 = t87 * (c6 * t60 - s6 * t202) + t86 * t209;
+        let t212 = k13 * t58 + (k14 * t200 + (t82 * t199 + t71 * t208))
+            + (s6 * t210 - c6 * t211);
+        let t213 = k14 * t202;
+        let t214 = k16 * (s5 * t64 + qd[4] * t202);
+        let t215 = t60 * t81 - t72 * t213 - (t70 * t208 - t82 * t202) + t214;
+        let t216 = c5 * t212 - s5 * t215 - (t69 + k11 * t64);
+        let t217 = k11 * t61;
+        let t218 = k15 * t63 - (t81 * t199 - t71 * t213) + k13 * (c5 * t59)
+            + (s6 * t211 + c6 * t210);
+        let t219 = t68 - t62 * t217 - t218;
+        let t220 = t207 + (c4 * t216 - s4 * t101 - (c4 * t102 + s4 * t219));
+        let t221 = t60 * t66 - t61 * t217 + (s5 * t212 + c5 * t215);
+        let t222 = t221 - a3 * t206;
+        let t223 = c4 * t205 - t105 + (t106 + s4 * t201);
+        let t224 = s5 * t203 - c5 * t204;
+        let t225 = s3 * t223 + c3 * t224;
+        let t226 = s2 * (c3 * t220 - s3 * t222 - d3 * t225)
+            + c2 * (d3 * (c3 * t223 - s3 * t224) - t207 + (s3 * t220 + c3 * t222));
+        let t227 = k13 * (t70 * t72 - t74);
+        let t228 = k13 * (t71 * t71 - t76);
+        let t229 = k23 * t77;
+        let t230 = c5 * t228 - t95 + (t96 + s5 * t229);
+        let t231 = c4 * t227 + s4 * t230;
+        let t232 = a2_d4 * t231;
+        let t233 = k16 * t70;
+        let t234 = t87 * (c6 * t71) - t85 * t233;
+        let t235 = t87 * (s6 * t71) - t86 * t233;
+        let t236 = k14 * t74 - t84 + (s6 * t234 - c6 * t235);
+        let t237 = k14 * t71;
         let t238 = k16 * t73;
-        let t239 = t90 * (c6 * t74) - t88 * t238;
-        let t240 = t90 * (s6 * t74) - t89 * t238;
-        let t241 = k14 * t77 - t87 + (s6 * t239 - c6 * t240);
-        let t242 = k14 * t74;
-        let t243 = k16 * t76;
-        let t244 = -t243;
-        let t245 = t75 * t242 - t86 - t243;
-        let t246 = c5 * t241 - t102 - (t103 + s5 * t245);
-        let t247 = s6 * t240 + c6 * t239
-            - (t74 * t242 - t73 * t84 + k13 * (c5 * t59 - s5 * t61));
-        let t248 = c4 * t246 + s4 * t247 - t237;
-        let t249 = t100 + s5 * t241 + (c5 * t245 - t101);
-        let t250 = t249 + a3 * t236;
-        let t251 = c4 * t235 - s4 * t232;
-        let t252 = t95 + s5 * t233 - (c5 * t234 - t96);
-        let t253 = s3 * t251 + c3 * t252;
-        let t254 = s2 * (c3 * t248 - s3 * t250 - d3 * t253)
-            + c2 * (t237 + d3 * (c3 * t251 - s3 * t252) + (s3 * t248 + c3 * t250));
-        let t255 = a3 * t185 - a2_d4 * t182;
-        let t256 = t33 * t54 + t32 * t50 - (t33 * t175 - t32 * t51) - k9 * t35;
-        let t257 = t255 + (k18 * t169 - k17 * t147 + t256 - (s4 * t165 + c4 * t173));
-        let t258 = a2_d4 * t188
-            + (k3 * t10 - k5 * t9 + (t4 * t21 + t3 * t16 - (t4 * t192 - t3 * t18))
-                - (k24 * s2 + k25 * c2) + t257);
-        let t259 = t255 + (t256 - (k18 * t30 + k17 * t31) - (s4 * t196 + c4 * t198));
-        let t260 = a2_d4 * t202 + t259;
-        let t261 = a3 * t229 - a2_d4 * t228 - (t111 + s4 * t221 + (c4 * t224 - t112));
-        let t262 = a2_d4 * t230 + t261;
-        let t263 = a3 * t252 - a2_d4 * t251 - (s4 * t246 - c4 * t247);
-        let t264 = a2_d4 * t253 + t263;
-        // ∂τ/∂q̇
-        let t265 = s4 * s5;
-        let t266 = k16 * c5;
-        let t267 = k26 * c4;
-        let t268 = k14 * s5;
-        let t269 = s2 * c3 + c2 * s3;
-        let t270 = c2 * c3 - s2 * s3;
-        let t271 = k27 * s2 + k28 * c2;
-        let t272 = k16 * t265;
-        let t273 = s4 * c5;
-        let t274 = c4 * t269;
-        let t275 = -t238;
-        let t276 = c2 * qd[1];
-        let t277 = s2 * qd[1];
-        let t278 = k2 * s2;
-        let t279 = c3 * t276 - s3 * t277 + qd[2] * t270;
-        let t280 = s4 * t269;
-        let t281 = c4 * t279 - qd[3] * t280;
-        let t282 = c3 * t277 + s3 * t276 + qd[2] * t269;
-        let t283 = c5 * t270 - s5 * t274;
-        let t284 = c5 * t281 - s5 * t282 + qd[4] * t283;
-        let t285 = k13 * (t284 + (t75 * t283 + t74 * t280));
-        let t286 = s5 * t270 + c5 * t274;
-        let t287 = s4 * t279 + qd[3] * t274;
-        let t288 = k13 * (t74 * t286 + t73 * t283 - t287);
-        let t289 = k13 * (two * (t73 * t286) + two * (t75 * t280));
-        let t290 = c5 * t288 + s5 * t289;
-        let t291 = c4 * t285 - s4 * t290;
-        let t292 = two_a2_d4 * t277 - two_d3 * qd[0];
-        let t293 = k9 * t270;
-        let t294 = k7 * t269;
-        let t295 = k12 * t270;
-        let t296 = two_a2_d4 * (c2 * t4);
-        let t297 = a2_d4 * (s2 * t4 + c2 * t3);
-        let t298 = s3 * t297 - c3 * t296;
-        let t299 = t33 * t269 + t32 * t270;
-        let t300 = t33 * t270;
-        let t301 = t298 + (a2_d4 * t299 - two_a3 * t300);
-        let t302 = t282 + t34 * t269;
-        let t303 = t279 + t34 * t270;
-        let t304 = t292 + (a3 * t302 + a2_d4 * t303);
-        let t305 = k15 * t280;
-        let t306 = k16 * t283;
-        let t307 = t90 * (c6 * t286 - s6 * t280) + t88 * t306;
-        let t308 = t90 * (s6 * t286 + c6 * t280) + t89 * t306;
-        let t309 = k13 * (s4 * t301 + c4 * t304)
-            + (k14 * t284 + (t85 * t283 + t74 * t305)) + (s6 * t307 - c6 * t308);
-        let t310 = k14 * t286;
-        let t311 = k16 * (c5 * t282 + s5 * t281 + qd[4] * t286);
-        let t312 = -t311;
-        let t313 = t84 * t280 + t75 * t310 - (t85 * t286 + t73 * t305) - t311;
-        let t314 = k11 * t281 - (t70 * t280 + t64 * t295) + (c5 * t309 - s5 * t313);
-        let t315 = k11 * t274;
-        let t316 = c3 * t297 + s3 * t296;
-        let t317 = t32 * t269;
-        let t318 = k15 * t287 - (t84 * t283 + t74 * t310)
-            - k13
-                * (c5 * (c4 * t301 - s4 * t304)
-                    + s5 * (t316 + (a3 * t299 - two_a2_d4 * t317)))
-            + (s6 * t308 + c6 * t307);
-        let t319 = t69 * t270 + t65 * t315 - (t70 * t274 + t63 * t295) - t318;
-        let t320 = a2_d4 * t291
-            + (k17 * t292
-                + (k8 * t279 - k7 * t282 + (t55 * t270 + t33 * t293 - t34 * t294))
-                + (c4 * t314 - s4 * t319));
-        let t321 = k8 * t269 + k7 * t270;
-        let t322 = t69 * t280 + t64 * t315 - k12 * t282 + (s5 * t309 + c5 * t313);
-        let t323 = k7 * t279 + (t34 * t321 - (t55 * t269 + t32 * t293)) - k18 * t292
-            + t322 - a3 * t291;
-        let t324 = c4 * t290 + s4 * t285;
-        let t325 = k17 * t299 - k21 * t300 + t324;
-        let t326 = s5 * t288 - c5 * t289;
-        let t327 = k18 * t299 - k22 * t317 + t326;
-        let t328 = s3 * t325 + c3 * t327;
-        let t329 = k4 * s2 + k2 * c2;
-        let t330 = s2
-            * (k4 * t276 - k2 * t277 + (c2 * t22 - t4 * t271 - qd[1] * t278)
-                + (c3 * t320 - s3 * t323) - d3 * t328)
+        let t239 = -t238;
+        let t240 = t72 * t237 - t83 - t238;
+        let t241 = c5 * t236 - t99 - (t100 + s5 * t240);
+        let t242 = s6 * t235 + c6 * t234
+            - (t71 * t237 - t70 * t81 + k13 * (c5 * t56 - s5 * t58));
+        let t243 = c4 * t241 + s4 * t242 - t232;
+        let t244 = t97 + s5 * t236 + (c5 * t240 - t98);
+        let t245 = t244 + a3 * t231;
+        let t246 = c4 * t230 - s4 * t227;
+        let t247 = t92 + s5 * t228 - (c5 * t229 - t93);
+        let t248 = s3 * t246 + c3 * t247;
+        let t249 = s2 * (c3 * t243 - s3 * t245 - d3 * t248)
+            + c2 * (t232 + d3 * (c3 * t246 - s3 * t247) + (s3 * t243 + c3 * t245));
+        let t250 = a3 * t180 - a2_d4 * t177;
+        let t251 = t31 * t51 + t30 * t48 - (t31 * t170 - t30 * t49) - k9 * t33;
+        let t252 = t250 + (k18 * t164 - k17 * t142 + t251 - (s4 * t160 + c4 * t168));
+        let t253 = a2_d4 * t183
+            + (k3 * t10 - k5 * t9 + (t4 * t19 + t3 * t16 - (t4 * t187 - t3 * t17))
+                - (k24 * s2 + k25 * c2) + t252);
+        let t254 = t250 + (t251 - (k18 * t28 + k17 * t29) - (s4 * t191 + c4 * t193));
+        let t255 = a2_d4 * t197 + t254;
+        let t256 = a3 * t224 - a2_d4 * t223 - (t108 + s4 * t216 + (c4 * t219 - t109));
+        let t257 = a2_d4 * t225 + t256;
+        let t258 = a3 * t247 - a2_d4 * t246 - (s4 * t241 - c4 * t242);
+        let t259 = a2_d4 * t248 + t258;
+        // ∂τ/∂q̇ = 2 C(q, q̇), by the Christoffel symbols
+        let t260 = c4 * s5;
+        let t261 = s4 * s5;
+        let t262 = c4 * c5;
+        let t263 = k16 * s5;
+        let t264 = k26 * s5;
+        let t265 = k26 * c5;
+        let t266 = s2 * c3 + c2 * s3;
+        let t267 = c2 * c3 - s2 * s3;
+        let t268 = k27 * c2;
+        let t269 = c5 * c5;
+        let t270 = k28 * t269;
+        let t271 = k28 * c5;
+        let t272 = k29 + t271;
+        let t273 = k29 * s2;
+        let t274 = k30 - t270;
+        let t275 = c4 * t274;
+        let t276 = k31 * t260;
+        let t277 = k29 * c2;
+        let t278 = k29 - k29 * s3;
+        let t279 = t271 + t278;
+        let t280 = k32 + k29 * c3;
+        let t281 = c5 * (k28 * (s4 * s4));
+        let t282 = k33 * c5;
+        let t283 = k34 * c5;
+        let t284 = k35 + t283;
+        let t285 = k36 - k34 * t269;
+        let t286 = k35 + t271;
+        let t287 = k27 * s2;
+        let t288 = s5 * t272;
+        let t289 = t267 * t272;
+        let t290 = k32 * t266;
+        let t291 = t266 * t272;
+        let t292 = k32 * t267;
+        let t293 = t277 + t292 - t291;
+        let t294 = k29 * t266;
+        let t295 = k31 * (c4 * t267);
+        let t296 = k35 * t267;
+        let t297 = c4 * (t266 * t274);
+        let t298 = k32 - k28 * t260;
+        let t299 = k29 * t260;
+        let t300 = k29 + t283;
+        let t301 = k31 * s4;
+        let t302 = k37 - t270;
+        let t303 = s4 * t302;
+        let t304 = k29 * c5 + k19;
+        let t305 = c3 * t304 + s3 * (k20 - t299);
+        let t306 = s4 * (s5 * t280 - t275);
+        let t307 = s4 * (k38 + c5 * t279);
+        let t308 = c5 * t280;
+        let t309 = t264 + t275;
+        let t310 = s4 * t309;
+        let t311 = s4 * (k38 + c5 * t272);
+        let t312 = s5 * c5;
+        let t313 = c2 * t284;
+        let t314 = s2 * t286;
+        let t315 = s3 * (k39 + c5 * t286 - c4 * (t275 - k27 * s5));
+        let t316 = c3 * (k40 + k27 * c5 - c4 * (s5 * t284));
+        let t317 = c4 * (s5 * t279);
+        let t318 = c4 * t288;
+        let t319 = c4 * t308 + s5 * (t278 + t281);
+        let t320 = k32 * t262 + s5 * (k29 + t281);
+        let t321 = k29 * t267;
+        let t322 = t267 * (k41 - t276);
+        let t323 = t266 * (k42 + k31 * c5);
+        let t324 = c5 * t266;
+        let t325 = c5 * (c4 * t293 - t267 * (t301 + k28 * s5)) - k38 * (c4 * t266);
+        let t326 = t262 * t266 + s5 * t267;
+        let t327 = k43 * t266;
+        let t328 = t266 * t298;
+        let t329 = k38 * t267;
+        let t330 = s4 * (t329 + c5 * (t289 + t328));
+        let t331 = c3 * (k44 * t266 + t267 * (k45 + t282));
+        let t332 = c4 * (s2 * t274 - c3 * (t266 * t285));
+        let t333 = c3 * (t266 * (k45 + t283) - k44 * t267);
+        let t334 = c3 * (k46 * t266 - k47 * t267);
+        let t335 = k48 - k20 * s3 - t265 - t317 - c3 * (t304 + t316 - t315)
             + c2
-                * (d3 * (c3 * t325 - s3 * t327)
-                    - a2_d4 * (t291 + (k18 * t302 + k17 * t303))
-                    + (k2 * t276 + (qd[1] * t329 - (s2 * t22 - t3 * t271))
-                        + (s3 * t320 + c3 * t323)));
-        let t331 = t129 - c4 * qd[3];
-        let t332 = c5 * t331 - t133 + qd[4] * t265;
-        let t333 = k13 * (t332 + (t75 * t265 + c4 * t74));
-        let t334 = t126 - s4 * qd[3];
-        let t335 = k13 * (t73 * t265 - t74 * t273 - t334);
-        let t336 = k13 * (two * (c4 * t75) - two * (t73 * t273));
-        let t337 = c5 * t335 + s5 * t336;
-        let t338 = c4 * t333 - s4 * t337;
-        let t339 = a2_d4 * t338;
-        let t340 = t175 + (k10 * t33 - (t53 + t54));
-        let t341 = k11 * t331 - c4 * t70;
-        let t342 = two_a2_d4 * qd[1];
-        let t343 = c3 * t342;
-        let t344 = two_a3 * t34;
-        let t345 = t343 + t344;
-        let t346 = two_a3 * t32 + two_a2_d4 * t33;
-        let t347 = two_a2_d4 * t3 + t346;
-        let t348 = k14 * t332 + (t85 * t265 - t74 * t267);
-        let t349 = t88 * t272 - t90 * (c6 * t273 + c4 * s6);
-        let t350 = t90 * (c4 * c6 - s6 * t273) + t89 * t272;
-        let t351 = s6 * t349 - c6 * t350;
-        let t352 = k13 * (c4 * t347 - s4 * t345) + t348 + t351;
-        let t353 = k14 * t273;
-        let t354 = k16 * (qd[4] * t273 - (t128 + s5 * t331));
-        let t355 = c4 * t84 - t75 * t353 + (t85 * t273 + t73 * t267) + t354;
-        let t356 = s5 * t355;
-        let t357 = t341 + (c5 * t352 - t356);
-        let t358 = k11 * s4;
-        let t359 = s4 * t70 - t65 * t358;
-        let t360 = k15 * t334 - (t84 * t265 - t74 * t353);
-        let t361 = s3 * t342;
-        let t362 = two_a2_d4 * t34;
-        let t363 = s6 * t350 + c6 * t349;
-        let t364 = t360 - k13 * (s5 * (t361 - t362) - c5 * (c4 * t345 + s4 * t347))
-            + t363;
-        let t365 = t359 - t364;
-        let t366 = t339 + (k29 * t3 + t340 + (c4 * t357 - s4 * t365));
-        let t367 = t50 + (t51 - k10 * t32);
-        let t368 = c4 * t69 - t64 * t358 - t143;
-        let t369 = c5 * t355;
-        let t370 = t368 + (s5 * t352 + t369);
-        let t371 = a3 * t338;
-        let t372 = t367 - k30 * t3 + t370 - t371;
-        let t373 = c4 * t337 + s4 * t333;
-        let t374 = t373 - k21 * t34;
-        let t375 = s5 * t335 - c5 * t336;
-        let t376 = t375 - k22 * t34;
-        let t377 = s3 * t374 + c3 * t376;
-        let t378 = d3 * t377;
-        let t379 = d3 * (c3 * t374 - s3 * t376)
-            - a2_d4 * (t338 + (k21 * t32 + k22 * t33));
-        let t380 = s2 * (t192 + (k6 * t4 - (t20 + t21)) + (c3 * t366 - s3 * t372) - t378)
-            + c2 * (t379 + (t16 + (t17 + t18 - k6 * t3) + (s3 * t366 + c3 * t372)));
-        let t381 = t351 + (t348 + k13 * (c4 * t346 - s4 * t344));
-        let t382 = t341 + (c5 * t381 - t356);
-        let t383 = t363 + (t360 + k13 * (c5 * (c4 * t344 + s4 * t346) + s5 * t362));
-        let t384 = t359 - t383;
-        let t385 = t339 + (t340 + (c4 * t382 - s4 * t384));
-        let t386 = t368 + (t369 + s5 * t381);
-        let t387 = t367 + t386 - t371;
-        let t388 = s2 * (c3 * t385 - s3 * t387 - t378)
-            + c2 * (t379 + (s3 * t385 + c3 * t387));
-        let t389 = c5 * qd[4] - t207;
-        let t390 = k13 * (t389 + c5 * t75);
-        let t391 = k13 * (s5 * t74 + c5 * t73 - t63);
-        let t392 = k23 * (s5 * t73);
-        let t393 = c5 * t391 + s5 * t392;
-        let t394 = c4 * t390 - s4 * t393;
-        let t395 = a2_d4 * t394;
-        let t396 = t90 * (s5 * c6) + t88 * t266;
-        let t397 = t90 * (s5 * s6) + t89 * t266;
-        let t398 = k14 * t389 + c5 * t85 + (s6 * t396 - c6 * t397);
-        let t399 = k16 * (t204 - s5 * qd[4]);
-        let t400 = t75 * t268 - s5 * t85 + t399;
-        let t401 = c5 * t398 - s5 * t400 - (t222 + k12 * t64);
-        let t402 = t213 - (c5 * t84 + t74 * t268) + (s6 * t397 + c6 * t396);
-        let t403 = t69 - k12 * t63 - t402;
-        let t404 = t395 + (c4 * t401 - s4 * t403);
-        let t405 = s5 * t398 + c5 * t400;
-        let t406 = t405 - a3 * t394;
-        let t407 = c4 * t393 + s4 * t390;
-        let t408 = s5 * t391 - c5 * t392;
-        let t409 = s3 * t407 + c3 * t408;
-        let t410 = s2 * (c3 * t404 - s3 * t406 - d3 * t409)
-            + c2 * (d3 * (c3 * t407 - s3 * t408) - t395 + (s3 * t404 + c3 * t406));
-        let t411 = k23 * t74;
-        let t412 = k23 * t75;
-        let t413 = s5 * t412;
-        let t414 = c4 * t411 - s4 * t413;
-        let t415 = a2_d4 * t414;
-        let t416 = s6 * t90;
-        let t417 = c6 * t90;
-        let t418 = t242 + k15 * t74 - (s6 * t416 + c6 * t417);
-        let t419 = t84 - k15 * t73 - t238;
-        let t420 = c5 * t418 - s5 * t419;
-        let t421 = s6 * t417 - c6 * t416;
-        let t422 = t415 + (c4 * t420 + s4 * t421);
-        let t423 = s5 * t418 + c5 * t419;
-        let t424 = t423 - a3 * t414;
-        let t425 = c4 * t413 + s4 * t411;
-        let t426 = c5 * t412;
-        let t427 = s3 * t425 - c3 * t426;
-        let t428 = s2 * (c3 * t422 - s3 * t424 - d3 * t427)
-            + c2 * (d3 * (c3 * t425 + s3 * t426) - t415 + (s3 * t422 + c3 * t424));
-        let t429 = k16 * t88;
-        let t430 = k16 * t89;
-        let t431 = s6 * t429 - c6 * t430;
-        let t432 = c5 * t431;
-        let t433 = s6 * t430 + c6 * t429;
-        let t434 = c4 * t432 + s4 * t433;
-        let t435 = s5 * t431;
-        let t436 = s2 * (c3 * t434 - s3 * t435) + c2 * (s3 * t434 + c3 * t435);
-        let t437 = a3 * t326 - a2_d4 * t324
-            + (k18 * t316 - k17 * t298
-                + (t54 * t269 + t32 * t294 - (t51 * t270 + t33 * t321) - k9 * t282)
-                - (s4 * t314 + c4 * t319));
-        let t438 = a2_d4 * t328
-            + (k3 * t276 - k5 * t277 + (s2 * t21 + t3 * t278 - (c2 * t18 + t4 * t329))
-                + t437);
-        let t439 = a2_d4 * t377;
-        let t440 = a3 * t375 - a2_d4 * t373;
-        let t441 = t440 + (k18 * t361 + k17 * t343 - (s4 * t357 + c4 * t365));
-        let t442 = t439 + t441;
-        let t443 = t440 - (s4 * t382 + c4 * t384);
-        let t444 = t439 + t443;
-        let t445 = a3 * t408 - a2_d4 * t407 - (s4 * t401 + c4 * t403);
-        let t446 = a2_d4 * t409 + t445;
-        let t447 = a3 * t426 + a2_d4 * t425 + (s4 * t420 - c4 * t421);
-        let t448 = -t447;
-        let t449 = a2_d4 * t427 - t447;
-        let t450 = -(s4 * t432 - c4 * t433);
+                * (c5 * (t314 - (t268 - t296) - t333)
+                    + (k49 * s2 - k50 * c2 + k51 * t266 + k52 * t267 - t334)
+                    - c4 * (t332 - s5 * (t287 - k35 * t266 + t313 - t331)));
+        let t336 = c3 * (t315 - t316) + (k53 - t265 - t318)
+            + c2
+                * (c5 * (t314 - (t268 - t321) - t333)
+                    + (k39 * s2 - k40 * c2 + k20 * t266 + k19 * t267 - t334)
+                    - c4 * (t332 - s5 * (t313 + (t287 - t294) - t331)));
+        let t337 = t276
+            + s4
+                * (c3 * (c3 * t309 + s3 * t288) - t264
+                    + c2
+                        * (c4 * (c2 * t274 - c3 * (t267 * t285))
+                            + s5
+                                * (s2 * t272 - (k32 * c2 - t321)
+                                    - c3 * (t266 * t284 - k27 * t267))));
+        let t338 = c4 * (t267 * t274);
+        let t339 = s4 * (t338 + s5 * (t291 - t292)) + (t323 - t322);
+        let t340 = t266 * (k54 + k31 * t261 - t270 - c4 * t275);
+        let t341 = s4 * (c5 * (k28 * (t260 * t266 - c5 * t267)) + k37 * t267)
+            + k31 * t326;
+        let t342 = c4 * (s5 * (t289 + (t273 + t290)) - t297) - t327;
+        let t343 = s4 * (t329 + c5 * (t328 + (t273 + t289)));
+        let t344 = c4 * (s5 * (t289 + t290) - t297) - t327;
+        let t345 = k28 * (t267 * t312) - c4 * (t266 * t302);
+        let t346 = c3 * (s3 * (t264 + k28 * c4) - k29 * (c3 * s5))
+            + c2
+                * (c4 * (k28 * s2 - k34 * (c3 * t266))
+                    - s5 * (t277 + k32 * s2 - t294 - c3 * (t296 + k27 * t266)))
+            - c5
+                * (c4
+                    * (k32 + c3 * (s3 * t300 - c3 * t298)
+                        + c2
+                            * (s2 * t300 - (c2 * t298 - t321)
+                                - c3 * (t266 * (k35 + t282) - t267 * (k27 - k34 * t260))))
+                    - (t301
+                        + s5 * (k28 * (s3 * s3) - c2 * (k28 * c2 - k34 * (c3 * t267)))));
+        let t347 = two * qd[0];
+        let t348 = two * qd[1];
+        let t349 = two * qd[2];
+        let t350 = two * qd[3];
+        let t351 = two * qd[4];
+        let t352 = t337 * t350 - (t335 * t348 + t336 * t349) + t346 * t351;
+        let t353 = t335 * t347;
+        let t354 = t339 * t349;
+        let t355 = t340 * t350;
+        let t356 = t341 * t351;
+        let t357 = t336 * t347;
+        let t358 = t337 * t347;
+        let t359 = t346 * t347;
+        let t360 = t305 * t349;
+        let t361 = t306 * t350;
+        let t362 = t319 * t351;
+        let t363 = t361 - t360 - t362;
+        let t364 = t305 * t348;
+        let t365 = t361 - (t360 + t364) - t362;
+        let t366 = t306 * t348 - t342 * t347;
+        let t367 = t343 * t347 + t319 * t348;
+        let t368 = t310 * t350;
+        let t369 = t320 * t351;
+        let t370 = t364 - t368 - t369;
+        let t371 = -(t368 + t369);
+        let t372 = t310 * t349;
+        let t373 = t344 * t347 + t310 * t348 + t372;
+        let t374 = t320 * t349;
+        let t375 = t330 * t347 + t320 * t348 + t374;
+        let t376 = t303 * t351;
+        let t377 = t303 * t350;
+        let t378 = k16 * (t260 * t267 + t324);
+        let t379 = k16 * (t261 * t266);
+        let t380 = k16 * t326;
+        let t381 = k16 * t260;
+        let t382 = k16 * (s4 * c5);
+        let t383 = k34 * t312;
+        let t384 = qd[5] * t378;
+        let t385 = (t323 + (k55 * s2 - k56 * c2 - t322) - s4 * (s5 * t293 - t338)) * t348
+            - t353 + t354 - t355 + t356 - t384;
+        let t386 = t356 + (t354 + (t339 * t348 - t357) - t355) - t384;
+        let t387 = qd[5] * t379;
+        let t388 = t358 - t340 * t348 - t340 * t349 + s5 * (t295 + s4 * t293) * t350
+            - t325 * t351 + t387;
+        let t389 = qd[5] * t380;
+        let t390 = t359 + t341 * t348 + t341 * t349 - t325 * t350
+            + (s5 * (s4 * (t292 + (t277 - t294)) + t295) + k31 * t324) * t351 - t389;
+        let t391 = qd[3] * t379 - (qd[1] * t378 + qd[2] * t378) - qd[4] * t380;
+        let t392 = t353 - t342 * t350 - t343 * t351 + t384;
+        let t393 = qd[5] * t381;
+        let t394 = t366 + t306 * t349 - t317 * t350 - t307 * t351 + t393;
+        let t395 = qd[5] * t382;
+        let t396 = t395
+            - (t367 + t319 * t349 + t307 * t350
+                + (t308 + c4 * (k29 * (s5 * (T::one() - s3)))) * t351);
+        let t397 = qd[0] * t378;
+        let t398 = qd[3] * t381;
+        let t399 = qd[4] * t382;
+        let t400 = t397 + t398 + t399;
+        let t401 = t357 - t344 * t350 - t330 * t351 + t384;
+        let t402 = t393 - (t373 + t318 * t350 + t311 * t351);
+        let t403 = t395 - (t375 + t311 * t350 + (t299 - t265) * t351);
+        let t404 = t342 * t348 - t358 + t344 * t349 + t345 * t351 - t387;
+        let t405 = t372 - t366 + t376 - t393;
+        let t406 = t373 + t376 - t393;
+        let t407 = qd[4] * t383;
+        let t408 = t345 * t347 + t303 * t348 + t303 * t349 + qd[3] * t383 - qd[5] * t263;
+        let t409 = qd[0] * t379 + qd[1] * t381 + qd[2] * t381;
+        let t410 = qd[4] * t263;
+        let t411 = -(t409 + t410);
+        let t412 = t343 * t348 - t359 + t330 * t349 - t345 * t350 + t389;
+        let t413 = t367 + t374 - t377 - t395;
+        let t414 = t375 - t377 - t395;
+        let t415 = -t408;
+        let t416 = qd[0] * t380 - qd[1] * t382 - qd[2] * t382 + qd[3] * t263;
+        let t417 = t399 + (t398 - t397);
+        let t418 = t409 - t410;
+        let t419 = -t416;
         (
             SMatrix::<
                 T,
@@ -2641,40 +2640,40 @@ impl<
             >::from_row_slice(
                 &[
                     T::zero(),
-                    t193,
-                    t203,
-                    t231,
-                    t254,
-                    T::zero(),
-                    T::zero(),
-                    t258,
-                    t260,
-                    t262,
-                    t264,
-                    T::zero(),
-                    T::zero(),
-                    t257,
-                    t259,
-                    t261,
-                    t263,
-                    T::zero(),
-                    T::zero(),
-                    t179,
-                    t200,
+                    t188,
+                    t198,
                     t226,
                     t249,
                     T::zero(),
                     T::zero(),
-                    t172,
-                    t197,
-                    t223,
-                    t247,
+                    t253,
+                    t255,
+                    t257,
+                    t259,
                     T::zero(),
                     T::zero(),
-                    t162,
-                    t162,
-                    t219,
+                    t252,
+                    t254,
+                    t256,
+                    t258,
+                    T::zero(),
+                    T::zero(),
+                    t174,
+                    t195,
+                    t221,
                     t244,
+                    T::zero(),
+                    T::zero(),
+                    t167,
+                    t192,
+                    t218,
+                    t242,
+                    T::zero(),
+                    T::zero(),
+                    t157,
+                    t157,
+                    t214,
+                    t239,
                     T::zero(),
                 ],
             ),
@@ -2684,41 +2683,41 @@ impl<
                 6,
             >::from_row_slice(
                 &[
-                    t330,
-                    t380,
-                    t388,
-                    t410,
-                    t428,
-                    t436,
-                    t438,
-                    t442,
-                    t444,
-                    t446,
-                    t449,
-                    t450,
-                    t437,
-                    t441,
-                    t443,
-                    t445,
-                    t448,
-                    t450,
-                    t322,
-                    t370,
+                    t352,
+                    t385,
                     t386,
-                    t405,
-                    t423,
-                    t435,
-                    t318,
-                    t364,
-                    t383,
+                    t388,
+                    t390,
+                    t391,
+                    t392,
+                    t363,
+                    t365,
+                    t394,
+                    t396,
+                    t400,
+                    t401,
+                    t370,
+                    t371,
                     t402,
-                    t421,
-                    t433,
-                    t312,
-                    t354,
-                    t354,
-                    t399,
-                    t275,
+                    t403,
+                    t400,
+                    t404,
+                    t405,
+                    t406,
+                    t407,
+                    t408,
+                    t411,
+                    t412,
+                    t413,
+                    t414,
+                    t415,
+                    T::zero(),
+                    t416,
+                    t391,
+                    t417,
+                    t417,
+                    t418,
+                    t419,
                     T::zero(),
                 ],
             ),
@@ -2962,7 +2961,7 @@ impl<
     }
     /// (∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ) of q̈ = FD(q, q̇, τ): −D⁻¹ ∂τ/∂q and −D⁻¹ ∂τ/∂q̇ with the symbolic ∂τ/∂q, ∂τ/∂q̇ at q̈ = FD(q, q̇, τ), and D⁻¹, all by the unrolled D = L diag(p) Lᵀ; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|.
     ///
-    /// Straight-line code: 1657 mul, 1299 add, 16 neg, 6 div, 0 sqrt, 5 sin_cos.
+    /// Straight-line code: 1515 mul, 1231 add, 16 neg, 6 div, 0 sqrt, 5 sin_cos.
     #[inline]
     fn try_forward_dynamics_derivatives(
         &self,
@@ -3018,11 +3017,35 @@ impl<
         let k28: T = convert(0.010956925);
         let k29: T = convert(0.050749999999999997);
         let k30: T = convert(1.7826600000000004);
-        let k31: T = convert(0.6903913435000002);
-        let k32: T = convert(0.023751);
-        let two_d3: T = convert(0.3001);
-        let k33: T = convert(0.7697525880000002);
-        let k34: T = convert(0.02191385);
+        let k31: T = convert(0.00011692799999999998);
+        let k32: T = convert(0.00020216);
+        let k33: T = convert(0.0003021600000000001);
+        let k34: T = convert(0.0004321439999999999);
+        let k35: T = convert(0.00005846399999999999);
+        let k36: T = convert(0.00080864);
+        let k37: T = convert(0.00040432);
+        let k38: T = convert(0.0024871679999999997);
+        let k39: T = convert(0.0006043200000000002);
+        let k40: T = convert(0.00042216);
+        let k41: T = convert(0.00022);
+        let k42: T = convert(0.3239198455000001);
+        let k43: T = convert(0.022546398000000002);
+        let k44: T = convert(0.0038075187499999994);
+        let k45: T = convert(0.13848166650000002);
+        let k46: T = convert(0.0007699999999999999);
+        let k47: T = convert(0.00023385599999999995);
+        let k48: T = convert(0.004974335999999999);
+        let k49: T = convert(0.6478396910000002);
+        let k50: T = convert(0.045092796000000004);
+        let k51: T = convert(0.004173999000000001);
+        let k52: T = convert(1.9257810475000001);
+        let k53: T = convert(0.008347998000000002);
+        let k54: T = convert(0.02191385);
+        let k55: T = convert(0.7697525880000002);
+        let k56: T = convert(0.011273199000000001);
+        let k57: T = convert(0.00107216);
+        let k58: T = convert(0.023751);
+        let k59: T = convert(0.6903913435000002);
         // sin and cos of the joint angles
         let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_padded([
             q[1],
@@ -3046,17 +3069,17 @@ impl<
         let t11 = k3 * c4;
         let t12 = a2_d4 * t9;
         let t13 = a3 * t9;
-        let t14 = t10 + t12;
-        let t15 = k4 * s5 - a2_d4 * t8 - t11;
-        let t16 = s3 * t8 + c3 * t7;
-        let t17 = t15 + a2_d4 * t16;
-        let t18 = c2 * (c3 * t13 - s3 * t14 + (t12 + d3 * (c3 * t8 - s3 * t7)))
-            - s2 * (c3 * t14 + s3 * t13 + d3 * t16);
-        let t19 = k5 * c5;
-        let t20 = k5 * s5;
-        let t21 = s5 * t19 - c5 * t1;
-        let t22 = k6 + (c5 * t19 + s5 * t1);
-        let t23 = k7 + (s5 * t20 + c5 * t2);
+        let t14 = k4 * s5;
+        let t15 = t10 + t12;
+        let t16 = t14 - a2_d4 * t8 - t11;
+        let t17 = s3 * t8 + c3 * t7;
+        let t18 = t16 + a2_d4 * t17;
+        let t19 = c2 * (c3 * t13 - s3 * t15 + (t12 + d3 * (c3 * t8 - s3 * t7)))
+            - s2 * (c3 * t15 + s3 * t13 + d3 * t17);
+        let t20 = k5 * c5;
+        let t21 = s5 * t20 - c5 * t1;
+        let t22 = k6 + (c5 * t20 + s5 * t1);
+        let t23 = k7 + (s5 * (k5 * s5) + c5 * t2);
         let t24 = s4 * t7;
         let t25 = c4 * t7;
         let t26 = c4 * t21;
@@ -3072,821 +3095,788 @@ impl<
             + c2 * (s3 * t30 + c3 * t31 + (t27 - d3 * (c3 * t24)));
         let t36 = c4 * t22;
         let t37 = k8 * c5;
-        let t38 = t28 + t37;
-        let t39 = s4 * t36 + c4 * t10 + neg_a3 * t24;
-        let t40 = t28 + t31;
-        let t41 = k9 + t25;
-        let t42 = k10 - t6;
-        let t43 = k11 + (t37 + (c4 * t36 - s4 * t10 + t37));
-        let t44 = k12 + (t26 + k4 * c5 - t27);
-        let t45 = k13 + t32;
-        let t46 = k14 + (t38 + (s4 * (s4 * t22) - c4 * t11 + t38));
-        let t47 = c3 * t42 + s3 * t41;
-        let t48 = c3 * t41 - s3 * t42;
-        let t49 = c3 * t39 + s3 * t45;
-        let t50 = d3 * t48;
-        let t51 = a2_d4 * t48;
-        let t52 = c3 * t45 - s3 * t39 - d3 * t47;
-        let t53 = t46 + t51;
-        let t54 = c2 * t52 - s2 * (t49 + t50);
-        let t55 = s3 * t44;
-        let t56 = c3 * t43 - t55;
-        let t57 = c3 * t44;
-        let t58 = t57 - s3 * t40;
-        let t59 = d3 * t24;
-        let t60 = t59 - t51;
-        let t61 = k15 + (s3 * t56 + c3 * t58 - a2_d4 * t47);
-        let t62 = k16 + (t51 + t53);
-        let t63 = s2 * (k17 + (t29 - t49 - t50)) + c2 * (k18 + t52);
+        let t38 = k4 * c5;
+        let t39 = t28 + t37;
+        let t40 = s4 * t36 + c4 * t10 + neg_a3 * t24;
+        let t41 = t28 + t31;
+        let t42 = k9 + t25;
+        let t43 = k10 - t6;
+        let t44 = k11 + (t37 + (c4 * t36 - s4 * t10 + t37));
+        let t45 = k12 + (t26 + t38 - t27);
+        let t46 = k13 + t32;
+        let t47 = k14 + (t39 + (s4 * (s4 * t22) - c4 * t11 + t39));
+        let t48 = c3 * t43 + s3 * t42;
+        let t49 = c3 * t42 - s3 * t43;
+        let t50 = c3 * t40 + s3 * t46;
+        let t51 = d3 * t49;
+        let t52 = a2_d4 * t49;
+        let t53 = c3 * t46 - s3 * t40 - d3 * t48;
+        let t54 = t47 + t52;
+        let t55 = c2 * t53 - s2 * (t50 + t51);
+        let t56 = s3 * t45;
+        let t57 = c3 * t44 - t56;
+        let t58 = c3 * t45;
+        let t59 = t58 - s3 * t41;
+        let t60 = d3 * t24;
+        let t61 = t60 - t52;
+        let t62 = k15 + (s3 * t57 + c3 * t59 - a2_d4 * t48);
+        let t63 = k16 + (t52 + t54);
+        let t64 = s2 * (k17 + (t29 - t50 - t51)) + c2 * (k18 + t53);
         let piv1 = k19
-            + (s2 * (c2 * t61 + s2 * (k20 + (c3 * t56 - s3 * t58 - t59 - t59)))
+            + (s2 * (c2 * t62 + s2 * (k20 + (c3 * t57 - s3 * t59 - t60 - t60)))
                 + c2
-                    * (s2 * t61
+                    * (s2 * t62
                         + c2
-                            * (s3 * (t57 + s3 * t43) + c3 * (t55 + c3 * t40) - t60
-                                - t60)));
+                            * (s3 * (t58 + s3 * t44) + c3 * (t56 + c3 * t41) - t61
+                                - t61)));
         // C q̇ + G
-        let t64 = k21 * s2;
-        let t65 = k21 * c2;
-        let t66 = s2 * qd[0];
-        let t67 = c2 * qd[0];
-        let t68 = qd[1] * t67;
-        let t69 = qd[1] * t66;
-        let t70 = t67 * t67;
-        let t71 = t66 * t67;
-        let t72 = k15 * t67;
-        let t73 = k17 * qd[1];
-        let t74 = t73 + (k20 * t66 + t72);
-        let t75 = k15 * t66;
-        let t76 = k18 * qd[1];
-        let t77 = t75 + t76;
-        let t78 = k16 * qd[1] + (k17 * t66 + k18 * t67);
-        let t79 = t67 * t78;
-        let t80 = t79 - qd[1] * t77;
-        let t81 = t66 * t78;
-        let t82 = qd[1] * t74 - t81;
-        let t83 = a2_d4 * (t70 + qd[1] * qd[1]);
-        let t84 = d3 * (qd[0] * qd[0]);
-        let t85 = c3 * t66 + s3 * t67;
-        let t86 = c3 * t67 - s3 * t66;
-        let t87 = qd[1] + qd[2];
-        let t88 = qd[2] * t86;
-        let t89 = qd[2] * t85;
+        let t65 = k21 * s2;
+        let t66 = k21 * c2;
+        let t67 = s2 * qd[0];
+        let t68 = c2 * qd[0];
+        let t69 = qd[1] * t68;
+        let t70 = qd[1] * t67;
+        let t71 = t68 * t68;
+        let t72 = t67 * t68;
+        let t73 = k15 * t68;
+        let t74 = k17 * qd[1] + (k20 * t67 + t73);
+        let t75 = k15 * t67;
+        let t76 = t75 + k18 * qd[1];
+        let t77 = k16 * qd[1] + (k17 * t67 + k18 * t68);
+        let t78 = t68 * t77;
+        let t79 = t78 - qd[1] * t76;
+        let t80 = t67 * t77;
+        let t81 = qd[1] * t74 - t80;
+        let t82 = a2_d4 * (t71 + qd[1] * qd[1]);
+        let t83 = d3 * (qd[0] * qd[0]);
+        let t84 = c3 * t67 + s3 * t68;
+        let t85 = c3 * t68 - s3 * t67;
+        let t86 = qd[1] + qd[2];
+        let t87 = qd[2] * t85;
+        let t88 = qd[2] * t84;
+        let t89 = t84 * t84;
         let t90 = t85 * t85;
         let t91 = t86 * t86;
-        let t92 = t87 * t87;
-        let t93 = t91 + t92;
-        let t94 = t85 * t86;
-        let t95 = t85 * t87;
-        let t96 = t90 + t92;
-        let t97 = t86 * t87;
-        let t98 = k9 * t93;
-        let t99 = k10 * t96;
-        let t100 = k12 * t86;
-        let t101 = k11 * t85 + t100;
-        let t102 = k12 * t85;
-        let t103 = k13 * t87;
-        let t104 = t102 + t103;
-        let t105 = k13 * t86 + k14 * t87;
-        let t106 = t86 * t105;
-        let t107 = t106 - t87 * t104;
-        let t108 = t85 * t105;
-        let t109 = t87 * t101 - t108;
-        let t110 = a3 * t93;
-        let t111 = a2_d4 * t96;
-        let t112 = c4 * t85 - s4 * t87;
-        let t113 = s4 * t85 + c4 * t87;
-        let t114 = qd[3] + t86;
-        let t115 = qd[3] * t113;
-        let t116 = qd[3] * t112;
-        let t117 = k6 * t112;
-        let t118 = k7 * t114;
-        let t119 = t113 * t118;
-        let t120 = t112 * t118;
-        let t121 = t114 * t117 - t120;
-        let t122 = t113 * t117;
-        let t123 = c5 * t112 + s5 * t114;
-        let t124 = c5 * t114 - s5 * t112;
-        let t125 = qd[4] + t113;
-        let t126 = qd[4] * t124;
-        let t127 = qd[4] * t123;
-        let t128 = t123 * t123;
-        let t129 = t123 * t124;
-        let t130 = t124 * t125;
-        let t131 = k22 * (t128 + t125 * t125);
-        let t132 = k5 * t123;
-        let t133 = k23 * t125;
-        let t134 = t124 * t133;
-        let t135 = t123 * t133;
-        let t136 = t125 * t132 - t135;
-        let t137 = t124 * t132;
-        let t138 = c6 * t123 - s6 * t125;
-        let t139 = s6 * t123 + c6 * t125;
-        let t140 = k1 * (qd[5] + t124);
-        let t141 = t139 * t140;
-        let t142 = t138 * t140;
-        let t143 = s6 * t142 - c6 * t141;
-        let t144 = s6 * t141 + c6 * t142;
-        let t145 = s5 * t131;
-        let t146 = c5 * t131;
-        let t147 = two_a2_d4 * t69 - t84;
-        let t148 = t64 - t83;
-        let t149 = t65 + a2_d4 * t71;
-        let t150 = c3 * t148 + s3 * t149;
-        let t151 = c3 * t149 - s3 * t148;
-        let t152 = t88 + (c3 * t68 - s3 * t69);
-        let t153 = t89 + (s3 * t68 + c3 * t69);
-        let t154 = t95 + t153;
-        let t155 = t97 + t152;
-        let t156 = t150 + (a2_d4 * t94 - t110);
-        let t157 = t147 + (a3 * t154 + a2_d4 * t155);
-        let t158 = c4 * t152 - t115;
-        let t159 = t116 + s4 * t152;
-        let t160 = t126 + (c5 * t158 - s5 * t153);
-        let t161 = k22 * (t129 - t159);
-        let t162 = k22 * (t130 + t160);
-        let t163 = k1 * (t127 + (s5 * t158 + c5 * t153));
-        let t164 = t143 + (k22 * (s4 * t156 + c4 * t157) + (t134 + k5 * t160));
-        let t165 = t136 - t163;
-        let t166 = t144
-            + (k23 * t159 - t137
+        let t92 = t90 + t91;
+        let t93 = t84 * t85;
+        let t94 = t84 * t86;
+        let t95 = t89 + t91;
+        let t96 = t85 * t86;
+        let t97 = k9 * t92;
+        let t98 = k10 * t95;
+        let t99 = k12 * t85;
+        let t100 = k11 * t84 + t99;
+        let t101 = k12 * t84;
+        let t102 = t101 + k13 * t86;
+        let t103 = k13 * t85 + k14 * t86;
+        let t104 = t85 * t103;
+        let t105 = t104 - t86 * t102;
+        let t106 = t84 * t103;
+        let t107 = t86 * t100 - t106;
+        let t108 = a3 * t92;
+        let t109 = a2_d4 * t95;
+        let t110 = c4 * t84 - s4 * t86;
+        let t111 = s4 * t84 + c4 * t86;
+        let t112 = qd[3] + t85;
+        let t113 = qd[3] * t111;
+        let t114 = qd[3] * t110;
+        let t115 = k6 * t110;
+        let t116 = k7 * t112;
+        let t117 = t111 * t116;
+        let t118 = t110 * t116;
+        let t119 = t112 * t115 - t118;
+        let t120 = t111 * t115;
+        let t121 = c5 * t110 + s5 * t112;
+        let t122 = c5 * t112 - s5 * t110;
+        let t123 = qd[4] + t111;
+        let t124 = qd[4] * t122;
+        let t125 = qd[4] * t121;
+        let t126 = t121 * t121;
+        let t127 = t121 * t122;
+        let t128 = t122 * t123;
+        let t129 = k22 * (t126 + t123 * t123);
+        let t130 = k5 * t121;
+        let t131 = k23 * t123;
+        let t132 = t122 * t131;
+        let t133 = t121 * t131;
+        let t134 = t123 * t130 - t133;
+        let t135 = t122 * t130;
+        let t136 = c6 * t121 - s6 * t123;
+        let t137 = s6 * t121 + c6 * t123;
+        let t138 = k1 * (qd[5] + t122);
+        let t139 = t137 * t138;
+        let t140 = t136 * t138;
+        let t141 = s6 * t140 - c6 * t139;
+        let t142 = s6 * t139 + c6 * t140;
+        let t143 = s5 * t129;
+        let t144 = c5 * t129;
+        let t145 = two_a2_d4 * t70 - t83;
+        let t146 = t65 - t82;
+        let t147 = t66 + a2_d4 * t72;
+        let t148 = c3 * t146 + s3 * t147;
+        let t149 = c3 * t147 - s3 * t146;
+        let t150 = t87 + (c3 * t69 - s3 * t70);
+        let t151 = t88 + (s3 * t69 + c3 * t70);
+        let t152 = t94 + t151;
+        let t153 = t96 + t150;
+        let t154 = t148 + (a2_d4 * t93 - t108);
+        let t155 = t145 + (a3 * t152 + a2_d4 * t153);
+        let t156 = c4 * t150 - t113;
+        let t157 = t114 + s4 * t150;
+        let t158 = t124 + (c5 * t156 - s5 * t151);
+        let t159 = k22 * (t127 - t157);
+        let t160 = k22 * (t128 + t158);
+        let t161 = k1 * (t125 + (s5 * t156 + c5 * t151));
+        let t162 = t141 + (k22 * (s4 * t154 + c4 * t155) + (t132 + k5 * t158));
+        let t163 = t134 - t161;
+        let t164 = t142
+            + (k23 * t157 - t135
                 - k22
-                    * (c5 * (c4 * t156 - s4 * t157) + s5 * (t151 + (a3 * t94 - t111))));
-        let t167 = t145 + c5 * t161;
-        let t168 = s5 * t161 - t146;
-        let t169 = k6 * t158 - t119 + (c5 * t164 - s5 * t165);
-        let t170 = t121 - t166;
-        let t171 = t122 - k7 * t153 + (s5 * t164 + c5 * t165);
-        let t172 = c4 * t167 + s4 * t162;
-        let t173 = c4 * t162 - s4 * t167;
-        let t174 = a2_d4 * t173
-            + (k10 * t147 + (t107 + (k11 * t152 - k12 * t153))
-                + (c4 * t169 - s4 * t170));
-        let t175 = t109 + k12 * t152 - k9 * t147 + t171 - a3 * t173;
-        let t176 = a3 * t168 - a2_d4 * t172
-            + (k9 * t151 - k10 * t150 + (t85 * t104 - t86 * t101 - k13 * t153)
-                - (s4 * t169 + c4 * t170));
-        let t177 = k10 * t94 - t98 + t172;
-        let t178 = k9 * t94 - t99 + t168;
-        let t179 = s3 * t177 + c3 * t178;
-        let t180 = a2_d4 * t179
-            + (k24 * c2 - k25 * s2 + (t66 * t77 - t67 * t74 + (k17 * t68 - k18 * t69))
-                + t176);
-        let t181 = s2
-            * (t80 + (k20 * t68 - k15 * t69) + (c3 * t174 - s3 * t175) - d3 * t179)
+                    * (c5 * (c4 * t154 - s4 * t155) + s5 * (t149 + (a3 * t93 - t109))));
+        let t165 = t143 + c5 * t159;
+        let t166 = s5 * t159 - t144;
+        let t167 = k6 * t156 - t117 + (c5 * t162 - s5 * t163);
+        let t168 = t119 - t164;
+        let t169 = t120 - k7 * t151 + (s5 * t162 + c5 * t163);
+        let t170 = c4 * t165 + s4 * t160;
+        let t171 = c4 * t160 - s4 * t165;
+        let t172 = a2_d4 * t171
+            + (k10 * t145 + (t105 + (k11 * t150 - k12 * t151))
+                + (c4 * t167 - s4 * t168));
+        let t173 = t107 + k12 * t150 - k9 * t145 + t169 - a3 * t171;
+        let t174 = a3 * t166 - a2_d4 * t170
+            + (k9 * t149 - k10 * t148 + (t84 * t102 - t85 * t100 - k13 * t151)
+                - (s4 * t167 + c4 * t168));
+        let t175 = k10 * t93 - t97 + t170;
+        let t176 = k9 * t93 - t98 + t166;
+        let t177 = s3 * t175 + c3 * t176;
+        let t178 = a2_d4 * t177
+            + (k24 * c2 - k25 * s2 + (t67 * t76 - t68 * t74 + (k17 * t69 - k18 * t70))
+                + t174);
+        let t179 = s2
+            * (t79 + (k20 * t69 - k15 * t70) + (c3 * t172 - s3 * t173) - d3 * t177)
             + c2
-                * (d3 * (c3 * t177 - s3 * t178) - a2_d4 * (k9 * t154 + k10 * t155 + t173)
-                    + (t82 + k15 * t68 + (s3 * t174 + c3 * t175)));
+                * (d3 * (c3 * t175 - s3 * t176) - a2_d4 * (k9 * t152 + k10 * t153 + t171)
+                    + (t81 + k15 * t69 + (s3 * t172 + c3 * t173)));
         // q̈ = D⁻¹ (τ − C q̇ − G), by D = L diag(p) Lᵀ
-        let t182 = T::one() / piv1;
-        let t183 = t63 * t182;
-        let t184 = t54 * t182;
-        let t185 = t35 * t182;
-        let t186 = t18 * t182;
-        let t187 = t5 * t182;
-        let piv2 = t62 - t63 * t183;
-        let t188 = T::one() / piv2;
-        let t189 = t53 - t54 * t183;
-        let t190 = t188 * t189;
-        let t191 = t34 - t35 * t183;
-        let t192 = t188 * t191;
-        let t193 = t17 - t18 * t183;
-        let t194 = t188 * t193;
-        let t195 = t4 - t5 * t183;
-        let t196 = t188 * t195;
-        let piv3 = t46 - t54 * t184 - t189 * t190;
-        let t197 = T::one() / piv3;
-        let t198 = t32 - t35 * t184 - t190 * t191;
-        let t199 = t197 * t198;
-        let t200 = t15 - t18 * t184 - t190 * t193;
-        let t201 = t197 * t200;
-        let t202 = t4 - t5 * t184 - t190 * t195;
-        let t203 = t197 * t202;
-        let piv4 = t23 - t35 * t185 - t191 * t192 - t198 * t199;
-        let t204 = T::one() / piv4;
-        let t205 = t18 * t185 + t192 * t193 + t199 * t200;
-        let t206 = t204 * t205;
-        let t207 = t2 - t5 * t185 - t192 * t195 - t199 * t202;
-        let t208 = t204 * t207;
-        let piv5 = k23 - t18 * t186 - t193 * t194 - t200 * t201 - t205 * t206;
-        let t209 = T::one() / piv5;
-        let t210 = t206 * t207 - (t5 * t186 + t194 * t195 + t201 * t202);
-        let t211 = t209 * t210;
-        let piv6 = k1 - t5 * t187 - t195 * t196 - t202 * t203 - t207 * t208
-            - t210 * t211;
-        let t212 = T::one() / piv6;
-        let t213 = tau[0] - t181;
-        let t214 = tau[1] - t180 - t183 * t213;
-        let t215 = tau[2] - t176 - t184 * t213 - t190 * t214;
-        let t216 = tau[3] - t171 - t185 * t213 - t192 * t214 - t199 * t215;
-        let t217 = tau[4] - t166 - t186 * t213 - t194 * t214 - t201 * t215 + t206 * t216;
-        let qdd6 = t212
-            * (t163 + tau[5] - t187 * t213 - t196 * t214 - t203 * t215 - t208 * t216
-                - t211 * t217);
-        let qdd5 = t209 * t217 - t211 * qdd6;
-        let qdd4 = t204 * t216 + t206 * qdd5 - t208 * qdd6;
-        let qdd3 = t197 * t215 - t199 * qdd4 - t201 * qdd5 - t203 * qdd6;
-        let qdd2 = t188 * t214 - t190 * qdd3 - t192 * qdd4 - t194 * qdd5 - t196 * qdd6;
-        let qdd1 = t182 * t213 - t183 * qdd2 - t184 * qdd3 - t185 * qdd4 - t186 * qdd5
-            - t187 * qdd6;
+        let t180 = T::one() / piv1;
+        let t181 = t64 * t180;
+        let t182 = t55 * t180;
+        let t183 = t35 * t180;
+        let t184 = t19 * t180;
+        let t185 = t5 * t180;
+        let piv2 = t63 - t64 * t181;
+        let t186 = T::one() / piv2;
+        let t187 = t54 - t55 * t181;
+        let t188 = t186 * t187;
+        let t189 = t34 - t35 * t181;
+        let t190 = t186 * t189;
+        let t191 = t18 - t19 * t181;
+        let t192 = t186 * t191;
+        let t193 = t4 - t5 * t181;
+        let t194 = t186 * t193;
+        let piv3 = t47 - t55 * t182 - t187 * t188;
+        let t195 = T::one() / piv3;
+        let t196 = t32 - t35 * t182 - t188 * t189;
+        let t197 = t195 * t196;
+        let t198 = t16 - t19 * t182 - t188 * t191;
+        let t199 = t195 * t198;
+        let t200 = t4 - t5 * t182 - t188 * t193;
+        let t201 = t195 * t200;
+        let piv4 = t23 - t35 * t183 - t189 * t190 - t196 * t197;
+        let t202 = T::one() / piv4;
+        let t203 = t19 * t183 + t190 * t191 + t197 * t198;
+        let t204 = t202 * t203;
+        let t205 = t2 - t5 * t183 - t190 * t193 - t197 * t200;
+        let t206 = t202 * t205;
+        let piv5 = k23 - t19 * t184 - t191 * t192 - t198 * t199 - t203 * t204;
+        let t207 = T::one() / piv5;
+        let t208 = t204 * t205 - (t5 * t184 + t192 * t193 + t199 * t200);
+        let t209 = t207 * t208;
+        let piv6 = k1 - t5 * t185 - t193 * t194 - t200 * t201 - t205 * t206
+            - t208 * t209;
+        let t210 = T::one() / piv6;
+        let t211 = tau[0] - t179;
+        let t212 = tau[1] - t178 - t181 * t211;
+        let t213 = tau[2] - t174 - t182 * t211 - t188 * t212;
+        let t214 = tau[3] - t169 - t183 * t211 - t190 * t212 - t197 * t213;
+        let t215 = tau[4] - t164 - t184 * t211 - t192 * t212 - t199 * t213 + t204 * t214;
+        let qdd6 = t210
+            * (t161 + tau[5] - t185 * t211 - t194 * t212 - t201 * t213 - t206 * t214
+                - t209 * t215);
+        let qdd5 = t207 * t215 - t209 * qdd6;
+        let qdd4 = t202 * t214 + t204 * qdd5 - t206 * qdd6;
+        let qdd3 = t195 * t213 - t197 * qdd4 - t199 * qdd5 - t201 * qdd6;
+        let qdd2 = t186 * t212 - t188 * qdd3 - t190 * qdd4 - t192 * qdd5 - t194 * qdd6;
+        let qdd1 = t180 * t211 - t181 * qdd2 - t182 * qdd3 - t183 * qdd4 - t184 * qdd5
+            - t185 * qdd6;
         // D⁻¹
-        let t218 = t183 * t190 - t184;
-        let t219 = t183 * t192 - t185 - t199 * t218;
-        let t220 = t183 * t194 - t186 - t201 * t218 + t206 * t219;
-        let t221 = t212 * (t183 * t196 - t187 - t203 * t218 - t208 * t219 - t211 * t220);
-        let t222 = t209 * t220 - t211 * t221;
-        let t223 = t204 * t219 + t206 * t222 - t208 * t221;
-        let t224 = t197 * t218 - t199 * t223 - t201 * t222 - t203 * t221;
-        let t225 = t183 * t188 + t190 * t224 + t192 * t223 + t194 * t222 + t196 * t221;
-        let t226 = -t225;
-        let t227 = t182 + t183 * t225 - t184 * t224 - t185 * t223 - t186 * t222
-            - t187 * t221;
-        let t228 = t190 * t199 - t192;
-        let t229 = t190 * t201 - t194 + t206 * t228;
-        let t230 = t212 * (t190 * t203 - t196 - t208 * t228 - t211 * t229);
-        let t231 = t209 * t229 - t211 * t230;
-        let t232 = t204 * t228 + t206 * t231 - t208 * t230;
-        let t233 = t190 * t197 + t199 * t232 + t201 * t231 + t203 * t230;
-        let t234 = -t233;
-        let t235 = t188 + t190 * t233 - t192 * t232 - t194 * t231 - t196 * t230;
-        let t236 = t201 + t199 * t206;
-        let t237 = t212 * (t199 * t208 - t203 + t211 * t236);
-        let t238 = t209 * t236 + t211 * t237;
+        let t216 = t181 * t188 - t182;
+        let t217 = t181 * t190 - t183 - t197 * t216;
+        let t218 = t181 * t192 - t184 - t199 * t216 + t204 * t217;
+        let t219 = t210 * (t181 * t194 - t185 - t201 * t216 - t206 * t217 - t209 * t218);
+        let t220 = t207 * t218 - t209 * t219;
+        let t221 = t202 * t217 + t204 * t220 - t206 * t219;
+        let t222 = t195 * t216 - t197 * t221 - t199 * t220 - t201 * t219;
+        let t223 = t181 * t186 + t188 * t222 + t190 * t221 + t192 * t220 + t194 * t219;
+        let t224 = -t223;
+        let t225 = t180 + t181 * t223 - t182 * t222 - t183 * t221 - t184 * t220
+            - t185 * t219;
+        let t226 = t188 * t197 - t190;
+        let t227 = t188 * t199 - t192 + t204 * t226;
+        let t228 = t210 * (t188 * t201 - t194 - t206 * t226 - t209 * t227);
+        let t229 = t207 * t227 - t209 * t228;
+        let t230 = t202 * t226 + t204 * t229 - t206 * t228;
+        let t231 = t188 * t195 + t197 * t230 + t199 * t229 + t201 * t228;
+        let t232 = -t231;
+        let t233 = t186 + t188 * t231 - t190 * t230 - t192 * t229 - t194 * t228;
+        let t234 = t199 + t197 * t204;
+        let t235 = t210 * (t197 * t206 - t201 + t209 * t234);
+        let t236 = t207 * t234 + t209 * t235;
+        let t237 = -t236;
+        let t238 = t197 * t202 + t204 * t236 + t206 * t235;
         let t239 = -t238;
-        let t240 = t199 * t204 + t206 * t238 + t208 * t237;
-        let t241 = -t240;
-        let t242 = t197 + t199 * t240 + t201 * t238 - t203 * t237;
-        let t243 = t212 * (t208 + t206 * t211);
-        let t244 = -t243;
-        let t245 = t206 * t209 + t211 * t243;
-        let t246 = t204 + t206 * t245 + t208 * t243;
-        let t247 = t211 * t212;
-        let t248 = -t247;
-        let t249 = t209 + t211 * t247;
+        let t240 = t195 + t197 * t238 + t199 * t236 - t201 * t235;
+        let t241 = t210 * (t206 + t204 * t209);
+        let t242 = -t241;
+        let t243 = t204 * t207 + t209 * t241;
+        let t244 = t202 + t204 * t243 + t206 * t241;
+        let t245 = t209 * t210;
+        let t246 = -t245;
+        let t247 = t207 + t209 * t245;
         // ∂q̈/∂q = −D⁻¹ ∂τ/∂q at q̈
-        let t250 = k17 * t67 - k18 * t66;
-        let t251 = s4 * t86;
-        let t252 = c5 * t85;
-        let t253 = c4 * t86;
-        let t254 = t252 + s5 * t253;
-        let t255 = s5 * t85;
-        let t256 = c5 * t253 - t255;
-        let t257 = k22 * (two * (t123 * t256) + two * (t125 * t251));
-        let t258 = k13 * t85;
-        let t259 = k7 * t85;
-        let t260 = t91 - t90;
-        let t261 = a2_d4 * t260 + two_a3 * t94;
-        let t262 = k23 * t251;
-        let t263 = k1 * t254;
-        let t264 = t140 * (c6 * t256 - s6 * t251) - t138 * t263;
-        let t265 = t140 * (s6 * t256 + c6 * t251) - t139 * t263;
-        let t266 = s6 * t264 - c6 * t265;
-        let t267 = k5 * t256;
-        let t268 = k6 * t253;
-        let t269 = t114 * t268 - t85 * t117 - (t118 * t253 - t112 * t259);
-        let t270 = a3 * t260 - two_a2_d4 * t94;
-        let t271 = s6 * t265 + c6 * t264;
-        let t272 = k11 * t86 - t102;
-        let t273 = k20 * t67 - t75;
-        let t274 = s5 * t113;
-        let t275 = c5 * t113;
-        let t276 = k22 * (two * (t112 * t125) - two * (t123 * t275));
-        let t277 = k23 * t112;
-        let t278 = k1 * t274;
-        let t279 = t138 * t278 - t140 * (c6 * t275 + s6 * t112);
-        let t280 = t140 * (c6 * t112 - s6 * t275) + t139 * t278;
-        let t281 = k5 * t275;
-        let t282 = k6 * t113;
-        let t283 = k22 * (t124 * t124 - t128);
-        let t284 = k26 * t129;
-        let t285 = k1 * t123;
-        let t286 = t140 * (c6 * t124) - t138 * t285;
-        let t287 = t140 * (s6 * t124) - t139 * t285;
-        let t288 = k5 * t124;
-        let t289 = s2 * qdd1;
-        let t290 = c2 * qdd1;
-        let t291 = t68 + t289;
-        let t292 = t290 - t69;
-        let t293 = t68 + t291;
-        let t294 = k15 * t292;
-        let t295 = k15 * t291;
-        let t296 = d3 * t290;
-        let t297 = d3 * t289;
-        let t298 = a2_d4 * (t69 - t292) - t84;
-        let t299 = t64 + (t296 - t83);
-        let t300 = t65 + (a2_d4 * (t71 + qdd2) - t297);
-        let t301 = c3 * t299 + s3 * t300;
-        let t302 = c3 * t300 - s3 * t299;
-        let t303 = t88 + (c3 * t291 + s3 * t292);
-        let t304 = c3 * t292 - s3 * t291 - t89;
-        let t305 = qdd3 + qdd2;
-        let t306 = t94 - t305;
-        let t307 = t94 + t305;
-        let t308 = t95 - t304;
-        let t309 = t97 + t303;
-        let t310 = k12 * t304;
-        let t311 = k12 * t303;
-        let t312 = t301 + (a2_d4 * t306 - t110);
-        let t313 = t302 + (a3 * t307 - t111);
-        let t314 = t298 + (a3 * t308 + a2_d4 * t309);
-        let t315 = c4 * t312 - s4 * t314;
-        let t316 = s4 * t312 + c4 * t314;
-        let t317 = c4 * t303 - s4 * t305 - t115;
-        let t318 = t116 + (s4 * t303 + c4 * t305);
-        let t319 = qdd4 + t304;
-        let t320 = t126 + (c5 * t317 + s5 * t319);
-        let t321 = c5 * t319 - s5 * t317 - t127;
-        let t322 = qdd5 + t318;
-        let t323 = k22 * (t129 - t322);
-        let t324 = k22 * (t130 + t320);
-        let t325 = t143 + (k22 * t316 + (t134 + k5 * t320));
-        let t326 = t136 + k1 * (qdd6 + t321);
-        let t327 = c5 * t323;
-        let t328 = t145 + t327;
-        let t329 = s5 * t323;
-        let t330 = c5 * t325;
-        let t331 = s5 * t326;
-        let t332 = s5 * t325;
-        let t333 = c5 * t326;
-        let t334 = k6 * t317 - t119 + (t330 - t331);
-        let t335 = t121 - (t144 + (k23 * t322 - t137 - k22 * (c5 * t315 + s5 * t313)));
-        let t336 = c4 * t328;
-        let t337 = s4 * t324;
-        let t338 = s4 * t328;
-        let t339 = c4 * t324;
-        let t340 = t339 - t338;
-        let t341 = c4 * t334;
-        let t342 = s4 * t335;
-        let t343 = a2_d4 * t340
-            + (k10 * t298 + (t107 + (k11 * t303 + t310)) + (t341 - t342));
-        let t344 = t109 + (t311 + k13 * t305) - k9 * t298
-            + (t122 + k7 * t319 + (t332 + t333)) - a3 * t340;
-        let t345 = k10 * t306 - t98 + (t336 + t337);
-        let t346 = k9 * t307 - t99 + (t329 - t146);
-        let t347 = c3 * t345;
-        let t348 = s3 * t346;
-        let t349 = s3 * t345;
-        let t350 = c3 * t346;
-        let t351 = c3 * t343;
-        let t352 = s3 * t344;
-        let t353 = s3 * t343;
-        let t354 = c3 * t344;
-        let t355 = c4 * t304 - qd[3] * t251;
-        let t356 = c5 * t355 - s5 * t303 - qd[4] * t254;
-        let t357 = k22 * (t124 * t251 - t125 * t254 + t356);
-        let t358 = qd[3] * t253 + s4 * t304;
-        let t359 = k22 * (t124 * t256 - t123 * t254 - t358);
-        let t360 = s5 * t257 + c5 * t359;
-        let t361 = c4 * t357 - s4 * t360;
-        let t362 = a2_d4 * t361;
-        let t363 = k11 * t304 - t311 - (t108 + t86 * t258 + t87 * t100);
-        let t364 = k6 * t355 - (t118 * t251 - t113 * t259);
-        let t365 = t65 + (two_a2_d4 * t71 - t297);
-        let t366 = a2_d4 * (t70 - t66 * t66) - t296 - t64;
-        let t367 = c3 * t365 + s3 * t366;
-        let t368 = t261 + t367;
-        let t369 = a3 * t309 - a2_d4 * t308;
-        let t370 = a2_d4 * t293 + t369;
-        let t371 = t124 * t262 - t133 * t254 + k5 * t356;
-        let t372 = t266 + (k22 * (s4 * t368 + c4 * t370) + t371);
-        let t373 = k1 * (qd[4] * t256 + (c5 * t303 + s5 * t355));
-        let t374 = t132 * t251 + t125 * t267 - (t133 * t256 + t123 * t262) - t373;
-        let t375 = s5 * t374;
-        let t376 = t364 + (c5 * t372 - t375);
-        let t377 = k23 * t358 - (t124 * t267 - t132 * t254);
-        let t378 = c3 * t366 - s3 * t365;
-        let t379 = t271
-            + (t377 - k22 * (c5 * (c4 * t368 - s4 * t370) + s5 * (t270 + t378)));
-        let t380 = t269 - t379;
-        let t381 = t362 + (k27 * t293 + t363 + (c4 * t376 - s4 * t380));
-        let t382 = t87 * t272 - (t106 - t85 * t258) + t310;
-        let t383 = t117 * t251 + t113 * t268 - k7 * t303;
-        let t384 = c5 * t374;
-        let t385 = t383 + (s5 * t372 + t384);
-        let t386 = a3 * t361;
-        let t387 = t382 - k28 * t293 + t385 - t386;
-        let t388 = c4 * t360 + s4 * t357;
-        let t389 = k10 * t260 + k29 * t94 + t388;
-        let t390 = s3 * t389;
-        let t391 = s5 * t359 - c5 * t257;
-        let t392 = k9 * t260 - k30 * t94 + t391;
-        let t393 = c3 * t392;
-        let t394 = t390 + t393;
-        let t395 = c3 * t389;
-        let t396 = s3 * t392;
-        let t397 = a2_d4 * (t361 + (k9 * t309 - k10 * t308));
-        let t398 = c2
-            * (t80 + (k17 * qdd2 + (k20 * t291 + t294)) + (t351 - t352)
-                - d3 * (t349 + t350))
+        let t248 = k17 * t68 - k18 * t67;
+        let t249 = s4 * t85;
+        let t250 = c4 * t85;
+        let t251 = c5 * t84 + s5 * t250;
+        let t252 = c5 * t250 - s5 * t84;
+        let t253 = k22 * (two * (t121 * t252) + two * (t123 * t249));
+        let t254 = k13 * t84;
+        let t255 = k7 * t84;
+        let t256 = t90 - t89;
+        let t257 = a2_d4 * t256 + two_a3 * t93;
+        let t258 = k23 * t249;
+        let t259 = k1 * t251;
+        let t260 = t138 * (c6 * t252 - s6 * t249) - t136 * t259;
+        let t261 = t138 * (s6 * t252 + c6 * t249) - t137 * t259;
+        let t262 = s6 * t260 - c6 * t261;
+        let t263 = k5 * t252;
+        let t264 = k6 * t250;
+        let t265 = t112 * t264 - t84 * t115 - (t116 * t250 - t110 * t255);
+        let t266 = a3 * t256 - two_a2_d4 * t93;
+        let t267 = s6 * t261 + c6 * t260;
+        let t268 = k11 * t85 - t101;
+        let t269 = k20 * t68 - t75;
+        let t270 = s5 * t111;
+        let t271 = c5 * t111;
+        let t272 = k22 * (two * (t110 * t123) - two * (t121 * t271));
+        let t273 = k23 * t110;
+        let t274 = k1 * t270;
+        let t275 = t136 * t274 - t138 * (c6 * t271 + s6 * t110);
+        let t276 = t138 * (c6 * t110 - s6 * t271) + t137 * t274;
+        let t277 = k5 * t271;
+        let t278 = k6 * t111;
+        let t279 = k22 * (t122 * t122 - t126);
+        let t280 = k26 * t127;
+        let t281 = k1 * t121;
+        let t282 = t138 * (c6 * t122) - t136 * t281;
+        let t283 = t138 * (s6 * t122) - t137 * t281;
+        let t284 = k5 * t122;
+        let t285 = s2 * qdd1;
+        let t286 = c2 * qdd1;
+        let t287 = t69 + t285;
+        let t288 = t286 - t70;
+        let t289 = t69 + t287;
+        let t290 = k15 * t288;
+        let t291 = k15 * t287;
+        let t292 = d3 * t286;
+        let t293 = d3 * t285;
+        let t294 = a2_d4 * (t70 - t288) - t83;
+        let t295 = t65 + (t292 - t82);
+        let t296 = t66 + (a2_d4 * (t72 + qdd2) - t293);
+        let t297 = c3 * t295 + s3 * t296;
+        let t298 = c3 * t296 - s3 * t295;
+        let t299 = t87 + (c3 * t287 + s3 * t288);
+        let t300 = c3 * t288 - s3 * t287 - t88;
+        let t301 = qdd3 + qdd2;
+        let t302 = t93 - t301;
+        let t303 = t93 + t301;
+        let t304 = t94 - t300;
+        let t305 = t96 + t299;
+        let t306 = k12 * t300;
+        let t307 = k12 * t299;
+        let t308 = t297 + (a2_d4 * t302 - t108);
+        let t309 = t298 + (a3 * t303 - t109);
+        let t310 = t294 + (a3 * t304 + a2_d4 * t305);
+        let t311 = c4 * t308 - s4 * t310;
+        let t312 = s4 * t308 + c4 * t310;
+        let t313 = c4 * t299 - s4 * t301 - t113;
+        let t314 = t114 + (s4 * t299 + c4 * t301);
+        let t315 = qdd4 + t300;
+        let t316 = t124 + (c5 * t313 + s5 * t315);
+        let t317 = c5 * t315 - s5 * t313 - t125;
+        let t318 = qdd5 + t314;
+        let t319 = k22 * (t127 - t318);
+        let t320 = k22 * (t128 + t316);
+        let t321 = t141 + (k22 * t312 + (t132 + k5 * t316));
+        let t322 = t134 + k1 * (qdd6 + t317);
+        let t323 = c5 * t319;
+        let t324 = t143 + t323;
+        let t325 = s5 * t319;
+        let t326 = c5 * t321;
+        let t327 = s5 * t322;
+        let t328 = s5 * t321;
+        let t329 = c5 * t322;
+        let t330 = k6 * t313 - t117 + (t326 - t327);
+        let t331 = t119 - (t142 + (k23 * t318 - t135 - k22 * (c5 * t311 + s5 * t309)));
+        let t332 = c4 * t324;
+        let t333 = s4 * t320;
+        let t334 = s4 * t324;
+        let t335 = c4 * t320;
+        let t336 = t335 - t334;
+        let t337 = c4 * t330;
+        let t338 = s4 * t331;
+        let t339 = a2_d4 * t336
+            + (k10 * t294 + (t105 + (k11 * t299 + t306)) + (t337 - t338));
+        let t340 = t107 + (t307 + k13 * t301) - k9 * t294
+            + (t120 + k7 * t315 + (t328 + t329)) - a3 * t336;
+        let t341 = k10 * t302 - t97 + (t332 + t333);
+        let t342 = k9 * t303 - t98 + (t325 - t144);
+        let t343 = c3 * t341;
+        let t344 = s3 * t342;
+        let t345 = s3 * t341;
+        let t346 = c3 * t342;
+        let t347 = c3 * t339;
+        let t348 = s3 * t340;
+        let t349 = s3 * t339;
+        let t350 = c3 * t340;
+        let t351 = c4 * t300 - qd[3] * t249;
+        let t352 = c5 * t351 - s5 * t299 - qd[4] * t251;
+        let t353 = k22 * (t122 * t249 - t123 * t251 + t352);
+        let t354 = qd[3] * t250 + s4 * t300;
+        let t355 = k22 * (t122 * t252 - t121 * t251 - t354);
+        let t356 = s5 * t253 + c5 * t355;
+        let t357 = c4 * t353 - s4 * t356;
+        let t358 = a2_d4 * t357;
+        let t359 = k11 * t300 - t307 - (t106 + t85 * t254 + t86 * t99);
+        let t360 = k6 * t351 - (t116 * t249 - t111 * t255);
+        let t361 = t66 + (two_a2_d4 * t72 - t293);
+        let t362 = a2_d4 * (t71 - t67 * t67) - t292 - t65;
+        let t363 = c3 * t361 + s3 * t362;
+        let t364 = t257 + t363;
+        let t365 = a3 * t305 - a2_d4 * t304;
+        let t366 = a2_d4 * t289 + t365;
+        let t367 = t122 * t258 - t131 * t251 + k5 * t352;
+        let t368 = t262 + (k22 * (s4 * t364 + c4 * t366) + t367);
+        let t369 = k1 * (qd[4] * t252 + (c5 * t299 + s5 * t351));
+        let t370 = t130 * t249 + t123 * t263 - (t131 * t252 + t121 * t258) - t369;
+        let t371 = s5 * t370;
+        let t372 = t360 + (c5 * t368 - t371);
+        let t373 = k23 * t354 - (t122 * t263 - t130 * t251);
+        let t374 = c3 * t362 - s3 * t361;
+        let t375 = t267
+            + (t373 - k22 * (c5 * (c4 * t364 - s4 * t366) + s5 * (t266 + t374)));
+        let t376 = t265 - t375;
+        let t377 = t358 + (k27 * t289 + t359 + (c4 * t372 - s4 * t376));
+        let t378 = t86 * t268 - (t104 - t84 * t254) + t306;
+        let t379 = t115 * t249 + t111 * t264 - k7 * t299;
+        let t380 = c5 * t370;
+        let t381 = t379 + (s5 * t368 + t380);
+        let t382 = a3 * t357;
+        let t383 = t378 - k28 * t289 + t381 - t382;
+        let t384 = c4 * t356 + s4 * t353;
+        let t385 = k10 * t256 + k29 * t93 + t384;
+        let t386 = s3 * t385;
+        let t387 = s5 * t355 - c5 * t253;
+        let t388 = k9 * t256 - k30 * t93 + t387;
+        let t389 = c3 * t388;
+        let t390 = t386 + t389;
+        let t391 = c3 * t385;
+        let t392 = s3 * t388;
+        let t393 = a2_d4 * (t357 + (k9 * t305 - k10 * t304));
+        let t394 = c2
+            * (t79 + (k17 * qdd2 + (k20 * t287 + t290)) + (t347 - t348)
+                - d3 * (t345 + t346))
             + s2
-                * (t67 * t250 - t81 - qd[1] * t72 + (k20 * t292 - t295)
-                    + (c3 * t381 - s3 * t387) - d3 * t394)
+                * (t68 * t248 - t80 - qd[1] * t73 + (k20 * t288 - t291)
+                    + (c3 * t377 - s3 * t383) - d3 * t390)
             + (c2
-                * (d3 * (t395 - t396) - t397
-                    + (qd[1] * t273 - (t79 + t66 * t250) + t294
-                        + (s3 * t381 + c3 * t387)))
+                * (d3 * (t391 - t392) - t393
+                    + (qd[1] * t269 - (t78 + t67 * t248) + t290
+                        + (s3 * t377 + c3 * t383)))
                 - s2
-                    * (d3 * (t347 - t348) - a2_d4 * (k9 * t308 + k10 * t309 + t340)
-                        + (t82 + (t295 + k18 * qdd2) + (t353 + t354))));
-        let t399 = t261 + t302;
-        let t400 = t266 + (t371 + k22 * (s4 * t399 + c4 * t369));
-        let t401 = t364 + (c5 * t400 - t375);
-        let t402 = t271
-            + (t377 - k22 * (c5 * (c4 * t399 - s4 * t369) + s5 * (t270 - t301)));
-        let t403 = t269 - t402;
-        let t404 = t362 + (t363 + (c4 * t401 - s4 * t403));
-        let t405 = t383 + (t384 + s5 * t400);
-        let t406 = t382 + t405 - t386;
-        let t407 = t347 + t390 + (t393 - t348);
-        let t408 = s2 * (c3 * t404 - t353 - (t354 + s3 * t406) - d3 * t407)
+                    * (d3 * (t343 - t344) - a2_d4 * (k9 * t304 + k10 * t305 + t336)
+                        + (t81 + (t291 + k18 * qdd2) + (t349 + t350))));
+        let t395 = t257 + t298;
+        let t396 = t262 + (t367 + k22 * (s4 * t395 + c4 * t365));
+        let t397 = t360 + (c5 * t396 - t371);
+        let t398 = t267
+            + (t373 - k22 * (c5 * (c4 * t395 - s4 * t365) + s5 * (t266 - t297)));
+        let t399 = t265 - t398;
+        let t400 = t358 + (t359 + (c4 * t397 - s4 * t399));
+        let t401 = t379 + (t380 + s5 * t396);
+        let t402 = t378 + t401 - t382;
+        let t403 = t343 + t386 + (t389 - t344);
+        let t404 = s2 * (c3 * t400 - t349 - (t350 + s3 * t402) - d3 * t403)
             + c2
-                * (d3 * (t395 - t349 - (t350 + t396)) - t397
-                    + (t351 + s3 * t404 + (c3 * t406 - t352)));
-        let t409 = qd[4] * t274 - c5 * t318;
-        let t410 = k22 * (t125 * t274 + t112 * t124 + t409);
-        let t411 = k22 * (t123 * t274 - t124 * t275 - t317);
-        let t412 = s5 * t276 + c5 * t411;
-        let t413 = c4 * t410 - t337 - (t336 + s4 * t412);
-        let t414 = a2_d4 * t413;
-        let t415 = s6 * t279 - c6 * t280
-            + (k22 * t315 + (t133 * t274 + t124 * t277 + k5 * t409));
-        let t416 = k1 * (qd[4] * t275 + s5 * t318);
-        let t417 = t112 * t132 - t125 * t281 - (t123 * t277 - t133 * t275) + t416;
-        let t418 = c5 * t415 - s5 * t417 - (t120 + k6 * t318);
-        let t419 = s6 * t280 + c6 * t279
-            + (k23 * t317 - (t132 * t274 - t124 * t281) + k22 * (c5 * t316));
-        let t420 = t119 - t114 * t282 - t419;
-        let t421 = t414 + (c4 * t418 - s4 * t334 - (c4 * t335 + s4 * t420));
-        let t422 = t112 * t117 - t113 * t282 + (s5 * t415 + c5 * t417);
-        let t423 = t422 - a3 * t413;
-        let t424 = c4 * t412 - t338 + (t339 + s4 * t410);
-        let t425 = s5 * t411 - c5 * t276;
-        let t426 = s3 * t424 + c3 * t425;
-        let t427 = s2 * (c3 * t421 - s3 * t423 - d3 * t426)
-            + c2 * (d3 * (c3 * t424 - s3 * t425) - t414 + (s3 * t421 + c3 * t423));
-        let t428 = k22 * (t123 * t125 - t321);
-        let t429 = t146 + s5 * t284 + (c5 * t283 - t329);
-        let t430 = c4 * t428 + s4 * t429;
-        let t431 = a2_d4 * t430;
-        let t432 = s6 * t286 - c6 * t287 + (k5 * t321 - t135);
-        let t433 = k1 * t320;
-        let t434 = t125 * t288 - t134 - t433;
-        let t435 = c5 * t432 - t332 - (t333 + s5 * t434);
-        let t436 = s6 * t287 + c6 * t286
-            - (t124 * t288 - t123 * t132 + k22 * (c5 * t313 - s5 * t315));
-        let t437 = c4 * t435 + s4 * t436 - t431;
-        let t438 = t330 + s5 * t432 + (c5 * t434 - t331);
-        let t439 = t438 + a3 * t430;
-        let t440 = c4 * t429 - s4 * t428;
-        let t441 = s5 * t283 + t327 - (c5 * t284 - t145);
-        let t442 = s3 * t440 + c3 * t441;
-        let t443 = s2 * (c3 * t437 - s3 * t439 - d3 * t442)
-            + c2 * (t431 + d3 * (c3 * t440 - s3 * t441) + (s3 * t437 + c3 * t439));
-        let t444 = a3 * t391 - a2_d4 * t388;
-        let t445 = t86 * t104 + t85 * t100 - (t86 * t272 - t85 * t101) - k13 * t303;
-        let t446 = t444 + (k9 * t378 - k10 * t367 + t445 - (s4 * t376 + c4 * t380));
-        let t447 = t444 + (t445 - (k9 * t301 + k10 * t302) - (s4 * t401 + c4 * t403));
-        let t448 = a3 * t425 - a2_d4 * t424 - (t341 + s4 * t418 + (c4 * t420 - t342));
-        let t449 = a3 * t441 - a2_d4 * t440 - (s4 * t435 - c4 * t436);
-        let t450 = t183 * t398
-            - (a2_d4 * t394
-                + (t67 * t77 + t66 * t72 - (t67 * t273 - t66 * t74)
-                    + (k17 * t292 - k18 * t291) - (k24 * s2 + k25 * c2) + t446));
-        let t451 = t184 * t398 - t446 - t190 * t450;
-        let t452 = t185 * t398 - t385 - t192 * t450 - t199 * t451;
-        let t453 = t186 * t398 - t379 - t194 * t450 - t201 * t451 + t206 * t452;
-        let t454 = t212
-            * (t373 + t187 * t398 - t196 * t450 - t203 * t451 - t208 * t452
-                - t211 * t453);
-        let t455 = t209 * t453 - t211 * t454;
-        let t456 = t204 * t452 + t206 * t455 - t208 * t454;
-        let t457 = t197 * t451 - t199 * t456 - t201 * t455 - t203 * t454;
-        let t458 = t188 * t450 - t190 * t457 - t192 * t456 - t194 * t455 - t196 * t454;
-        let t459 = -(t182 * t398 + t183 * t458 + t184 * t457 + t185 * t456 + t186 * t455
-            + t187 * t454);
-        let t460 = t183 * t408 - (a2_d4 * t407 + t447);
-        let t461 = t184 * t408 - t447 - t190 * t460;
-        let t462 = t185 * t408 - t405 - t192 * t460 - t199 * t461;
-        let t463 = t186 * t408 - t402 - t194 * t460 - t201 * t461 + t206 * t462;
-        let t464 = t212
-            * (t373 + t187 * t408 - t196 * t460 - t203 * t461 - t208 * t462
-                - t211 * t463);
-        let t465 = t209 * t463 - t211 * t464;
-        let t466 = t204 * t462 + t206 * t465 - t208 * t464;
-        let t467 = t197 * t461 - t199 * t466 - t201 * t465 - t203 * t464;
-        let t468 = t188 * t460 - t190 * t467 - t192 * t466 - t194 * t465 - t196 * t464;
-        let t469 = -(t182 * t408 + t183 * t468 + t184 * t467 + t185 * t466 + t186 * t465
-            + t187 * t464);
-        let t470 = t183 * t427 - (a2_d4 * t426 + t448);
-        let t471 = t184 * t427 - t448 - t190 * t470;
-        let t472 = t185 * t427 - t422 - t192 * t470 - t199 * t471;
-        let t473 = t186 * t427 - t419 - t194 * t470 - t201 * t471 + t206 * t472;
-        let t474 = t212
-            * (t187 * t427 - t416 - t196 * t470 - t203 * t471 - t208 * t472
-                - t211 * t473);
-        let t475 = t209 * t473 - t211 * t474;
-        let t476 = t204 * t472 + t206 * t475 - t208 * t474;
-        let t477 = t197 * t471 - t199 * t476 - t201 * t475 - t203 * t474;
-        let t478 = t188 * t470 - t190 * t477 - t192 * t476 - t194 * t475 - t196 * t474;
-        let t479 = -(t182 * t427 + t183 * t478 + t184 * t477 + t185 * t476 + t186 * t475
-            + t187 * t474);
-        let t480 = t183 * t443 - (a2_d4 * t442 + t449);
-        let t481 = t184 * t443 - t449 - t190 * t480;
-        let t482 = t185 * t443 - t438 - t192 * t480 - t199 * t481;
-        let t483 = t186 * t443 - t436 - t194 * t480 - t201 * t481 + t206 * t482;
-        let t484 = t212
-            * (t433 + t187 * t443 - t196 * t480 - t203 * t481 - t208 * t482
-                - t211 * t483);
-        let t485 = t209 * t483 - t211 * t484;
-        let t486 = t204 * t482 + t206 * t485 - t208 * t484;
-        let t487 = t197 * t481 - t199 * t486 - t201 * t485 - t203 * t484;
-        let t488 = t188 * t480 - t190 * t487 - t192 * t486 - t194 * t485 - t196 * t484;
-        let t489 = -(t182 * t443 + t183 * t488 + t184 * t487 + t185 * t486 + t186 * t485
-            + t187 * t484);
+                * (d3 * (t391 - t345 - (t346 + t392)) - t393
+                    + (t347 + s3 * t400 + (c3 * t402 - t348)));
+        let t405 = qd[4] * t270 - c5 * t314;
+        let t406 = k22 * (t123 * t270 + t110 * t122 + t405);
+        let t407 = k22 * (t121 * t270 - t122 * t271 - t313);
+        let t408 = s5 * t272 + c5 * t407;
+        let t409 = c4 * t406 - t333 - (t332 + s4 * t408);
+        let t410 = a2_d4 * t409;
+        let t411 = s6 * t275 - c6 * t276
+            + (k22 * t311 + (t131 * t270 + t122 * t273 + k5 * t405));
+        let t412 = k1 * (qd[4] * t271 + s5 * t314);
+        let t413 = t110 * t130 - t123 * t277 - (t121 * t273 - t131 * t271) + t412;
+        let t414 = c5 * t411 - s5 * t413 - (t118 + k6 * t314);
+        let t415 = s6 * t276 + c6 * t275
+            + (k23 * t313 - (t130 * t270 - t122 * t277) + k22 * (c5 * t312));
+        let t416 = t117 - t112 * t278 - t415;
+        let t417 = t410 + (c4 * t414 - s4 * t330 - (c4 * t331 + s4 * t416));
+        let t418 = t110 * t115 - t111 * t278 + (s5 * t411 + c5 * t413);
+        let t419 = t418 - a3 * t409;
+        let t420 = c4 * t408 - t334 + (t335 + s4 * t406);
+        let t421 = s5 * t407 - c5 * t272;
+        let t422 = s3 * t420 + c3 * t421;
+        let t423 = s2 * (c3 * t417 - s3 * t419 - d3 * t422)
+            + c2 * (d3 * (c3 * t420 - s3 * t421) - t410 + (s3 * t417 + c3 * t419));
+        let t424 = k22 * (t121 * t123 - t317);
+        let t425 = t144 + s5 * t280 + (c5 * t279 - t325);
+        let t426 = c4 * t424 + s4 * t425;
+        let t427 = a2_d4 * t426;
+        let t428 = s6 * t282 - c6 * t283 + (k5 * t317 - t133);
+        let t429 = k1 * t316;
+        let t430 = t123 * t284 - t132 - t429;
+        let t431 = c5 * t428 - t328 - (t329 + s5 * t430);
+        let t432 = s6 * t283 + c6 * t282
+            - (t122 * t284 - t121 * t130 + k22 * (c5 * t309 - s5 * t311));
+        let t433 = c4 * t431 + s4 * t432 - t427;
+        let t434 = t326 + s5 * t428 + (c5 * t430 - t327);
+        let t435 = t434 + a3 * t426;
+        let t436 = c4 * t425 - s4 * t424;
+        let t437 = s5 * t279 + t323 - (c5 * t280 - t143);
+        let t438 = s3 * t436 + c3 * t437;
+        let t439 = s2 * (c3 * t433 - s3 * t435 - d3 * t438)
+            + c2 * (t427 + d3 * (c3 * t436 - s3 * t437) + (s3 * t433 + c3 * t435));
+        let t440 = a3 * t387 - a2_d4 * t384;
+        let t441 = t85 * t102 + t84 * t99 - (t85 * t268 - t84 * t100) - k13 * t299;
+        let t442 = t440 + (k9 * t374 - k10 * t363 + t441 - (s4 * t372 + c4 * t376));
+        let t443 = t440 + (t441 - (k9 * t297 + k10 * t298) - (s4 * t397 + c4 * t399));
+        let t444 = a3 * t421 - a2_d4 * t420 - (t337 + s4 * t414 + (c4 * t416 - t338));
+        let t445 = a3 * t437 - a2_d4 * t436 - (s4 * t431 - c4 * t432);
+        let t446 = t181 * t394
+            - (a2_d4 * t390
+                + (t68 * t76 + t67 * t73 - (t68 * t269 - t67 * t74)
+                    + (k17 * t288 - k18 * t287) - (k24 * s2 + k25 * c2) + t442));
+        let t447 = t182 * t394 - t442 - t188 * t446;
+        let t448 = t183 * t394 - t381 - t190 * t446 - t197 * t447;
+        let t449 = t184 * t394 - t375 - t192 * t446 - t199 * t447 + t204 * t448;
+        let t450 = t210
+            * (t369 + t185 * t394 - t194 * t446 - t201 * t447 - t206 * t448
+                - t209 * t449);
+        let t451 = t207 * t449 - t209 * t450;
+        let t452 = t202 * t448 + t204 * t451 - t206 * t450;
+        let t453 = t195 * t447 - t197 * t452 - t199 * t451 - t201 * t450;
+        let t454 = t186 * t446 - t188 * t453 - t190 * t452 - t192 * t451 - t194 * t450;
+        let t455 = -(t180 * t394 + t181 * t454 + t182 * t453 + t183 * t452 + t184 * t451
+            + t185 * t450);
+        let t456 = t181 * t404 - (a2_d4 * t403 + t443);
+        let t457 = t182 * t404 - t443 - t188 * t456;
+        let t458 = t183 * t404 - t401 - t190 * t456 - t197 * t457;
+        let t459 = t184 * t404 - t398 - t192 * t456 - t199 * t457 + t204 * t458;
+        let t460 = t210
+            * (t369 + t185 * t404 - t194 * t456 - t201 * t457 - t206 * t458
+                - t209 * t459);
+        let t461 = t207 * t459 - t209 * t460;
+        let t462 = t202 * t458 + t204 * t461 - t206 * t460;
+        let t463 = t195 * t457 - t197 * t462 - t199 * t461 - t201 * t460;
+        let t464 = t186 * t456 - t188 * t463 - t190 * t462 - t192 * t461 - t194 * t460;
+        let t465 = -(t180 * t404 + t181 * t464 + t182 * t463 + t183 * t462 + t184 * t461
+            + t185 * t460);
+        let t466 = t181 * t423 - (a2_d4 * t422 + t444);
+        let t467 = t182 * t423 - t444 - t188 * t466;
+        let t468 = t183 * t423 - t418 - t190 * t466 - t197 * t467;
+        let t469 = t184 * t423 - t415 - t192 * t466 - t199 * t467 + t204 * t468;
+        let t470 = t210
+            * (t185 * t423 - t412 - t194 * t466 - t201 * t467 - t206 * t468
+                - t209 * t469);
+        let t471 = t207 * t469 - t209 * t470;
+        let t472 = t202 * t468 + t204 * t471 - t206 * t470;
+        let t473 = t195 * t467 - t197 * t472 - t199 * t471 - t201 * t470;
+        let t474 = t186 * t466 - t188 * t473 - t190 * t472 - t192 * t471 - t194 * t470;
+        let t475 = -(t180 * t423 + t181 * t474 + t182 * t473 + t183 * t472 + t184 * t471
+            + t185 * t470);
+        let t476 = t181 * t439 - (a2_d4 * t438 + t445);
+        let t477 = t182 * t439 - t445 - t188 * t476;
+        let t478 = t183 * t439 - t434 - t190 * t476 - t197 * t477;
+        let t479 = t184 * t439 - t432 - t192 * t476 - t199 * t477 + t204 * t478;
+        let t480 = t210
+            * (t429 + t185 * t439 - t194 * t476 - t201 * t477 - t206 * t478
+                - t209 * t479);
+        let t481 = t207 * t479 - t209 * t480;
+        let t482 = t202 * t478 + t204 * t481 - t206 * t480;
+        let t483 = t195 * t477 - t197 * t482 - t199 * t481 - t201 * t480;
+        let t484 = t186 * t476 - t188 * t483 - t190 * t482 - t192 * t481 - t194 * t480;
+        let t485 = -(t180 * t439 + t181 * t484 + t182 * t483 + t183 * t482 + t184 * t481
+            + t185 * t480);
         // ∂q̈/∂q̇ = −D⁻¹ ∂τ/∂q̇ at q̈
-        let t490 = s4 * s5;
-        let t491 = s2 * c3 + c2 * s3;
-        let t492 = c2 * c3 - s2 * s3;
-        let t493 = k31 * s2 + k32 * c2;
-        let t494 = k1 * t490;
-        let t495 = s4 * c5;
-        let t496 = c4 * t491;
-        let t497 = c2 * qd[1];
-        let t498 = s2 * qd[1];
-        let t499 = k15 * s2;
-        let t500 = c3 * t497 - s3 * t498 + qd[2] * t492;
-        let t501 = s4 * t491;
-        let t502 = c4 * t500 - qd[3] * t501;
-        let t503 = c3 * t498 + s3 * t497 + qd[2] * t491;
-        let t504 = c5 * t492 - s5 * t496;
-        let t505 = c5 * t502 - s5 * t503 + qd[4] * t504;
-        let t506 = k22 * (t505 + (t125 * t504 + t124 * t501));
-        let t507 = s5 * t492 + c5 * t496;
-        let t508 = s4 * t500 + qd[3] * t496;
-        let t509 = k22 * (t124 * t507 + t123 * t504 - t508);
-        let t510 = k22 * (two * (t123 * t507) + two * (t125 * t501));
-        let t511 = c5 * t509 + s5 * t510;
-        let t512 = c4 * t506 - s4 * t511;
-        let t513 = two_a2_d4 * t498 - two_d3 * qd[0];
-        let t514 = k13 * t492;
-        let t515 = k12 * t491;
-        let t516 = k7 * t492;
-        let t517 = two_a2_d4 * (c2 * t67);
-        let t518 = a2_d4 * (s2 * t67 + c2 * t66);
-        let t519 = s3 * t518 - c3 * t517;
-        let t520 = t86 * t491 + t85 * t492;
-        let t521 = t86 * t492;
-        let t522 = t519 + (a2_d4 * t520 - two_a3 * t521);
-        let t523 = t503 + t87 * t491;
-        let t524 = t500 + t87 * t492;
-        let t525 = t513 + (a3 * t523 + a2_d4 * t524);
-        let t526 = k23 * t501;
-        let t527 = k1 * t504;
-        let t528 = t140 * (c6 * t507 - s6 * t501) + t138 * t527;
-        let t529 = t140 * (s6 * t507 + c6 * t501) + t139 * t527;
-        let t530 = k22 * (s4 * t522 + c4 * t525)
-            + (k5 * t505 + (t133 * t504 + t124 * t526)) + (s6 * t528 - c6 * t529);
-        let t531 = k5 * t507;
-        let t532 = k1 * (c5 * t503 + s5 * t502 + qd[4] * t507);
-        let t533 = t132 * t501 + t125 * t531 - (t133 * t507 + t123 * t526) - t532;
-        let t534 = k6 * t502 - (t118 * t501 + t113 * t516) + (c5 * t530 - s5 * t533);
-        let t535 = k6 * t496;
-        let t536 = c3 * t518 + s3 * t517;
-        let t537 = t85 * t491;
-        let t538 = k23 * t508 - (t132 * t504 + t124 * t531)
-            - k22
-                * (c5 * (c4 * t522 - s4 * t525)
-                    + s5 * (t536 + (a3 * t520 - two_a2_d4 * t537)))
-            + (s6 * t529 + c6 * t528);
-        let t539 = t117 * t492 + t114 * t535 - (t118 * t496 + t112 * t516) - t538;
-        let t540 = a2_d4 * t512
-            + (k10 * t513
-                + (k11 * t500 - k12 * t503 + (t105 * t492 + t86 * t514 - t87 * t515))
-                + (c4 * t534 - s4 * t539));
-        let t541 = k11 * t491 + k12 * t492;
-        let t542 = t117 * t501 + t113 * t535 - k7 * t503 + (s5 * t530 + c5 * t533);
-        let t543 = k12 * t500 + (t87 * t541 - (t105 * t491 + t85 * t514)) - k9 * t513
-            + t542 - a3 * t512;
-        let t544 = c4 * t511 + s4 * t506;
-        let t545 = k10 * t520 - k29 * t521 + t544;
-        let t546 = s5 * t509 - c5 * t510;
-        let t547 = k9 * t520 - k30 * t537 + t546;
-        let t548 = s3 * t545 + c3 * t547;
-        let t549 = k20 * s2 + k15 * c2;
-        let t550 = s2
-            * (k20 * t497 - k15 * t498 + (c2 * t78 - t67 * t493 - qd[1] * t499)
-                + (c3 * t540 - s3 * t543) - d3 * t548)
+        let t486 = c4 * s5;
+        let t487 = s4 * s5;
+        let t488 = c4 * c5;
+        let t489 = s2 * c3 + c2 * s3;
+        let t490 = c2 * c3 - s2 * s3;
+        let t491 = k31 * c2;
+        let t492 = c5 * c5;
+        let t493 = k32 * t492;
+        let t494 = k32 * c5;
+        let t495 = k8 + t494;
+        let t496 = k8 * s2;
+        let t497 = k33 - t493;
+        let t498 = c4 * t497;
+        let t499 = k34 * t486;
+        let t500 = k8 * c2;
+        let t501 = k8 - k8 * s3;
+        let t502 = t494 + t501;
+        let t503 = k35 + k8 * c3;
+        let t504 = c5 * (k32 * (s4 * s4));
+        let t505 = k36 * c5;
+        let t506 = k37 * c5;
+        let t507 = k38 + t506;
+        let t508 = k39 - k37 * t492;
+        let t509 = k38 + t494;
+        let t510 = k31 * s2;
+        let t511 = s5 * t495;
+        let t512 = t490 * t495;
+        let t513 = k35 * t489;
+        let t514 = t489 * t495;
+        let t515 = k35 * t490;
+        let t516 = t500 + t515 - t514;
+        let t517 = k8 * t489;
+        let t518 = k34 * (c4 * t490);
+        let t519 = k38 * t490;
+        let t520 = c4 * (t489 * t497);
+        let t521 = k35 - k32 * t486;
+        let t522 = k8 * t486;
+        let t523 = k8 + t506;
+        let t524 = k34 * s4;
+        let t525 = k40 - t493;
+        let t526 = s4 * t525;
+        let t527 = t37 + k27;
+        let t528 = c3 * t527 + s3 * (k28 - t522);
+        let t529 = s4 * (s5 * t503 - t498);
+        let t530 = s4 * (k41 + c5 * t502);
+        let t531 = c5 * t503;
+        let t532 = t14 + t498;
+        let t533 = s4 * t532;
+        let t534 = s4 * (k41 + c5 * t495);
+        let t535 = s5 * c5;
+        let t536 = c2 * t507;
+        let t537 = s2 * t509;
+        let t538 = s3 * (k42 + c5 * t509 - c4 * (t498 - k31 * s5));
+        let t539 = c3 * (k43 + k31 * c5 - c4 * (s5 * t507));
+        let t540 = c4 * (s5 * t502);
+        let t541 = c4 * t511;
+        let t542 = c4 * t531 + s5 * (t501 + t504);
+        let t543 = k35 * t488 + s5 * (k8 + t504);
+        let t544 = k8 * t490;
+        let t545 = t490 * (k44 - t499);
+        let t546 = t489 * (k45 + k34 * c5);
+        let t547 = c5 * t489;
+        let t548 = c5 * (c4 * t516 - t490 * (t524 + k32 * s5)) - k41 * (c4 * t489);
+        let t549 = t488 * t489 + s5 * t490;
+        let t550 = k46 * t489;
+        let t551 = t489 * t521;
+        let t552 = k41 * t490;
+        let t553 = s4 * (t552 + c5 * (t512 + t551));
+        let t554 = c3 * (k47 * t489 + t490 * (k48 + t505));
+        let t555 = c4 * (s2 * t497 - c3 * (t489 * t508));
+        let t556 = c3 * (t489 * (k48 + t506) - k47 * t490);
+        let t557 = c3 * (k49 * t489 - k50 * t490);
+        let t558 = k51 - k28 * s3 - t38 - t540 - c3 * (t527 + t539 - t538)
             + c2
-                * (d3 * (c3 * t545 - s3 * t547)
-                    - a2_d4 * (t512 + (k9 * t523 + k10 * t524))
-                    + (k15 * t497 + (qd[1] * t549 - (s2 * t78 - t66 * t493))
-                        + (s3 * t540 + c3 * t543)));
-        let t551 = t253 - c4 * qd[3];
-        let t552 = c5 * t551 - t255 + qd[4] * t490;
-        let t553 = k22 * (t552 + (t125 * t490 + c4 * t124));
-        let t554 = t251 - s4 * qd[3];
-        let t555 = k22 * (t123 * t490 - t124 * t495 - t554);
-        let t556 = k22 * (two * (c4 * t125) - two * (t123 * t495));
-        let t557 = c5 * t555 + s5 * t556;
-        let t558 = c4 * t553 - s4 * t557;
-        let t559 = a2_d4 * t558;
-        let t560 = t272 + (k14 * t86 - (t103 + t104));
-        let t561 = k6 * t551 - c4 * t118;
-        let t562 = two_a2_d4 * qd[1];
-        let t563 = c3 * t562;
-        let t564 = two_a3 * t87;
-        let t565 = t563 + t564;
-        let t566 = two_a3 * t85 + two_a2_d4 * t86;
-        let t567 = two_a2_d4 * t66 + t566;
-        let t568 = k5 * t552 + (t133 * t490 - t124 * t11);
-        let t569 = t138 * t494 - t140 * (c6 * t495 + c4 * s6);
-        let t570 = t140 * (c4 * c6 - s6 * t495) + t139 * t494;
-        let t571 = s6 * t569 - c6 * t570;
-        let t572 = k22 * (c4 * t567 - s4 * t565) + t568 + t571;
-        let t573 = k5 * t495;
-        let t574 = k1 * (qd[4] * t495 - (t252 + s5 * t551));
-        let t575 = c4 * t132 - t125 * t573 + (t133 * t495 + t123 * t11) + t574;
-        let t576 = s5 * t575;
-        let t577 = t561 + (c5 * t572 - t576);
-        let t578 = k6 * s4;
-        let t579 = s4 * t118 - t114 * t578;
-        let t580 = k23 * t554 - (t132 * t490 - t124 * t573);
-        let t581 = s3 * t562;
-        let t582 = two_a2_d4 * t87;
-        let t583 = s6 * t570 + c6 * t569;
-        let t584 = t580 - k22 * (s5 * (t581 - t582) - c5 * (c4 * t565 + s4 * t567))
-            + t583;
-        let t585 = t579 - t584;
-        let t586 = t559 + (k33 * t66 + t560 + (c4 * t577 - s4 * t585));
-        let t587 = t100 + (t101 - k14 * t85);
-        let t588 = c4 * t117 - t113 * t578 - t259;
-        let t589 = c5 * t575;
-        let t590 = t588 + (s5 * t572 + t589);
-        let t591 = a3 * t558;
-        let t592 = t587 - k34 * t66 + t590 - t591;
-        let t593 = c4 * t557 + s4 * t553;
-        let t594 = t593 - k29 * t87;
-        let t595 = s5 * t555 - c5 * t556;
-        let t596 = t595 - k30 * t87;
-        let t597 = s3 * t594 + c3 * t596;
-        let t598 = d3 * t597;
-        let t599 = d3 * (c3 * t594 - s3 * t596)
-            - a2_d4 * (t558 + (k29 * t85 + k30 * t86));
-        let t600 = s2
-            * (t273 + (k16 * t67 - (t76 + t77)) + (c3 * t586 - s3 * t592) - t598)
-            + c2 * (t599 + (t72 + (t73 + t74 - k16 * t66) + (s3 * t586 + c3 * t592)));
-        let t601 = t571 + (t568 + k22 * (c4 * t566 - s4 * t564));
-        let t602 = t561 + (c5 * t601 - t576);
-        let t603 = t583 + (t580 + k22 * (c5 * (c4 * t564 + s4 * t566) + s5 * t582));
-        let t604 = t579 - t603;
-        let t605 = t559 + (t560 + (c4 * t602 - s4 * t604));
-        let t606 = t588 + (t589 + s5 * t601);
-        let t607 = t587 + t606 - t591;
-        let t608 = s2 * (c3 * t605 - s3 * t607 - t598)
-            + c2 * (t599 + (s3 * t605 + c3 * t607));
-        let t609 = c5 * qd[4] - t275;
-        let t610 = k22 * (t609 + c5 * t125);
-        let t611 = k22 * (s5 * t124 + c5 * t123 - t112);
-        let t612 = k26 * (s5 * t123);
-        let t613 = c5 * t611 + s5 * t612;
-        let t614 = c4 * t610 - s4 * t613;
-        let t615 = a2_d4 * t614;
-        let t616 = t140 * (s5 * c6) + t138 * t2;
-        let t617 = t140 * (s5 * s6) + t139 * t2;
-        let t618 = k5 * t609 + c5 * t133 + (s6 * t616 - c6 * t617);
-        let t619 = k1 * (t274 - s5 * qd[4]);
-        let t620 = t125 * t20 - s5 * t133 + t619;
-        let t621 = c5 * t618 - s5 * t620 - (t282 + k7 * t113);
-        let t622 = t277 - (c5 * t132 + t124 * t20) + (s6 * t617 + c6 * t616);
-        let t623 = t117 - k7 * t112 - t622;
-        let t624 = t615 + (c4 * t621 - s4 * t623);
-        let t625 = s5 * t618 + c5 * t620;
-        let t626 = t625 - a3 * t614;
-        let t627 = c4 * t613 + s4 * t610;
-        let t628 = s5 * t611 - c5 * t612;
-        let t629 = s3 * t627 + c3 * t628;
-        let t630 = s2 * (c3 * t624 - s3 * t626 - d3 * t629)
-            + c2 * (d3 * (c3 * t627 - s3 * t628) - t615 + (s3 * t624 + c3 * t626));
-        let t631 = k26 * t124;
-        let t632 = k26 * t125;
-        let t633 = s5 * t632;
-        let t634 = c4 * t631 - s4 * t633;
-        let t635 = a2_d4 * t634;
-        let t636 = s6 * t140;
-        let t637 = c6 * t140;
-        let t638 = t288 + k23 * t124 - (s6 * t636 + c6 * t637);
-        let t639 = t132 - k23 * t123 - t285;
-        let t640 = c5 * t638 - s5 * t639;
-        let t641 = s6 * t637 - c6 * t636;
-        let t642 = t635 + (c4 * t640 + s4 * t641);
-        let t643 = s5 * t638 + c5 * t639;
-        let t644 = t643 - a3 * t634;
-        let t645 = c4 * t633 + s4 * t631;
-        let t646 = c5 * t632;
-        let t647 = s3 * t645 - c3 * t646;
-        let t648 = s2 * (c3 * t642 - s3 * t644 - d3 * t647)
-            + c2 * (d3 * (c3 * t645 + s3 * t646) - t635 + (s3 * t642 + c3 * t644));
-        let t649 = k1 * t138;
-        let t650 = k1 * t139;
-        let t651 = s6 * t649 - c6 * t650;
-        let t652 = c5 * t651;
-        let t653 = s6 * t650 + c6 * t649;
-        let t654 = c4 * t652 + s4 * t653;
-        let t655 = s5 * t651;
-        let t656 = s2 * (c3 * t654 - s3 * t655) + c2 * (s3 * t654 + c3 * t655);
-        let t657 = a3 * t546 - a2_d4 * t544
-            + (k9 * t536 - k10 * t519
-                + (t104 * t491 + t85 * t515 - (t101 * t492 + t86 * t541) - k13 * t503)
-                - (s4 * t534 + c4 * t539));
-        let t658 = a2_d4 * t597;
-        let t659 = a3 * t595 - a2_d4 * t593;
-        let t660 = t659 + (k9 * t581 + k10 * t563 - (s4 * t577 + c4 * t585));
-        let t661 = t659 - (s4 * t602 + c4 * t604);
-        let t662 = a3 * t628 - a2_d4 * t627 - (s4 * t621 + c4 * t623);
-        let t663 = a3 * t646 + a2_d4 * t645 + (s4 * t640 - c4 * t641);
-        let t664 = s4 * t652 - c4 * t653;
-        let t665 = t183 * t550
-            - (a2_d4 * t548
-                + (k17 * t497 - k18 * t498
-                    + (s2 * t77 + t66 * t499 - (c2 * t74 + t67 * t549)) + t657));
-        let t666 = t184 * t550 - t657 - t190 * t665;
-        let t667 = t185 * t550 - t542 - t192 * t665 - t199 * t666;
-        let t668 = t186 * t550 - t538 - t194 * t665 - t201 * t666 + t206 * t667;
-        let t669 = t212
-            * (t532 + t187 * t550 - t196 * t665 - t203 * t666 - t208 * t667
-                - t211 * t668);
-        let t670 = t209 * t668 - t211 * t669;
-        let t671 = t204 * t667 + t206 * t670 - t208 * t669;
-        let t672 = t197 * t666 - t199 * t671 - t201 * t670 - t203 * t669;
-        let t673 = t188 * t665 - t190 * t672 - t192 * t671 - t194 * t670 - t196 * t669;
-        let t674 = -(t182 * t550 + t183 * t673 + t184 * t672 + t185 * t671 + t186 * t670
-            + t187 * t669);
-        let t675 = t183 * t600 - (t658 + t660);
-        let t676 = t184 * t600 - t660 - t190 * t675;
-        let t677 = t185 * t600 - t590 - t192 * t675 - t199 * t676;
-        let t678 = t186 * t600 - t584 - t194 * t675 - t201 * t676 + t206 * t677;
-        let t679 = t212
-            * (t187 * t600 - t574 - t196 * t675 - t203 * t676 - t208 * t677
-                - t211 * t678);
-        let t680 = t209 * t678 - t211 * t679;
-        let t681 = t204 * t677 + t206 * t680 - t208 * t679;
-        let t682 = t197 * t676 - t199 * t681 - t201 * t680 - t203 * t679;
-        let t683 = t188 * t675 - t190 * t682 - t192 * t681 - t194 * t680 - t196 * t679;
-        let t684 = -(t182 * t600 + t183 * t683 + t184 * t682 + t185 * t681 + t186 * t680
-            + t187 * t679);
-        let t685 = t183 * t608 - (t658 + t661);
-        let t686 = t184 * t608 - t661 - t190 * t685;
-        let t687 = t185 * t608 - t606 - t192 * t685 - t199 * t686;
-        let t688 = t186 * t608 - t603 - t194 * t685 - t201 * t686 + t206 * t687;
-        let t689 = t212
-            * (t187 * t608 - t574 - t196 * t685 - t203 * t686 - t208 * t687
-                - t211 * t688);
-        let t690 = t209 * t688 - t211 * t689;
-        let t691 = t204 * t687 + t206 * t690 - t208 * t689;
-        let t692 = t197 * t686 - t199 * t691 - t201 * t690 - t203 * t689;
-        let t693 = t188 * t685 - t190 * t692 - t192 * t691 - t194 * t690 - t196 * t689;
-        let t694 = -(t182 * t608 + t183 * t693 + t184 * t692 + t185 * t691 + t186 * t690
-            + t187 * t689);
-        let t695 = t183 * t630 - (a2_d4 * t629 + t662);
-        let t696 = t184 * t630 - t662 - t190 * t695;
-        let t697 = t185 * t630 - t625 - t192 * t695 - t199 * t696;
-        let t698 = t186 * t630 - t622 - t194 * t695 - t201 * t696 + t206 * t697;
-        let t699 = t212
-            * (t187 * t630 - t619 - t196 * t695 - t203 * t696 - t208 * t697
-                - t211 * t698);
-        let t700 = t209 * t698 - t211 * t699;
-        let t701 = t204 * t697 + t206 * t700 - t208 * t699;
-        let t702 = t197 * t696 - t199 * t701 - t201 * t700 - t203 * t699;
-        let t703 = t188 * t695 - t190 * t702 - t192 * t701 - t194 * t700 - t196 * t699;
-        let t704 = -(t182 * t630 + t183 * t703 + t184 * t702 + t185 * t701 + t186 * t700
-            + t187 * t699);
-        let t705 = t183 * t648 - (a2_d4 * t647 - t663);
-        let t706 = t663 + t184 * t648 - t190 * t705;
-        let t707 = t185 * t648 - t643 - t192 * t705 - t199 * t706;
-        let t708 = t186 * t648 - t641 - t194 * t705 - t201 * t706 + t206 * t707;
-        let t709 = t212
-            * (t285 + t187 * t648 - t196 * t705 - t203 * t706 - t208 * t707
-                - t211 * t708);
-        let t710 = t209 * t708 - t211 * t709;
-        let t711 = t204 * t707 + t206 * t710 - t208 * t709;
-        let t712 = t197 * t706 - t199 * t711 - t201 * t710 - t203 * t709;
-        let t713 = t188 * t705 - t190 * t712 - t192 * t711 - t194 * t710 - t196 * t709;
-        let t714 = -(t182 * t648 + t183 * t713 + t184 * t712 + t185 * t711 + t186 * t710
-            + t187 * t709);
-        let t715 = t664 + t183 * t656;
-        let t716 = t664 + t184 * t656 - t190 * t715;
-        let t717 = t185 * t656 - t655 - t192 * t715 - t199 * t716;
-        let t718 = t186 * t656 - t653 - t194 * t715 - t201 * t716 + t206 * t717;
-        let t719 = t212
-            * (t187 * t656 - t196 * t715 - t203 * t716 - t208 * t717 - t211 * t718);
-        let t720 = t209 * t718 - t211 * t719;
-        let t721 = t204 * t717 + t206 * t720 - t208 * t719;
-        let t722 = t197 * t716 - t199 * t721 - t201 * t720 - t203 * t719;
-        let t723 = t188 * t715 - t190 * t722 - t192 * t721 - t194 * t720 - t196 * t719;
-        let t724 = -(t182 * t656 + t183 * t723 + t184 * t722 + t185 * t721 + t186 * t720
-            + t187 * t719);
+                * (c5 * (t537 - (t491 - t519) - t556)
+                    + (k52 * s2 - k53 * c2 + k54 * t489 + k55 * t490 - t557)
+                    - c4 * (t555 - s5 * (t510 - k38 * t489 + t536 - t554)));
+        let t559 = c3 * (t538 - t539) + (k56 - t38 - t541)
+            + c2
+                * (c5 * (t537 - (t491 - t544) - t556)
+                    + (k42 * s2 - k43 * c2 + k28 * t489 + k27 * t490 - t557)
+                    - c4 * (t555 - s5 * (t536 + (t510 - t517) - t554)));
+        let t560 = t499
+            + s4
+                * (c3 * (c3 * t532 + s3 * t511) - t14
+                    + c2
+                        * (c4 * (c2 * t497 - c3 * (t490 * t508))
+                            + s5
+                                * (s2 * t495 - (k35 * c2 - t544)
+                                    - c3 * (t489 * t507 - k31 * t490))));
+        let t561 = c4 * (t490 * t497);
+        let t562 = s4 * (t561 + s5 * (t514 - t515)) + (t546 - t545);
+        let t563 = t489 * (k57 + k34 * t487 - t493 - c4 * t498);
+        let t564 = s4 * (c5 * (k32 * (t486 * t489 - c5 * t490)) + k40 * t490)
+            + k34 * t549;
+        let t565 = c4 * (s5 * (t512 + (t496 + t513)) - t520) - t550;
+        let t566 = s4 * (t552 + c5 * (t551 + (t496 + t512)));
+        let t567 = c4 * (s5 * (t512 + t513) - t520) - t550;
+        let t568 = k32 * (t490 * t535) - c4 * (t489 * t525);
+        let t569 = c3 * (s3 * (t14 + k32 * c4) - k8 * (c3 * s5))
+            + c2
+                * (c4 * (k32 * s2 - k37 * (c3 * t489))
+                    - s5 * (t500 + k35 * s2 - t517 - c3 * (t519 + k31 * t489)))
+            - c5
+                * (c4
+                    * (k35 + c3 * (s3 * t523 - c3 * t521)
+                        + c2
+                            * (s2 * t523 - (c2 * t521 - t544)
+                                - c3 * (t489 * (k38 + t505) - t490 * (k31 - k37 * t486))))
+                    - (t524
+                        + s5 * (k32 * (s3 * s3) - c2 * (k32 * c2 - k37 * (c3 * t490)))));
+        let t570 = two * qd[0];
+        let t571 = two * qd[1];
+        let t572 = two * qd[2];
+        let t573 = two * qd[3];
+        let t574 = two * qd[4];
+        let t575 = t560 * t573 - (t558 * t571 + t559 * t572) + t569 * t574;
+        let t576 = t558 * t570;
+        let t577 = t562 * t572;
+        let t578 = t563 * t573;
+        let t579 = t564 * t574;
+        let t580 = t559 * t570;
+        let t581 = t560 * t570;
+        let t582 = t569 * t570;
+        let t583 = t528 * t572;
+        let t584 = t529 * t573;
+        let t585 = t542 * t574;
+        let t586 = t528 * t571;
+        let t587 = t529 * t571 - t565 * t570;
+        let t588 = t566 * t570 + t542 * t571;
+        let t589 = t533 * t573;
+        let t590 = t543 * t574;
+        let t591 = t533 * t572;
+        let t592 = t567 * t570 + t533 * t571 + t591;
+        let t593 = t543 * t572;
+        let t594 = t553 * t570 + t543 * t571 + t593;
+        let t595 = t526 * t574;
+        let t596 = t526 * t573;
+        let t597 = k1 * (t486 * t490 + t547);
+        let t598 = k1 * (t487 * t489);
+        let t599 = k1 * t549;
+        let t600 = k1 * t486;
+        let t601 = k1 * (s4 * c5);
+        let t602 = k37 * t535;
+        let t603 = qd[5] * t597;
+        let t604 = (t546 + (k58 * s2 - k59 * c2 - t545) - s4 * (s5 * t516 - t561)) * t571
+            - t576 + t577 - t578 + t579 - t603;
+        let t605 = t579 + (t577 + (t562 * t571 - t580) - t578) - t603;
+        let t606 = qd[5] * t598;
+        let t607 = t581 - t563 * t571 - t563 * t572 + s5 * (t518 + s4 * t516) * t573
+            - t548 * t574 + t606;
+        let t608 = qd[5] * t599;
+        let t609 = t582 + t564 * t571 + t564 * t572 - t548 * t573
+            + (s5 * (s4 * (t515 + (t500 - t517)) + t518) + k34 * t547) * t574 - t608;
+        let t610 = qd[3] * t598 - (qd[1] * t597 + qd[2] * t597) - qd[4] * t599;
+        let t611 = qd[5] * t600;
+        let t612 = qd[5] * t601;
+        let t613 = qd[0] * t597;
+        let t614 = qd[3] * t600;
+        let t615 = qd[4] * t601;
+        let t616 = t613 + t614 + t615;
+        let t617 = t568 * t570 + t526 * t571 + t526 * t572 + qd[3] * t602 - qd[5] * t1;
+        let t618 = qd[0] * t598 + qd[1] * t600 + qd[2] * t600;
+        let t619 = qd[4] * t1;
+        let t620 = qd[0] * t599 - qd[1] * t601 - qd[2] * t601 + qd[3] * t1;
+        let t621 = t615 + (t614 - t613);
+        let t622 = t181 * t575 - (t576 - t565 * t573 - t566 * t574 + t603);
+        let t623 = t182 * t575 - (t580 - t567 * t573 - t553 * t574 + t603) - t188 * t622;
+        let t624 = t183 * t575 - (t565 * t571 - t581 + t567 * t572 + t568 * t574 - t606)
+            - t190 * t622 - t197 * t623;
+        let t625 = t184 * t575 - (t566 * t571 - t582 + t553 * t572 - t568 * t573 + t608)
+            - t192 * t622 - t199 * t623 + t204 * t624;
+        let t626 = t210
+            * (t185 * t575 - t610 - t194 * t622 - t201 * t623 - t206 * t624
+                - t209 * t625);
+        let t627 = t207 * t625 - t209 * t626;
+        let t628 = t202 * t624 + t204 * t627 - t206 * t626;
+        let t629 = t195 * t623 - t197 * t628 - t199 * t627 - t201 * t626;
+        let t630 = t186 * t622 - t188 * t629 - t190 * t628 - t192 * t627 - t194 * t626;
+        let t631 = -(t180 * t575 + t181 * t630 + t182 * t629 + t183 * t628 + t184 * t627
+            + t185 * t626);
+        let t632 = t181 * t604 - (t584 - t583 - t585);
+        let t633 = t182 * t604 - (t586 - t589 - t590) - t188 * t632;
+        let t634 = t183 * t604 - (t591 - t587 + t595 - t611) - t190 * t632 - t197 * t633;
+        let t635 = t184 * t604 - (t588 + t593 - t596 - t612) - t192 * t632 - t199 * t633
+            + t204 * t634;
+        let t636 = t210
+            * (t185 * t604 - t621 - t194 * t632 - t201 * t633 - t206 * t634
+                - t209 * t635);
+        let t637 = t207 * t635 - t209 * t636;
+        let t638 = t202 * t634 + t204 * t637 - t206 * t636;
+        let t639 = t195 * t633 - t197 * t638 - t199 * t637 - t201 * t636;
+        let t640 = t186 * t632 - t188 * t639 - t190 * t638 - t192 * t637 - t194 * t636;
+        let t641 = -(t180 * t604 + t181 * t640 + t182 * t639 + t183 * t638 + t184 * t637
+            + t185 * t636);
+        let t642 = t181 * t605 - (t584 - (t583 + t586) - t585);
+        let t643 = t589 + t590 + t182 * t605 - t188 * t642;
+        let t644 = t183 * t605 - (t592 + t595 - t611) - t190 * t642 - t197 * t643;
+        let t645 = t184 * t605 - (t594 - t596 - t612) - t192 * t642 - t199 * t643
+            + t204 * t644;
+        let t646 = t210
+            * (t185 * t605 - t621 - t194 * t642 - t201 * t643 - t206 * t644
+                - t209 * t645);
+        let t647 = t207 * t645 - t209 * t646;
+        let t648 = t202 * t644 + t204 * t647 - t206 * t646;
+        let t649 = t195 * t643 - t197 * t648 - t199 * t647 - t201 * t646;
+        let t650 = t186 * t642 - t188 * t649 - t190 * t648 - t192 * t647 - t194 * t646;
+        let t651 = -(t180 * t605 + t181 * t650 + t182 * t649 + t183 * t648 + t184 * t647
+            + t185 * t646);
+        let t652 = t181 * t607 - (t587 + t529 * t572 - t540 * t573 - t530 * t574 + t611);
+        let t653 = t182 * t607 - (t611 - (t592 + t541 * t573 + t534 * t574))
+            - t188 * t652;
+        let t654 = t183 * t607 - qd[4] * t602 - t190 * t652 - t197 * t653;
+        let t655 = t617 + t184 * t607 - t192 * t652 - t199 * t653 + t204 * t654;
+        let t656 = t210
+            * (t185 * t607 - (t618 - t619) - t194 * t652 - t201 * t653 - t206 * t654
+                - t209 * t655);
+        let t657 = t207 * t655 - t209 * t656;
+        let t658 = t202 * t654 + t204 * t657 - t206 * t656;
+        let t659 = t195 * t653 - t197 * t658 - t199 * t657 - t201 * t656;
+        let t660 = t186 * t652 - t188 * t659 - t190 * t658 - t192 * t657 - t194 * t656;
+        let t661 = -(t180 * t607 + t181 * t660 + t182 * t659 + t183 * t658 + t184 * t657
+            + t185 * t656);
+        let t662 = t181 * t609
+            - (t612
+                - (t588 + t542 * t572 + t530 * t573
+                    + (t531 + c4 * (k8 * (s5 * (T::one() - s3)))) * t574));
+        let t663 = t182 * t609 - (t612 - (t594 + t534 * t573 + (t522 - t38) * t574))
+            - t188 * t662;
+        let t664 = t183 * t609 - t617 - t190 * t662 - t197 * t663;
+        let t665 = t184 * t609 - t192 * t662 - t199 * t663 + t204 * t664;
+        let t666 = t210
+            * (t620 + t185 * t609 - t194 * t662 - t201 * t663 - t206 * t664
+                - t209 * t665);
+        let t667 = t207 * t665 - t209 * t666;
+        let t668 = t202 * t664 + t204 * t667 - t206 * t666;
+        let t669 = t195 * t663 - t197 * t668 - t199 * t667 - t201 * t666;
+        let t670 = t186 * t662 - t188 * t669 - t190 * t668 - t192 * t667 - t194 * t666;
+        let t671 = -(t180 * t609 + t181 * t670 + t182 * t669 + t183 * t668 + t184 * t667
+            + t185 * t666);
+        let t672 = t181 * t610 - t616;
+        let t673 = t182 * t610 - t616 - t188 * t672;
+        let t674 = t618 + t619 + t183 * t610 - t190 * t672 - t197 * t673;
+        let t675 = t184 * t610 - t620 - t192 * t672 - t199 * t673 + t204 * t674;
+        let t676 = t210
+            * (t185 * t610 - t194 * t672 - t201 * t673 - t206 * t674 - t209 * t675);
+        let t677 = t207 * t675 - t209 * t676;
+        let t678 = t202 * t674 + t204 * t677 - t206 * t676;
+        let t679 = t195 * t673 - t197 * t678 - t199 * t677 - t201 * t676;
+        let t680 = t186 * t672 - t188 * t679 - t190 * t678 - t192 * t677 - t194 * t676;
+        let t681 = -(t180 * t610 + t181 * t680 + t182 * t679 + t183 * t678 + t184 * t677
+            + t185 * t676);
         let positive = pivot_is_positive::<T>;
-        if !(positive(6, piv1, piv1) && positive(6, piv2, t62) && positive(6, piv3, t46)
+        if !(positive(6, piv1, piv1) && positive(6, piv2, t63) && positive(6, piv3, t47)
             && positive(6, piv4, t23) && positive(6, piv5, k23) && positive(6, piv6, k1))
         {
             return ::core::result::Result::Err(DynamicsError::SingularMassMatrix);
@@ -3899,30 +3889,6 @@ impl<
             >::from_row_slice(
                 &[
                     T::zero(),
-                    t459,
-                    t469,
-                    t479,
-                    t489,
-                    T::zero(),
-                    T::zero(),
-                    t458,
-                    t468,
-                    t478,
-                    t488,
-                    T::zero(),
-                    T::zero(),
-                    t457,
-                    t467,
-                    t477,
-                    t487,
-                    T::zero(),
-                    T::zero(),
-                    t456,
-                    t466,
-                    t476,
-                    t486,
-                    T::zero(),
-                    T::zero(),
                     t455,
                     t465,
                     t475,
@@ -3934,6 +3900,30 @@ impl<
                     t474,
                     t484,
                     T::zero(),
+                    T::zero(),
+                    t453,
+                    t463,
+                    t473,
+                    t483,
+                    T::zero(),
+                    T::zero(),
+                    t452,
+                    t462,
+                    t472,
+                    t482,
+                    T::zero(),
+                    T::zero(),
+                    t451,
+                    t461,
+                    t471,
+                    t481,
+                    T::zero(),
+                    T::zero(),
+                    t450,
+                    t460,
+                    t470,
+                    t480,
+                    T::zero(),
                 ],
             ),
             SMatrix::<
@@ -3942,42 +3932,42 @@ impl<
                 6,
             >::from_row_slice(
                 &[
-                    t674,
-                    t684,
-                    t694,
-                    t704,
-                    t714,
-                    t724,
-                    t673,
-                    t683,
-                    t693,
-                    t703,
-                    t713,
-                    t723,
-                    t672,
-                    t682,
-                    t692,
-                    t702,
-                    t712,
-                    t722,
+                    t631,
+                    t641,
+                    t651,
+                    t661,
                     t671,
                     t681,
-                    t691,
-                    t701,
-                    t711,
-                    t721,
+                    t630,
+                    t640,
+                    t650,
+                    t660,
                     t670,
                     t680,
-                    t690,
-                    t700,
-                    t710,
-                    t720,
+                    t629,
+                    t639,
+                    t649,
+                    t659,
                     t669,
                     t679,
-                    t689,
-                    t699,
-                    t709,
-                    t719,
+                    t628,
+                    t638,
+                    t648,
+                    t658,
+                    t668,
+                    t678,
+                    t627,
+                    t637,
+                    t647,
+                    t657,
+                    t667,
+                    t677,
+                    t626,
+                    t636,
+                    t646,
+                    t656,
+                    t666,
+                    t676,
                 ],
             ),
             SMatrix::<
@@ -3986,42 +3976,42 @@ impl<
                 6,
             >::from_row_slice(
                 &[
-                    t227,
-                    t226,
+                    t225,
                     t224,
-                    t223,
                     t222,
                     t221,
-                    t226,
+                    t220,
+                    t219,
+                    t224,
+                    t233,
+                    t232,
+                    t230,
+                    t229,
+                    t228,
+                    t222,
+                    t232,
+                    t240,
+                    t239,
+                    t237,
                     t235,
-                    t234,
-                    t232,
-                    t231,
-                    t230,
-                    t224,
-                    t234,
-                    t242,
-                    t241,
-                    t239,
-                    t237,
-                    t223,
-                    t232,
-                    t241,
-                    t246,
-                    t245,
-                    t244,
-                    t222,
-                    t231,
-                    t239,
-                    t245,
-                    t249,
-                    t248,
                     t221,
                     t230,
-                    t237,
+                    t239,
                     t244,
-                    t248,
-                    t212,
+                    t243,
+                    t242,
+                    t220,
+                    t229,
+                    t237,
+                    t243,
+                    t247,
+                    t246,
+                    t219,
+                    t228,
+                    t235,
+                    t242,
+                    t246,
+                    t210,
                 ],
             ),
         ))

@@ -34,9 +34,9 @@
 /// | `inverse_dynamics` | 16 | 20 | 0 | 0 | 0 | 1 | 0 |
 /// | `bias` | 6 | 12 | 0 | 0 | 0 | 1 | 0 |
 /// | `forward_dynamics` | 21 | 30 | 0 | 3 | 0 | 1 | 0 |
-/// | `inverse_dynamics_derivatives` | 19 | 31 | 2 | 0 | 0 | 1 | 0 |
+/// | `inverse_dynamics_derivatives` | 14 | 22 | 3 | 0 | 0 | 1 | 0 |
 /// | `mass_matrix_inverse` | 11 | 17 | 2 | 3 | 0 | 1 | 0 |
-/// | `forward_dynamics_derivatives` | 57 | 89 | 5 | 3 | 0 | 1 | 0 |
+/// | `forward_dynamics_derivatives` | 52 | 80 | 5 | 3 | 0 | 1 | 0 |
 /// | `ik_all` | 33 | 51 | 2 | 3 | 4 | 0 | 5 |
 /// | `regressor` | 34 | 50 | 5 | 0 | 0 | 2 | 0 |
 /// | `base_regressor` | 26 | 38 | 5 | 0 | 0 | 2 | 0 |
@@ -944,7 +944,7 @@ impl<
 > ::denavit::__private::denavit_runtime::DynamicsDerivatives<T, 4> for Scara {
     /// (∂τ/∂q, ∂τ/∂q̇) at (q, q̇, q̈), N×N each, entry (i, j) = ∂τ_i/∂q_j, ∂τ_i/∂q̇_j: the customized Newton–Euler τ differentiated symbolically at expansion (∂τ/∂q̈ is D(q)).
     ///
-    /// Straight-line code: 31 mul, 19 add, 2 neg, 0 div, 0 sqrt, 1 sin_cos.
+    /// Straight-line code: 22 mul, 14 add, 3 neg, 0 div, 0 sqrt, 1 sin_cos.
     #[inline]
     fn inverse_dynamics_derivatives(
         &self,
@@ -960,9 +960,7 @@ impl<
         let a1: T = convert(0.125);
         let a2: T = convert(0.225);
         let k1: T = convert(0.43500000000000005);
-        let two_a1: T = convert(0.25);
-        let two_a2: T = convert(0.45);
-        let k2: T = convert(0.8700000000000001);
+        let k2: T = convert(0.165);
         // sin and cos of the joint angles
         let ([s2], [c2]) = sin_cos_all([q[1]]);
         // ∂τ/∂q, by differentiating the Newton–Euler τ
@@ -978,14 +976,12 @@ impl<
         let t10 = a1
             * (c2 * (t3 - a2 * t7 - k1 * t7) + s2 * t4
                 - (s2 * (k1 * t6 + (t4 + a2 * t6)) + c2 * t3)) - t8;
-        // ∂τ/∂q̇
-        let t11 = two_a1 * qd[0];
-        let t12 = two_a2 * t5;
-        let t13 = k2 * t5;
-        let t14 = s2 * t11;
-        let t15 = a2 * t14 + k1 * t14;
-        let t16 = a1 * (c2 * t14 - s2 * (c2 * t11 + t12 + t13)) + t15;
-        let t17 = -(a1 * (s2 * (t12 + t13)));
+        // ∂τ/∂q̇ = 2 C(q, q̇), by the Christoffel symbols
+        let t11 = k2 * s2;
+        let t12 = qd[1] * t11;
+        let t13 = -t12;
+        let t14 = qd[0] * t11;
+        let t15 = -(t12 + t14);
         (
             SMatrix::<
                 T,
@@ -1017,11 +1013,11 @@ impl<
                 4,
             >::from_row_slice(
                 &[
-                    t16,
-                    t17,
-                    T::zero(),
-                    T::zero(),
+                    t13,
                     t15,
+                    T::zero(),
+                    T::zero(),
+                    t14,
                     T::zero(),
                     T::zero(),
                     T::zero(),
@@ -1115,7 +1111,7 @@ impl<
     }
     /// (∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ) of q̈ = FD(q, q̇, τ): −D⁻¹ ∂τ/∂q and −D⁻¹ ∂τ/∂q̇ with the symbolic ∂τ/∂q, ∂τ/∂q̇ at q̈ = FD(q, q̇, τ), and D⁻¹, all by the unrolled D = L diag(p) Lᵀ; `Err(SingularMassMatrix)` unless every pivot p_j > (N + 1) ε |D_jj|.
     ///
-    /// Straight-line code: 89 mul, 57 add, 5 neg, 3 div, 0 sqrt, 1 sin_cos.
+    /// Straight-line code: 80 mul, 52 add, 5 neg, 3 div, 0 sqrt, 1 sin_cos.
     #[inline]
     fn try_forward_dynamics_derivatives(
         &self,
@@ -1143,9 +1139,6 @@ impl<
         let a2: T = convert(0.225);
         let k6: T = convert(0.00009);
         let k7: T = convert(0.000000008100000000000001);
-        let two_a1: T = convert(0.25);
-        let two_a2: T = convert(0.45);
-        let k8: T = convert(0.8700000000000001);
         // sin and cos of the joint angles
         let ([s2], [c2]) = sin_cos_all([q[1]]);
         // D(q)
@@ -1198,22 +1191,20 @@ impl<
         let t35 = t14 * t33 - t16 * t34;
         let t36 = -(t11 * t32 + t12 * t35 + t13 * t34);
         // ∂q̈/∂q̇ = −D⁻¹ ∂τ/∂q̇ at q̈
-        let t37 = two_a1 * qd[0];
-        let t38 = two_a2 * t5;
-        let t39 = k8 * t5;
-        let t40 = s2 * t37;
-        let t41 = a2 * t40 + k5 * t40;
-        let t42 = a1 * (c2 * t40 - s2 * (c2 * t37 + t38 + t39)) + t41;
-        let t43 = a1 * (s2 * (t38 + t39));
-        let t44 = t12 * t42 - t41;
-        let t45 = t17 * (t13 * t42 - t16 * t44);
-        let t46 = t14 * t44 - t16 * t45;
-        let t47 = -(t11 * t42 + t12 * t46 + t13 * t45);
-        let t48 = t12 * t43;
-        let t49 = t17 * (t16 * t48 - t13 * t43);
-        let t50 = t14 * t48 + t16 * t49;
-        let t51 = -t50;
-        let t52 = t11 * t43 + t12 * t50 - t13 * t49;
+        let t37 = k4 * s2;
+        let t38 = qd[1] * t37;
+        let t39 = qd[0] * t37;
+        let t40 = t38 + t39;
+        let t41 = t39 + t12 * t38;
+        let t42 = t17 * (t16 * t41 - t13 * t38);
+        let t43 = t14 * t41 + t16 * t42;
+        let t44 = -t43;
+        let t45 = t11 * t38 + t12 * t43 - t13 * t42;
+        let t46 = t12 * t40;
+        let t47 = t17 * (t16 * t46 - t13 * t40);
+        let t48 = t14 * t46 + t16 * t47;
+        let t49 = -t48;
+        let t50 = t11 * t40 + t12 * t48 - t13 * t47;
         let positive = pivot_is_positive::<T>;
         if !(positive(4, piv1, piv1) && positive(4, piv2, k1)
             && positive(4, T::one(), T::one()) && positive(4, piv4, k6))
@@ -1251,20 +1242,20 @@ impl<
                 4,
             >::from_row_slice(
                 &[
-                    t47,
-                    t52,
-                    T::zero(),
-                    T::zero(),
-                    t46,
-                    t51,
-                    T::zero(),
-                    T::zero(),
-                    T::zero(),
-                    T::zero(),
-                    T::zero(),
-                    T::zero(),
                     t45,
+                    t50,
+                    T::zero(),
+                    T::zero(),
+                    t44,
                     t49,
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    T::zero(),
+                    t42,
+                    t47,
                     T::zero(),
                     T::zero(),
                 ],

@@ -12,7 +12,8 @@
 //!   `christoffel::coriolis`;
 //! - q̈: `forward::forward_dynamics`, an unrolled LDLᵀ solve;
 //! - ∂τ/∂q, ∂τ/∂q̇, D⁻¹, ∂q̈/∂q, ∂q̈/∂q̇: `derivatives::derivatives`, by differentiating
-//!   τ on the DAG and solving with the factors of forward dynamics;
+//!   τ on the DAG (∂τ/∂q̇ = 2 C from the Christoffel symbols where cheaper) and solving
+//!   with the factors of forward dynamics;
 //! - the regressor Y and base regressor Y_b: [`regressor_model`], τ with the standard
 //!   parameters π as symbols, differentiated by them (any table, inertia or not).
 //!
@@ -163,6 +164,6 @@ pub fn model(table: &DhTable) -> Option<DynamicsModel> {
     let coriolis = christoffel::coriolis(&mut dag, &c, &qd);
     let factor = forward::factor(&mut dag, &mass_matrix, n);
     let forward_dynamics = forward::forward_dynamics(&mut dag, &factor, &bias);
-    let derivatives = derivatives::derivatives(&mut dag, &factor, &inverse_dynamics, &forward_dynamics.qdd);
+    let derivatives = derivatives::derivatives(&mut dag, &factor, &inverse_dynamics, &c, &qd, &forward_dynamics.qdd);
     Some(DynamicsModel { dag, dof: n, mass_matrix, christoffel: c, coriolis, gravity, inverse_dynamics, bias, forward_dynamics, derivatives })
 }

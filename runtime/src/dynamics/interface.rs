@@ -99,7 +99,8 @@ pub trait Dynamics<T: RealField + Copy, const N: usize>: Kinematics<T, N> {
 /// from D, C, G and τ as functions), and required methods on [`Dynamics`] would break
 /// every implementation outside this crate. `#[robot]` implements both wherever the table
 /// has inertial parameters for every link, with straight-line bodies from the symbolic
-/// differentiation of its Newton–Euler recursion; [`DhChain`](crate::DhChain) by the tangent
+/// differentiation of its Newton–Euler recursion (∂τ/∂q̇ as 2 C(q, q̇) by the Christoffel
+/// symbols where that costs less); [`DhChain`](crate::DhChain) by the tangent
 /// Newton–Euler pass of [`derivatives`](super::derivatives), an independent algorithm the
 /// generated code is checked against.
 ///
