@@ -50,8 +50,8 @@ fn jacobian(dag: &mut Dag, tau: &[Id], var: fn(u16) -> Var) -> Vec<Id> {
 /// two forms: Σ_k c_ijk (2 q̇_k) (N multiplications more than C), then Σ_k (2 c_ijk) q̇_k
 /// (the 2 folds into the ½ of an unsimplified symbol, not into a polynomial's terms).
 /// The order is part of the result: a form built second reuses the nodes of the first
-/// where the constructors find them (the iiwa's 2 C costs 1076 operations this way
-/// round, 1085 the other).
+/// where the constructors find them (the iiwa's 2 C costs 1076 add + mul + neg this way
+/// round; 1085 when the second form was built first, in a draft of this function).
 fn twice_coriolis(dag: &mut Dag, symbols: &[Id], qd: &[Id]) -> [Vec<Id>; 2] {
     let two = dag.constant(2.0);
     let qd2: Vec<Id> = qd.iter().map(|&v| dag.mul(two, v)).collect();
