@@ -83,7 +83,7 @@ impl<T: RealField + Copy> Acceptance<T> {
     }
 
     /// S m: the task's rows of a pose error or a Jacobian (m itself for the full pose).
-    #[inline]
+    #[inline(always)]
     pub(super) fn select<const C: usize>(&self, m: SMatrix<T, 6, C>) -> SMatrix<T, 6, C> {
         if self.full {
             m
@@ -123,7 +123,13 @@ impl<T: RealField + Copy> Acceptance<T> {
         if !q.iter().all(|x| x.is_finite()) {
             return false;
         }
-        let Some(q) = self.polish(robot, target, q, fk(&q)) else { return false };
+        let k = fk(&q);
+        // K(q) = target entry by entry reproduces every task: q as it is, already
+        // within the limits.
+        if self.equal_entries(target, &k) {
+            return out.push(q, super::tolerance::merged());
+        }
+        let Some(q) = self.polish(robot, target, q, k) else { return false };
         let Some(q) = within_limits(&limits, out.kinds(), q) else { return false };
         out.push(q, super::tolerance::merged())
     }
@@ -141,14 +147,11 @@ impl<T: RealField + Copy> Acceptance<T> {
         self.select(pose_error(target, k))
     }
 
-    /// `q` (finite, K(q) = `k`) polished by up to 4 damped Gauss–Newton steps on the task
-    /// while it misses by more than 100 ε, if it misses by less than 100 √ε; kept if it
-    /// then reproduces the target within min(1e4 ε, 1e-5), else `None`.
+    /// `q` (finite, K(q) = `k`, not equal to `target` entry by entry) polished by up to
+    /// 4 damped Gauss–Newton steps on the task while it misses by more than 100 ε, if it
+    /// misses by less than 100 √ε; kept if it then reproduces the target within
+    /// min(1e4 ε, 1e-5), else `None`.
     fn polish<K: Kinematics<T, N>, const N: usize>(&self, robot: &K, target: &Matrix4<T>, mut q: SVector<T, N>, mut k: Matrix4<T>) -> Option<SVector<T, N>> {
-        // K(q) = target entry by entry reproduces every task.
-        if self.equal_entries(target, &k) {
-            return Some(q);
-        }
         let eps = T::default_epsilon();
         let norms = |e: &Vector6<T>| (e.fixed_rows::<3>(0).norm() / self.scale, e.fixed_rows::<3>(3).norm());
         let within = |e: &Vector6<T>, tol: T| {

@@ -40,7 +40,7 @@
 //!
 //! [`Geometry::nominal`]: super::Geometry::nominal
 
-use nalgebra::{Cholesky, Const, Matrix4, RealField, SMatrix, SVector, Vector6};
+use nalgebra::{Matrix4, RealField, SMatrix, SVector, Vector6};
 
 use super::accept::Acceptance;
 use super::nominal::Deviation;
@@ -97,16 +97,81 @@ struct Linear<T: RealField + Copy, const N: usize> {
     q: SVector<T, N>,
     k: Matrix4<T>,
     j: SMatrix<T, 6, N>,
-    llt: Cholesky<T, Const<N>>,
+    llt: Llt<T, N>,
 }
 
 impl<T: RealField + Copy, const N: usize> Linear<T, N> {
     /// The damped least-squares step Ĵ⁺ ê.
+    #[inline]
     fn step(&self, e: &Vector6<T>) -> SVector<T, N> {
-        self.llt.solve(&self.j.tr_mul(e))
+        let (cols, e) = (&self.j.data.0, &e.data.0[0]);
+        self.llt.solve(&SVector::from_data(nalgebra::ArrayStorage([core::array::from_fn(|i| dot6(&cols[i], e))])))
     }
 }
 
+/// A symmetric positive definite A = L Lᵀ, factored by straight loops over arrays of
+/// the fixed size (nalgebra's `Cholesky` goes through dynamic views: several times the
+/// instructions at 6 × 6): L's rows, and 1 / L_ii.
+struct Llt<T: RealField + Copy, const N: usize> {
+    l: [[T; N]; N],
+    inv: [T; N],
+}
+
+impl<T: RealField + Copy, const N: usize> Llt<T, N> {
+    /// L of `a` (rows, its lower triangle read); `None` at a pivot that is not > 0 or
+    /// not finite.
+    #[inline(always)]
+    fn new(a: &[[T; N]; N]) -> Option<Self> {
+        let (mut l, mut inv) = ([[T::zero(); N]; N], [T::zero(); N]);
+        for col in 0..N {
+            let mut d = a[col][col];
+            for k in 0..col {
+                d -= l[col][k] * l[col][k];
+            }
+            if !(d > T::zero() && d.is_finite()) {
+                return None;
+            }
+            let root = d.sqrt();
+            l[col][col] = root;
+            inv[col] = T::one() / root;
+            for r in col + 1..N {
+                let mut x = a[r][col];
+                for k in 0..col {
+                    x -= l[r][k] * l[col][k];
+                }
+                l[r][col] = x * inv[col];
+            }
+        }
+        Some(Self { l, inv })
+    }
+
+    /// A⁻¹ b: L y = b forward, Lᵀ x = y back.
+    #[inline]
+    fn solve(&self, b: &SVector<T, N>) -> SVector<T, N> {
+        let mut x: [T; N] = b.data.0[0];
+        for r in 0..N {
+            let mut y = x[r];
+            for k in 0..r {
+                y -= self.l[r][k] * x[k];
+            }
+            x[r] = y * self.inv[r];
+        }
+        for r in (0..N).rev() {
+            let mut y = x[r];
+            for k in r + 1..N {
+                y -= self.l[k][r] * x[k];
+            }
+            x[r] = y * self.inv[r];
+        }
+        SVector::from_data(nalgebra::ArrayStorage([x]))
+    }
+}
+
+/// The dot product of two columns of six.
+#[inline]
+fn dot6<T: RealField + Copy>(a: &[T; 6], b: &[T; 6]) -> T {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5]
+}
 
 /// The largest |x_i|.
 fn amax<T: RealField + Copy, const N: usize>(x: &SVector<T, N>) -> T {
@@ -238,15 +303,31 @@ impl<T: RealField + Copy> Acceptance<T> {
 
     /// The linearization at `q` (K(q) = `k`, J(q) = `j`): Ĵ = W S J, a held joint's
     /// column 0, and JᵀJ + λ² I = L Lᵀ.
+    #[inline(always)]
     fn factor<const N: usize>(&self, q: SVector<T, N>, k: Matrix4<T>, j: &SMatrix<T, 6, N>) -> Option<Linear<T, N>> {
         let mut j = self.select(*j);
-        j.fixed_rows_mut::<3>(0).unscale_mut(self.scale);
+        let inv = T::one() / self.scale;
+        for col in &mut j.data.0 {
+            col[..3].iter_mut().for_each(|x| *x *= inv);
+        }
         if let Some(held) = self.held.filter(|&h| h < N) {
             j.column_mut(held).fill(T::zero());
         }
-        let jtj = j.tr_mul(&j);
-        let lambda2 = T::default_epsilon() * c(100.0) * (T::one() + jtj.trace());
-        let llt = (jtj + SMatrix::<T, N, N>::identity() * lambda2).cholesky()?;
+        // ĴᵀĴ + λ² I, its lower triangle.
+        let cols = &j.data.0;
+        let mut a = [[T::zero(); N]; N];
+        let mut trace = T::zero();
+        for r in 0..N {
+            for k in 0..=r {
+                a[r][k] = dot6(&cols[r], &cols[k]);
+            }
+            trace += a[r][r];
+        }
+        let lambda2 = T::default_epsilon() * c(100.0) * (T::one() + trace);
+        for (i, row) in a.iter_mut().enumerate() {
+            row[i] += lambda2;
+        }
+        let llt = Llt::new(&a)?;
         Some(Linear { q, k, j, llt })
     }
 
