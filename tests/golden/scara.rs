@@ -942,7 +942,7 @@ impl<
 impl<
     T: ::denavit::__private::nalgebra::RealField + Copy,
 > ::denavit::__private::denavit_runtime::DynamicsDerivatives<T, 4> for Scara {
-    /// (∂τ/∂q, ∂τ/∂q̇) at (q, q̇, q̈), N×N each, entry (i, j) = ∂τ_i/∂q_j, ∂τ_i/∂q̇_j: the customized Newton–Euler τ differentiated symbolically at expansion (∂τ/∂q̈ is D(q)).
+    /// (∂τ/∂q, ∂τ/∂q̇) at (q, q̇, q̈), N×N each, entry (i, j) = ∂τ_i/∂q_j, ∂τ_i/∂q̇_j: ∂τ/∂q the customized Newton–Euler τ differentiated symbolically at expansion, ∂τ/∂q̇ = 2 C(q, q̇) by the Christoffel symbols where that costs less (∂τ/∂q̈ is D(q)).
     ///
     /// Straight-line code: 22 mul, 14 add, 3 neg, 0 div, 0 sqrt, 1 sin_cos.
     #[inline]
